@@ -1,0 +1,32 @@
+# Two commands: `make run` flies the example on a fresh machine, `make test` runs the suite.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+
+.PHONY: run test lint schema clean bench
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+
+$(STAMP): $(BIN)/python pyproject.toml
+	$(BIN)/python -m pip install --quiet -e '.[dev,distributed]'
+	touch $(STAMP)
+
+run: $(STAMP)
+	$(BIN)/rocketsim fly configs/examples/model-rocket.yaml --out out/
+
+test: $(STAMP)
+	$(BIN)/lint-imports
+	$(BIN)/python -m pytest
+
+
+schema: $(STAMP)
+	$(BIN)/rocketsim schema --out schemas/
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/bench_flight.py
+
+clean:
+	rm -rf $(VENV) out .pytest_cache

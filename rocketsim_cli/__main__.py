@@ -1,0 +1,3 @@
+from rocketsim_cli.cli.app import main
+
+main()

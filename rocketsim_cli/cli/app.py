@@ -1,0 +1,50 @@
+"""The typer root: one module per subcommand."""
+
+from __future__ import annotations
+
+import typer
+
+from rocketsim_cli import __version__
+from rocketsim_cli.cli import environment as environment_cmd
+from rocketsim_cli.cli import fly as fly_cmd
+from rocketsim_cli.cli import inspect as inspect_cmd
+from rocketsim_cli.cli import motors as motors_cmd
+from rocketsim_cli.cli import pending
+from rocketsim_cli.cli.boundary import guarded
+from rocketsim_cli.cli.schema import schema_command
+from rocketsim_cli.cli.validate import validate_command
+
+app = typer.Typer(
+    name="rocketsim",
+    help="Trajectory simulator for passively stable rockets: files in, flights, dispersions and plots out.",
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    add_completion=False,
+)
+
+
+def _version(value: bool):
+    if value:
+        typer.echo(f"rocketsim {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def root(version: bool = typer.Option(False, "--version", callback=_version, is_eager=True,
+                                      help="print the version and exit")):
+    """rocketsim command line."""
+
+
+app.command("validate")(guarded(validate_command))
+app.command("schema")(guarded(schema_command))
+app.command("fly")(guarded(fly_cmd.fly_command))
+app.command("inspect")(guarded(inspect_cmd.inspect_command))
+app.command("environment")(guarded(environment_cmd.environment_command))
+app.add_typer(motors_cmd.app, name="motors")
+for name, issue in pending.PENDING.items():
+    app.command(name, context_settings={"allow_extra_args": True, "ignore_unknown_options": True},
+                help=f"(not built yet: {issue})")(guarded(pending.make(name, issue)))
+
+
+def main():
+    app()

@@ -1,0 +1,67 @@
+"""The single place where library exceptions become messages and exit codes."""
+
+from __future__ import annotations
+
+import functools
+import os
+import sys
+
+import typer
+from rich.console import Console
+
+from rocketsim_cli import errors
+from rocketsim_cli.cli.exit_codes import ExitStatus
+
+err_console = Console(stderr=True, highlight=False, soft_wrap=True)
+
+
+def report(exc: BaseException) -> ExitStatus:
+    if isinstance(exc, errors.ConfigError):
+        n = len(exc.issues)
+        for issue in exc.issues:
+            err_console.print(f"[red]error:[/red] {issue.format()}", markup=True, highlight=False)
+        err_console.print(f"{n} problem{'s' if n != 1 else ''} found.")
+        return ExitStatus.BAD_INPUT
+    if isinstance(exc, errors.NotBuiltError):
+        err_console.print(f"[yellow]not built yet:[/yellow] {exc}")
+        return ExitStatus.BAD_INPUT
+    if isinstance(exc, (errors.DesignError, errors.MotorFileError, errors.MotorNotFoundError,
+                        errors.EnvironmentModelError, errors.OutputError)):
+        kind = {errors.DesignError: "design", errors.MotorFileError: "motor file",
+                errors.MotorNotFoundError: "motor", errors.EnvironmentModelError: "environment",
+                errors.OutputError: "output"}[type(exc)]
+        err_console.print(f"[red]{kind} error:[/red] {exc}")
+        return ExitStatus.BAD_INPUT
+    if isinstance(exc, (errors.IntegrationError, errors.TableRangeError)):
+        err_console.print(f"[red]flight failed:[/red] {exc}")
+        return ExitStatus.SIMULATION_FAILED
+    if isinstance(exc, KeyboardInterrupt):
+        err_console.print("interrupted")
+        return ExitStatus.INTERRUPTED
+    raise exc
+
+
+def guarded(func):
+    """Decorate a command: typed library errors -> one message and an exit status, no traceback."""
+
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        try:
+            return func(*args, **kwargs)
+        except typer.Exit:
+            raise
+        except (errors.RocketsimError, KeyboardInterrupt) as exc:
+            if os.environ.get("ROCKETSIM_TRACEBACK"):
+                raise
+            raise typer.Exit(int(report(exc))) from None
+
+    return wrapper
+
+
+def fail(message: str, status: ExitStatus = ExitStatus.BAD_INPUT):
+    err_console.print(f"[red]error:[/red] {message}")
+    raise typer.Exit(int(status))
+
+
+def stdout_is_tty() -> bool:
+    return sys.stdout.isatty()

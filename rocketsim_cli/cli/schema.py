@@ -1,0 +1,30 @@
+"""`rocketsim schema [--out DIR]`"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import typer
+
+
+def schema_json() -> str:
+    from rocketsim_cli.config.models import Config
+
+    schema = Config.model_json_schema()
+    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    schema["title"] = "rocketsim configuration"
+    return json.dumps(schema, indent=2, sort_keys=True) + "\n"
+
+
+def schema_command(out: Path = typer.Option(None, "--out", help="folder to write rocketsim.schema.json into")):
+    """Print (or write) the JSON Schema of the config files, for editors."""
+    text = schema_json()
+    if out is None:
+        typer.echo(text, nl=False)
+        return
+    from rocketsim_cli.io.atomic import atomic_write_text
+
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(out / "rocketsim.schema.json", text)
+    typer.echo(f"wrote {out / 'rocketsim.schema.json'}")

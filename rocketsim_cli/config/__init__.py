@@ -1,0 +1,1 @@
+"""Configuration files -> validated Config. Knows no physics."""

@@ -1,0 +1,195 @@
+"""pydantic ValidationError -> ConfigIssue(file, line, column, path, expected, found, suggestion)."""
+
+from __future__ import annotations
+
+import difflib
+import functools
+
+from pydantic import BaseModel, ValidationError
+
+from rocketsim_cli.config.loader import RawDocument, format_path
+from rocketsim_cli.errors import ConfigError, ConfigIssue
+
+_TYPE_WORDS = {
+    "float_parsing": "a number", "float_type": "a number", "int_parsing": "an integer", "int_type": "an integer",
+    "int_from_float": "an integer", "bool_parsing": "true or false", "bool_type": "true or false",
+    "string_type": "a text", "list_type": "a list", "dict_type": "a mapping", "model_type": "a mapping",
+    "model_attributes_type": "a mapping", "tuple_type": "a list", "date_parsing": "a date (YYYY-MM-DD)",
+    "date_from_datetime_parsing": "a date (YYYY-MM-DD)", "date_type": "a date (YYYY-MM-DD)",
+}
+
+
+def _found(value) -> str:
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+_MISSING = object()
+
+
+def _raw_value(data, key):
+    node = data
+    for part in key:
+        try:
+            node = node[part]
+        except (KeyError, IndexError, TypeError):
+            return _MISSING
+    return node
+
+
+def _clean_loc(loc: tuple, data) -> tuple:
+    """Drop pydantic's union-member tags from a location, following the real data."""
+    out = []
+    node = data
+    for part in loc:
+        if isinstance(node, dict) and isinstance(part, str):
+            if part in node:
+                out.append(part)
+                node = node[part]
+            # a tag such as 'abl' or 'Parachute' or 'function-after[...]': skip it
+            continue
+        if isinstance(node, list) and isinstance(part, int):
+            out.append(part)
+            node = node[part] if part < len(node) else None
+            continue
+        if isinstance(part, (str, int)) and not isinstance(node, (dict, list)):
+            # location below a scalar (e.g. a missing key under a value given as text)
+            if isinstance(part, str) and not part.startswith(("function", "json-or")) and part[:1].islower():
+                out.append(part)
+            continue
+    return tuple(out)
+
+
+@functools.lru_cache(maxsize=4)
+def _schema(model: type[BaseModel]) -> dict:
+    return model.model_json_schema()
+
+
+def _resolve(schema: dict, node: dict) -> dict:
+    if "$ref" in node:
+        name = node["$ref"].split("/")[-1]
+        return schema["$defs"][name]
+    return node
+
+
+def _candidates(schema: dict, node: dict, data) -> list[dict]:
+    node = _resolve(schema, node)
+    for key in ("anyOf", "oneOf", "allOf"):
+        if key in node:
+            out = []
+            for sub in node[key]:
+                out.extend(_candidates(schema, sub, data))
+            return out
+    return [node]
+
+
+def allowed_keys(model: type[BaseModel], key: tuple, data) -> list[str]:
+    """Keys the schema allows at the mapping ``key`` (the best-matching union member)."""
+    schema = _schema(model)
+    nodes = [schema]
+    value = data
+    for part in key:
+        nxt = []
+        for n in nodes:
+            for c in _candidates(schema, n, value):
+                if isinstance(part, int) and "items" in c:
+                    nxt.append(c["items"])
+                elif isinstance(part, str) and part in c.get("properties", {}):
+                    nxt.append(c["properties"][part])
+                elif isinstance(part, str) and isinstance(c.get("additionalProperties"), dict):
+                    nxt.append(c["additionalProperties"])
+        nodes = nxt
+        try:
+            value = value[part]
+        except (KeyError, IndexError, TypeError):
+            value = None
+    best: list[str] = []
+    best_score = -1
+    for n in nodes:
+        for c in _candidates(schema, n, value):
+            props = list(c.get("properties", {}))
+            if not props:
+                continue
+            score = len(set(props) & set(value)) if isinstance(value, dict) else 0
+            if score > best_score:
+                best, best_score = props, score
+    return best
+
+
+def issues_from_validation(exc: ValidationError, doc: RawDocument, model: type[BaseModel]) -> list[ConfigIssue]:
+    issues: list[ConfigIssue] = []
+    seen = set()
+    for err in exc.errors(include_url=False):
+        key = _clean_loc(tuple(err["loc"]), doc.data)
+        etype = err["type"]
+        msg = err.get("msg", "")
+        suggestion = None
+        if etype == "extra_forbidden":
+            allowed = allowed_keys(model, key[:-1], doc.data)
+            expected = "one of the keys " + ", ".join(allowed) if allowed else "no such key"
+            found = f"unknown key {key[-1]!r}" if key else "an unknown key"
+            close = difflib.get_close_matches(str(key[-1]), allowed, n=1, cutoff=0.6) if key else []
+            if close:
+                suggestion = f"did you mean {close[0]!r}?"
+            expected = "a known key" if not close and allowed else expected
+            if close:
+                expected = "a known key"
+        elif etype == "missing":
+            expected = "this required field"
+            found = "nothing"
+        elif etype == "literal_error" or etype == "union_tag_invalid":
+            expected = "one of " + msg.split("Input should be ")[-1].replace("Input tag", "")
+            if etype == "union_tag_invalid":
+                expected = "one of " + (msg.split("expected tags: ")[-1] if "expected tags" in msg else msg)
+            found = _found(err.get("input"))
+        elif etype == "union_tag_not_found":
+            expected = "a 'model:' key naming the kind"
+            found = "none"
+        elif etype in ("greater_than", "greater_than_equal", "less_than", "less_than_equal"):
+            expected = "a value " + msg.replace("Input should be ", "")
+            found = _found(err.get("input"))
+        elif etype == "value_error":
+            text = msg.removeprefix("Value error, ")
+            expected = text.removeprefix("expected ")
+            found = _found(err.get("input")) if not isinstance(err.get("input"), dict) else "what is written"
+        elif etype in _TYPE_WORDS:
+            expected = _TYPE_WORDS[etype]
+            found = _found(err.get("input"))
+        else:
+            expected = msg.replace("Input should be ", "")
+            found = _found(err.get("input"))
+        raw = _raw_value(doc.data, key)
+        if raw is not _MISSING and not isinstance(raw, (dict, list)) and etype != "extra_forbidden":
+            found = _found(raw)
+        ident = (key, expected)
+        if ident in seen:
+            continue
+        seen.add(ident)
+        file, line, col = doc.locate(key)
+        issues.append(ConfigIssue(file, line, col, format_path(key), expected, found, suggestion))
+    return issues
+
+
+def validate(doc: RawDocument, model: type[BaseModel] | None = None):
+    """Validate a raw document against ``model`` (default: Config); raise ConfigError with every issue."""
+    from rocketsim_cli.config.models import Config
+
+    model = model or Config
+    try:
+        return model.model_validate(doc.data)
+    except ValidationError as exc:
+        raise ConfigError(issues_from_validation(exc, doc, model)) from None
+
+
+def load_config(path, overrides: list[str] | None = None):
+    """Read, merge, override and validate a config file."""
+    from rocketsim_cli.config.loader import apply_overrides, load_document
+
+    doc = load_document(path)
+    if overrides:
+        doc = apply_overrides(doc, overrides)
+    return validate(doc), doc

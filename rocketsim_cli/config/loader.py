@@ -1,0 +1,217 @@
+"""Read YAML (safe) or TOML into a plain dict plus a source map of every value's file, line and column.
+
+``extends: base.yaml`` inherits and overrides a base file (relative to the including file, cycles
+rejected); file references (keys named ``file`` or ``cira86_dir``, entries of ``motors``) are made
+absolute relative to the file they appear in; ``--set path=value`` overrides are merged before
+validation.
+"""
+
+from __future__ import annotations
+
+import copy
+import re
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+from rocketsim_cli.errors import ConfigError, ConfigIssue
+
+PathKey = tuple  # ("rocket", "stages", 1, "fins", "span")
+FILE_KEYS = {"file", "cira86_dir"}
+
+
+@dataclass
+class RawDocument:
+    data: dict
+    source: dict = field(default_factory=dict)  # PathKey -> (file, line, column)
+    path: Path | None = None
+
+    def locate(self, key: PathKey) -> tuple[str, int | None, int | None]:
+        """File, line and column of the nearest recorded ancestor of ``key``."""
+        key = tuple(key)
+        while key:
+            if key in self.source:
+                return self.source[key]
+            key = key[:-1]
+        return self.source.get((), (str(self.path) if self.path else "<config>", None, None))
+
+
+def format_path(key: PathKey) -> str:
+    out = ""
+    for part in key:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += ("." if out else "") + str(part)
+    return out
+
+
+def _compose_yaml(text: str, filename: str) -> tuple[object, dict]:
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark
+        raise ConfigError([ConfigIssue(filename, mark.line + 1 if mark else None, mark.column + 1 if mark else None,
+                                       "", "valid YAML", str(exc.problem or exc))]) from None
+    except yaml.YAMLError as exc:
+        raise ConfigError([ConfigIssue(filename, None, None, "", "valid YAML", str(exc))]) from None
+    source: dict = {}
+    if node is None:
+        return {}, source
+    constructor = yaml.SafeLoader("")
+
+    def build(n, key):
+        source[key] = (filename, n.start_mark.line + 1, n.start_mark.column + 1)
+        if isinstance(n, yaml.MappingNode):
+            out = {}
+            for k_node, v_node in n.value:
+                k = constructor.construct_object(k_node, deep=True)
+                if not isinstance(k, (str, int)):
+                    raise ConfigError([ConfigIssue(filename, k_node.start_mark.line + 1,
+                                                   k_node.start_mark.column + 1, format_path(key),
+                                                   "a text key", repr(k))])
+                k = str(k)
+                if k in out:
+                    raise ConfigError([ConfigIssue(filename, k_node.start_mark.line + 1,
+                                                   k_node.start_mark.column + 1, format_path(key + (k,)),
+                                                   "each key once", "a duplicate key")])
+                source[key + (k,)] = (filename, k_node.start_mark.line + 1, k_node.start_mark.column + 1)
+                out[k] = build(v_node, key + (k,))
+            return out
+        if isinstance(n, yaml.SequenceNode):
+            return [build(v, key + (i,)) for i, v in enumerate(n.value)]
+        return constructor.construct_object(n, deep=True)
+
+    return build(node, ()), source
+
+
+def _parse_file(path: Path) -> tuple[dict, dict]:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError([ConfigIssue(str(path), None, None, "", "an existing file", "no such file")]) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError([ConfigIssue(str(path), None, None, "", "a readable UTF-8 text file", str(exc))]) from None
+    if path.suffix.lower() == ".toml":
+        try:
+            data = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as exc:
+            m = re.search(r"line (\d+), column (\d+)", str(exc))
+            raise ConfigError([ConfigIssue(str(path), int(m[1]) if m else None, int(m[2]) if m else None, "",
+                                           "valid TOML", str(exc))]) from None
+        source = {(): (str(path), None, None)}
+        return data, source
+    data, source = _compose_yaml(text, str(path))
+    if not isinstance(data, dict):
+        raise ConfigError([ConfigIssue(str(path), 1, 1, "", "a mapping of sections (rocket:, site:, ...)",
+                                       type(data).__name__)])
+    source.setdefault((), (str(path), 1, 1))
+    return data, source
+
+
+def _absolutize(data, base: Path, key=()):
+    """Make file references absolute relative to the folder of the file they appear in."""
+    if isinstance(data, dict):
+        for k, v in data.items():
+            if k in FILE_KEYS and isinstance(v, str):
+                data[k] = str((base / v).resolve()) if not Path(v).is_absolute() else v
+            elif k == "motors" and key == () and isinstance(v, list):
+                data[k] = [str((base / p).resolve()) if isinstance(p, str) else p for p in v]
+            else:
+                _absolutize(v, base, key + (k,))
+    elif isinstance(data, list):
+        for item in data:
+            _absolutize(item, base, key)
+
+
+def deep_merge(base: dict, override: dict) -> dict:
+    out = copy.deepcopy(base)
+    for k, v in override.items():
+        if isinstance(v, dict) and isinstance(out.get(k), dict):
+            out[k] = deep_merge(out[k], v)
+        else:
+            out[k] = copy.deepcopy(v)
+    return out
+
+
+def load_document(path: str | Path, _chain: tuple = ()) -> RawDocument:
+    path = Path(path).resolve()
+    if path in _chain:
+        cycle = " -> ".join(str(p) for p in _chain + (path,))
+        raise ConfigError([ConfigIssue(str(_chain[-1]), None, None, "extends", "no cycle of extends", cycle)])
+    data, source = _parse_file(path)
+    _absolutize(data, path.parent)
+    parent = data.pop("extends", None)
+    if parent is None:
+        return RawDocument(data, source, path)
+    if not isinstance(parent, str):
+        f, line, col = source.get(("extends",), (str(path), None, None))
+        raise ConfigError([ConfigIssue(f, line, col, "extends", "a file name", repr(parent))])
+    base_path = (path.parent / parent)
+    if not base_path.exists():
+        f, line, col = source.get(("extends",), (str(path), None, None))
+        raise ConfigError([ConfigIssue(f, line, col, "extends", "an existing file", str(base_path))])
+    base = load_document(base_path, _chain + (path,))
+    merged_source = dict(base.source)
+    merged_source.update({k: v for k, v in source.items() if k != ()})
+    merged_source[()] = source[()]
+    return RawDocument(deep_merge(base.data, data), merged_source, path)
+
+
+_SET_RE = re.compile(r"^([A-Za-z_][\w]*(?:\[\d+\])?(?:\.[A-Za-z_][\w]*(?:\[\d+\])?)*)=(.*)$", re.S)
+
+
+def parse_set_path(text: str) -> PathKey:
+    key: list = []
+    for part in text.split("."):
+        m = re.fullmatch(r"([A-Za-z_]\w*)((?:\[\d+\])*)", part)
+        if not m:
+            raise ValueError(part)
+        key.append(m[1])
+        key.extend(int(i) for i in re.findall(r"\[(\d+)\]", m[2]))
+    return tuple(key)
+
+
+def set_path(data: dict, key: PathKey, value) -> None:
+    node = data
+    for i, part in enumerate(key[:-1]):
+        nxt = key[i + 1]
+        if isinstance(part, int):
+            if not isinstance(node, list) or part >= len(node):
+                raise KeyError(format_path(key[: i + 1]))
+            node = node[part]
+            continue
+        if part not in node or node[part] is None:
+            node[part] = [] if isinstance(nxt, int) else {}
+        node = node[part]
+    last = key[-1]
+    if isinstance(last, int):
+        if not isinstance(node, list) or last >= len(node):
+            raise KeyError(format_path(key))
+    node[last] = value
+
+
+def apply_overrides(doc: RawDocument, overrides: list[str]) -> RawDocument:
+    """Apply ``path=value`` strings (values parsed as YAML scalars) before validation."""
+    data = copy.deepcopy(doc.data)
+    issues = []
+    for text in overrides:
+        m = _SET_RE.match(text.strip())
+        if not m:
+            issues.append(ConfigIssue("--set", None, None, text, "path=value, e.g. site.rail.length=2m", text))
+            continue
+        try:
+            key = parse_set_path(m[1])
+            value = yaml.safe_load(m[2]) if m[2].strip() else ""
+            set_path(data, key, value)
+        except (KeyError, ValueError, yaml.YAMLError) as exc:
+            issues.append(ConfigIssue("--set", None, None, m[1], "an existing config path", str(exc)))
+    if issues:
+        raise ConfigError(issues)
+    source = dict(doc.source)
+    for text in overrides:
+        key = parse_set_path(_SET_RE.match(text.strip())[1])
+        source[key] = ("--set", None, None)
+    return RawDocument(data, source, doc.path)

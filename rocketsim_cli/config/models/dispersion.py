@@ -1,0 +1,38 @@
+"""Monte Carlo dispersion over config paths (thesis chapter 7)."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import model_validator
+
+from rocketsim_cli.config.models.base import Field, Model
+
+
+class Distribution(Model):
+    distribution: Literal["normal", "truncnormal", "uniform", "triangular", "choice", "values"] = Field(
+        description="normal(mean, std), truncnormal(mean, std, low, high), uniform(low, high), "
+                    "triangular(low, mode, high), choice(values), values (fixed list, factorial mode)")
+    mean: float | str | None = None
+    std: float | str | None = None
+    low: float | str | None = None
+    high: float | str | None = None
+    mode: float | str | None = None
+    values: list[float | str] | None = None
+
+    @model_validator(mode="after")
+    def _params(self):
+        need = {"normal": ("mean", "std"), "truncnormal": ("mean", "std", "low", "high"), "uniform": ("low", "high"),
+                "triangular": ("low", "mode", "high"), "choice": ("values",), "values": ("values",)}[self.distribution]
+        missing = [n for n in need if getattr(self, n) is None]
+        if missing:
+            raise ValueError(f"expected {', '.join(missing)} for a {self.distribution} distribution")
+        return self
+
+
+class Dispersion(Model):
+    runs: int = Field(1000, ge=1, le=10_000_000, description="number of Monte Carlo samples")
+    seed: int = Field(0, ge=0, description="master seed; per-sample seeds derive from it and the sample index")
+    mode: Literal["monte_carlo", "factorial"] = Field("monte_carlo", description="random draws, or every combination "
+                                                                                 "of the given values (eq. 7.1)")
+    parameters: dict[str, Distribution] = Field(default_factory=dict, description="config path -> distribution")

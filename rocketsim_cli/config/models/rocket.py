@@ -1,0 +1,302 @@
+"""The rocket: stages in firing order, each with nose or connector, body, fins, motor (thesis Fig. 5.2)."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import field_validator, model_validator
+
+from rocketsim_cli.units import UnitError, to_si
+from rocketsim_cli.config.models.base import (
+    Angle, Area, Density, Field, Force, Inertia, Length, Mass, Model, Time,
+)
+
+NoseShape = Literal["conical", "ogive", "parabolic", "elliptical", "haack", "von_karman"]
+
+
+class MassOverride(Model):
+    """Measured values that replace the computed ones (thesis section 4: 'properties taken from measurements')."""
+
+    mass: Mass | None = Field(None, gt=0, description="measured mass [kg]")
+    cm: Length | None = Field(None, description="measured centre of mass from the top of the part [m]")
+    inertia: Inertia | None = Field(None, gt=0, description="measured transverse inertia about its own CM [kg m^2]")
+
+
+class NoseCone(Model):
+    shape: NoseShape = Field(description="profile: conical, ogive (tangent, App. A), parabolic (eq. 4.12), "
+                                         "elliptical, haack or von_karman")
+    length: Length = Field(gt=0, description="nose length [m]")
+    diameter: Length | None = Field(None, gt=0, description="base diameter [m]; default: the stage body's outer diameter")
+    thickness: Length | None = Field(None, gt=0, description="wall thickness [m]; default: a solid nose")
+    mass: Mass | None = Field(None, gt=0, description="mass [kg]; default: density x volume")
+    density: Density | None = Field(None, gt=0, description="material density [kg/m^3]; default 1050 (polystyrene)")
+    override: MassOverride | None = Field(None, description="measured CM (from the tip) and inertia")
+    roughness: Length = Field(20e-6, ge=0, description="surface roughness height [m] (OpenRocket 'regular paint')")
+
+
+class BodyTube(Model):
+    length: Length = Field(gt=0, description="tube length [m]")
+    outer_diameter: Length = Field(gt=0, description="outer diameter [m]")
+    inner_diameter: Length | None = Field(None, gt=0, description="inner diameter [m]; default: outer minus 2 x 0.5 mm")
+    mass: Mass | None = Field(None, gt=0, description="mass of the tube and everything not listed elsewhere [kg]")
+    density: Density | None = Field(None, gt=0, description="material density [kg/m^3]; default 680 (cardboard)")
+    override: MassOverride | None = None
+    roughness: Length = Field(20e-6, ge=0, description="surface roughness height [m]")
+
+    @model_validator(mode="after")
+    def _inner_smaller(self):
+        if self.inner_diameter is not None and self.inner_diameter >= self.outer_diameter:
+            raise ValueError("expected inner_diameter smaller than outer_diameter")
+        return self
+
+
+class Transition(Model):
+    """A connector between stages, a shoulder, reducer or boat tail (hollow conical frustum, App. B)."""
+
+    length: Length = Field(gt=0, description="length along the axis [m]")
+    fore_diameter: Length = Field(gt=0, description="diameter at the fore (top) end [m]")
+    aft_diameter: Length = Field(gt=0, description="diameter at the aft (bottom) end [m]")
+    thickness: Length = Field(1e-3, gt=0, description="wall thickness [m]")
+    mass: Mass | None = Field(None, gt=0, description="mass [kg]; default: density x shell volume")
+    density: Density | None = Field(None, gt=0, description="material density [kg/m^3]; default 1050")
+    override: MassOverride | None = None
+    roughness: Length = Field(20e-6, ge=0, description="surface roughness height [m]")
+
+
+class FinSet(Model):
+    """Trapezoidal fins (Barrowman's generalised fin, thesis Fig. 4.2/4.3)."""
+
+    count: Literal[3, 4, 6] = Field(description="number of fins; Barrowman's method admits 3, 4 or 6 (thesis 4.4)")
+    root_chord: Length = Field(gt=0, description="root chord [m]")
+    tip_chord: Length = Field(ge=0, description="tip chord [m]")
+    span: Length = Field(gt=0, description="semi-span from the body surface to the tip [m]")
+    sweep_length: Length | None = Field(None, description="leading-edge sweep length s [m]")
+    sweep_angle: Angle | None = Field(None, gt=-1.5, lt=1.5, description="leading-edge sweep angle [deg]")
+    thickness: Length = Field(2e-3, gt=0, description="fin thickness [m]")
+    position: Length | None = Field(None, ge=0, description="distance from the top of the body tube to the root "
+                                                             "leading edge [m]; default: flush with the aft end")
+    mass: Mass | None = Field(None, gt=0, description="mass of the whole fin set [kg]; default: density x volume")
+    density: Density | None = Field(None, gt=0, description="material density [kg/m^3]; default 680 (balsa 170, "
+                                                             "plywood 630, G10 1850)")
+    override: MassOverride | None = None
+    roughness: Length = Field(20e-6, ge=0, description="surface roughness height [m]")
+
+    @model_validator(mode="after")
+    def _one_sweep(self):
+        if self.sweep_length is not None and self.sweep_angle is not None:
+            raise ValueError("expected sweep_length or sweep_angle, not both")
+        return self
+
+
+class LaunchLug(Model):
+    length: Length = Field(gt=0, description="lug length [m]")
+    outer_diameter: Length = Field(gt=0, description="outer diameter [m]")
+    inner_diameter: Length = Field(gt=0, description="inner diameter [m]")
+    count: int = Field(1, ge=1, le=4, description="number of identical lugs or rail buttons")
+    position: Length | None = Field(None, ge=0, description="distance from the top of the body tube [m]")
+    mass: Mass = Field(1e-3, gt=0, description="mass of each lug [kg]")
+
+
+class PointMass(Model):
+    name: str = Field("mass", description="what it is (payload, avionics, shock cord)")
+    mass: Mass = Field(gt=0, description="mass [kg]")
+    position: Length = Field(ge=0, description="its CM from the top of the body tube [m]")
+    inertia: Inertia = Field(0.0, ge=0, description="transverse inertia about its own CM [kg m^2]")
+
+
+class MotorRef(Model):
+    """A motor from the library, or a custom one given inline."""
+
+    name: str | None = Field(None, description="designation as in the library: 'D12-0', 'Estes C6-0', 'AeroTech M1550R'")
+    manufacturer: str | None = Field(None, description="manufacturer, to disambiguate a designation")
+    delay: Time | None = Field(None, ge=0, description="ejection delay after burnout [s]; default from the name "
+                                                       "('-5'), 'P'/'0' none")
+    file: str | None = Field(None, description="a .eng or .rse file, relative to the config file")
+    thrust: Force | None = Field(None, gt=0, description="custom motor: constant thrust [N] (with burn_time)")
+    burn_time: Time | None = Field(None, gt=0, description="custom motor: burn time [s]")
+    thrust_curve: list[tuple[float, float]] | None = Field(
+        None, description="custom motor: [[t s, F N], ...] points (0,0 implied)")
+    propellant_mass: Mass | None = Field(None, gt=0, description="custom motor: propellant mass [kg]")
+    total_mass: Mass | None = Field(None, gt=0, description="custom motor: loaded mass [kg]")
+    diameter: Length | None = Field(None, gt=0, description="custom motor: diameter [m]")
+    length: Length | None = Field(None, gt=0, description="custom motor: length [m]")
+    grain: Literal["end", "core"] = Field("end", description="grain burning: end (black powder) or core (composite); "
+                                                             "sets the propellant CM motion (eq. 4.22-4.29)")
+    position: Length | None = Field(None, description="distance from the top of the body tube to the top of the "
+                                                      "motor [m]; default: aft end flush with the body")
+    thrust_scale: float = Field(1.0, gt=0, le=3, description="factor on the thrust (dispersion of motor performance)")
+
+    @model_validator(mode="after")
+    def _one_kind(self):
+        kinds = [self.name is not None or self.file is not None,
+                 self.thrust is not None or self.thrust_curve is not None]
+        if sum(kinds) != 1:
+            raise ValueError("expected either a library motor (name or file) or a custom motor (thrust with "
+                             "burn_time, or thrust_curve)")
+        if self.thrust is not None and self.burn_time is None:
+            raise ValueError("expected burn_time with a constant thrust")
+        if kinds[1] and (self.propellant_mass is None or self.total_mass is None):
+            raise ValueError("expected propellant_mass and total_mass for a custom motor")
+        if kinds[1] and self.propellant_mass >= self.total_mass:
+            raise ValueError("expected propellant_mass smaller than total_mass")
+        return self
+
+
+class Cluster(Model):
+    """Identical motors around the first stage's core motor, equally spaced (thesis 5.2)."""
+
+    count: int = Field(ge=2, le=8, description="number of motors around the core (the core's motor is repeated)")
+    radial_distance: Length = Field(gt=0, description="distance of their axes from the rocket axis [m]")
+
+
+class Delays(Model):
+    """Thesis Fig. 5.7: intervals after this stage's burnout."""
+
+    body: Time = Field(0.0, ge=0, description="burnout -> drop of the spent body (with fins and motor) [s]")
+    connector: Time = Field(0.0, ge=0, description="body drop -> drop of the connector [s]")
+    next_ignition: Time = Field(0.0, ge=0, description="connector drop -> ignition of the next stage [s]")
+
+
+class Stage(Model):
+    name: str | None = Field(None, description="label used in tables and events")
+    nose: NoseCone | None = Field(None, description="the nose (last stage only)")
+    connector: Transition | None = Field(None, description="connector to the stage above (not on the last stage)")
+    body: BodyTube
+    fins: FinSet | None = None
+    boattail: Transition | None = Field(None, description="a transition at the aft end of the body")
+    motor: MotorRef | str | None = Field(None, description="the motor: a library name or a table")
+    cluster: Cluster | None = Field(None, description="more motors around the core (first stage only)")
+    delays: Delays = Field(default_factory=Delays)
+    launch_lugs: list[LaunchLug] = Field(default_factory=list)
+    point_masses: list[PointMass] = Field(default_factory=list)
+    override: MassOverride | None = Field(None, description="measured mass/CM (from the stage top)/inertia of the "
+                                                            "whole stage structure without motors")
+
+    @field_validator("motor", mode="before")
+    @classmethod
+    def _motor_string(cls, v):
+        return {"name": v} if isinstance(v, str) else v
+
+
+class Boosters(Model):
+    """External boosters around the first stage, dropped after their delay (thesis 5.2)."""
+
+    count: int = Field(ge=2, le=8, description="number of identical boosters")
+    motor: MotorRef | str
+    position: Length = Field(ge=0, description="distance from the top of the first stage body to the booster top [m]")
+    length: Length = Field(gt=0, description="booster length including its nose [m]")
+    diameter: Length = Field(gt=0, description="booster body diameter [m]")
+    nose_length: Length = Field(0.0, ge=0, description="length of the booster nose [m]")
+    radial_distance: Length | None = Field(None, gt=0, description="booster axis from the rocket axis [m]; default: "
+                                                                   "touching the body")
+    mass: Mass = Field(gt=0, description="structure mass of one booster without motor [kg]")
+    cna: float = Field(description="normal-force slope of one booster structure, on the rocket reference area")
+    cp: Length = Field(description="CP of one booster from its top [m]")
+    drop_delay: Time = Field(0.0, ge=0, description="burnout -> drop [s]")
+
+    @field_validator("motor", mode="before")
+    @classmethod
+    def _motor_string(cls, v):
+        return {"name": v} if isinstance(v, str) else v
+
+
+class Deployment(Model):
+    at: Literal["apogee", "altitude", "dynamic_pressure", "time", "motor_delay"] = Field(
+        "apogee", description="trigger: apogee, altitude on descent, dynamic pressure on descent, time after "
+                              "lift-off, or the last stage's motor delay after burnout")
+    value: float | None = Field(None, ge=0, description="altitude above ground [m], dynamic pressure [Pa] or "
+                                                        "time after lift-off [s]; units accepted")
+    delay: Time = Field(0.0, ge=0, description="extra delay after the trigger [s]")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _convert_value(cls, data):
+        if isinstance(data, dict) and data.get("value") is not None:
+            dim = {"altitude": "length", "dynamic_pressure": "pressure", "time": "time"}.get(data.get("at"))
+            if dim is None:
+                raise ValueError(f"expected no value for deployment at {data.get('at', 'apogee')}")
+            try:
+                data = {**data, "value": to_si(data["value"], dim)}
+            except UnitError as exc:
+                raise ValueError(f"expected {exc}") from None
+        return data
+
+    @model_validator(mode="after")
+    def _needs_value(self):
+        if self.at in ("altitude", "dynamic_pressure", "time") and self.value is None:
+            raise ValueError(f"expected a value for deployment at {self.at}")
+        return self
+
+
+class Parachute(Model):
+    type: Literal["parachute"] = "parachute"
+    name: str = "parachute"
+    diameter: Length | None = Field(None, gt=0, description="canopy reference (nominal) diameter [m]")
+    area: Area | None = Field(None, gt=0, description="canopy reference area [m^2] instead of the diameter")
+    cd: float | None = Field(None, gt=0, le=3, description="drag coefficient on the reference area; default "
+                                                           "from the shape (Table 4.1, middle of the range)")
+    shape: Literal["flat_circular", "conical", "biconical", "triconical", "hemispherical", "annular", "cross"] = Field(
+        "hemispherical", description="canopy shape (thesis Table 4.1)")
+    mass: Mass = Field(0.0, ge=0, description="mass, if not already in a stage's masses [kg]")
+    deploy: Deployment = Field(default_factory=Deployment)
+
+    @model_validator(mode="after")
+    def _size(self):
+        if (self.diameter is None) == (self.area is None):
+            raise ValueError("expected exactly one of diameter or area")
+        return self
+
+
+class Streamer(Model):
+    type: Literal["streamer"] = "streamer"
+    name: str = "streamer"
+    length: Length = Field(gt=0, description="streamer length [m]")
+    width: Length = Field(gt=0, description="streamer width [m]")
+    material_density: float = Field(0.05, gt=0, description="surface density of the material [kg/m^2] "
+                                                            "(eq. 4.70 uses kg/m^3 x thickness)")
+    cd: float | None = Field(None, gt=0, description="drag coefficient on length x width; default eq. 4.70")
+    mass: Mass = Field(0.0, ge=0)
+    deploy: Deployment = Field(default_factory=Deployment)
+
+
+class Drag(Model):
+    model: Literal["buildup", "constant", "table"] = Field(
+        "buildup", description="buildup (thesis section 4.5), a constant CD, or a CD-vs-Mach table")
+    value: float | None = Field(None, gt=0, description="the constant CD")
+    file: str | None = Field(None, description="CSV of mach,cd (relative to the config file)")
+    points: list[tuple[float, float]] | None = Field(None, description="inline [[mach, cd], ...]")
+    scale: float = Field(1.0, gt=0, description="factor on the CD (dispersion of the drag model)")
+    transition_reynolds: float = Field(5e5, gt=1e4, lt=1e8, description="Re_tr of eq. 4.61 (3e5 to 1e6)")
+
+    @model_validator(mode="after")
+    def _inputs(self):
+        if self.model == "constant" and self.value is None:
+            raise ValueError("expected value for a constant drag model")
+        if self.model == "table" and (self.file is None) == (self.points is None):
+            raise ValueError("expected file or points for a drag table")
+        return self
+
+
+class Rocket(Model):
+    name: str = Field("rocket", description="name shown in outputs")
+    stages: list[Stage] = Field(min_length=1, description="stages in firing order: the first stage (bottom) first, "
+                                                           "the last stage carries the nose")
+    boosters: Boosters | None = None
+    recovery: list[Parachute | Streamer] = Field(default_factory=list, description="recovery devices of the last "
+                                                                                   "stage, in any order")
+    drag: Drag = Field(default_factory=Drag)
+    allow_unstable: bool = Field(False, description="fly even if the CP is ahead of the CM at lift-off")
+
+    @model_validator(mode="after")
+    def _structure(self):
+        last = len(self.stages) - 1
+        for i, st in enumerate(self.stages):
+            if i == last and st.nose is None:
+                raise ValueError(f"expected a nose on the last stage (stages[{i}])")
+            if i != last and st.nose is not None:
+                raise ValueError(f"expected no nose on stages[{i}]: only the last stage carries the nose")
+            if i == last and st.connector is not None:
+                raise ValueError(f"expected no connector on the last stage (stages[{i}])")
+            if i > 0 and st.cluster is not None:
+                raise ValueError("expected a cluster only on the first stage (thesis 2.4)")
+        return self

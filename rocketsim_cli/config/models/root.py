@@ -1,0 +1,26 @@
+"""The whole configuration file."""
+
+from __future__ import annotations
+
+from rocketsim_cli.config.models.base import Field, Model
+from rocketsim_cli.config.models.dispersion import Dispersion
+from rocketsim_cli.config.models.environment import Environment
+from rocketsim_cli.config.models.expect import Expectation
+from rocketsim_cli.config.models.rocket import Rocket
+from rocketsim_cli.config.models.simulation import Simulation
+from rocketsim_cli.config.models.site import Site
+
+
+class Config(Model):
+    """A flight: the rocket, where and in what weather it flies, and how to solve it."""
+
+    name: str | None = Field(None, description="name of the case, shown in outputs")
+    description: str | None = None
+    motors: list[str] = Field(default_factory=list, description="extra motor folders or files (relative paths)")
+    rocket: Rocket
+    site: Site
+    environment: Environment = Field(default_factory=Environment)
+    simulation: Simulation = Field(default_factory=Simulation)
+    dispersion: Dispersion | None = None
+    expect: dict[str, Expectation] = Field(default_factory=dict, description="metric -> expectation for "
+                                                                             "`rocketsim check`")

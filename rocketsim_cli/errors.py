@@ -1,0 +1,87 @@
+"""Typed exceptions of the library. Only ``cli/boundary.py`` turns them into messages and exit codes."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+class RocketsimError(Exception):
+    """Base class of every error the library raises on purpose."""
+
+
+@dataclass
+class ConfigIssue:
+    """One problem found in a configuration file."""
+
+    file: str
+    line: int | None
+    column: int | None
+    path: str
+    expected: str
+    found: str
+    suggestion: str | None = None
+
+    def format(self) -> str:
+        where = self.file
+        if self.line is not None:
+            where += f":{self.line}"
+            if self.column is not None:
+                where += f":{self.column}"
+        text = f"{where} {self.path or '<top level>'}: expected {self.expected}, found {self.found}"
+        if self.suggestion:
+            text += f" ({self.suggestion})"
+        return text
+
+
+class ConfigError(RocketsimError):
+    """A configuration file could not be read or did not validate; carries every issue found."""
+
+    def __init__(self, issues: list[ConfigIssue]):
+        self.issues = list(issues)
+        super().__init__("\n".join(i.format() for i in self.issues))
+
+
+class DesignError(RocketsimError):
+    """The rocket described is physically impossible or outside the models' validity."""
+
+
+class MotorFileError(RocketsimError):
+    """A motor file is broken; names the file and the line."""
+
+    def __init__(self, source: str, line: int | None, message: str):
+        self.source, self.line, self.message = source, line, message
+        where = f"{source}:{line}" if line is not None else source
+        super().__init__(f"{where}: {message}")
+
+
+class MotorNotFoundError(RocketsimError):
+    """A motor name did not match the library; carries the closest names."""
+
+    def __init__(self, name: str, suggestions: list[str]):
+        self.name, self.suggestions = name, suggestions
+        hint = f"; closest: {', '.join(suggestions)}" if suggestions else ""
+        super().__init__(f"motor {name!r} is not in the motor library{hint}")
+
+
+class EnvironmentModelError(RocketsimError):
+    """An atmosphere or wind model cannot be built from its inputs."""
+
+
+class TableRangeError(RocketsimError):
+    """A flight left the range of one of its tables."""
+
+
+class IntegrationError(RocketsimError):
+    """The flight could not be completed (rail, solver, time limit)."""
+
+    def __init__(self, reason: str, message: str, t: float | None = None, phase: str | None = None):
+        self.reason, self.t, self.phase = reason, t, phase
+        super().__init__(message)
+
+
+class OutputError(RocketsimError):
+    """A result file could not be written or read."""
+
+
+class NotBuiltError(RocketsimError):
+    """A subcommand that exists in the design but is not built yet."""
