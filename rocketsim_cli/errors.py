@@ -57,8 +57,11 @@ class MotorFileError(RocketsimError):
 class MotorNotFoundError(RocketsimError):
     """A motor name did not match the library; carries the closest names."""
 
-    def __init__(self, name: str, suggestions: list[str]):
-        self.name, self.suggestions = name, suggestions
+    def __init__(self, name: str, suggestions: list[str], ambiguous: bool = False):
+        self.name, self.suggestions, self.ambiguous = name, suggestions, ambiguous
+        if ambiguous:
+            super().__init__(f"motor {name!r} matches {', '.join(suggestions)}: add the manufacturer")
+            return
         hint = f"; closest: {', '.join(suggestions)}" if suggestions else ""
         super().__init__(f"motor {name!r} is not in the motor library{hint}")
 

@@ -5,13 +5,13 @@ from __future__ import annotations
 from pathlib import Path
 
 import typer
-from rich.console import Console
+from rocketsim_cli.cli.render import make_console
 
 from rocketsim_cli import errors
 from rocketsim_cli.cli.boundary import report
 from rocketsim_cli.cli.exit_codes import ExitStatus
 
-console = Console(highlight=False)
+console = make_console()
 
 
 def validate_command(files: list[Path] = typer.Argument(..., help="config files (.yaml, .yml, .toml)"),

@@ -1,0 +1,1 @@
+"""matplotlib figures (Agg backend) from results, never from a solver."""

@@ -1,0 +1,146 @@
+"""A motor's thrust, mass, CM and inertia over time (thesis sections 4.1-4.3, eq. 4.2-4.8, 4.21-4.29).
+
+Positions are measured from the top of the motor, towards the nozzle. The propellant burns from the
+nozzle end (end burner, black powder) or radially from a core (composite): eq. 4.22-4.29.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from rocketsim_cli.constants import BLACK_POWDER_DENSITY_KGM3, G0_MPS2
+from rocketsim_cli.propulsion.curve import MotorData
+
+# Geometry not given by motor files; stated assumptions (thesis 4.2 asks for measurements).
+CASE_INNER_RADIUS_FRACTION = 0.85  # r_int / r of the casing
+CAP_GAP_FRACTION = 0.03  # l_g / l_m: clay cap and empty space at the top
+NOZZLE_FRACTION = 0.10  # l_nozzle / l_m
+COMPOSITE_DENSITY_KGM3 = 1650.0  # thesis 4.2: 1520-1750 kg/m^3
+DELAY_DENSITY_KGM3 = 1600.0
+DELAY_LENGTH_RATE_MPS = 0.5e-3  # length of delay composition per second of delay
+MODEL_EJECTION_CHARGE_KG = 0.4e-3  # thesis 4.1: 0.3-0.5 g for model motors
+CORE_BORE_FRACTION = 0.3  # initial bore radius / grain outer radius of a core burner
+
+
+@dataclass(frozen=True)
+class MotorTables:
+    """Tables against time since ignition [s]; constant after the last entry."""
+
+    time_s: np.ndarray
+    thrust_n: np.ndarray
+    mass_flow_kgps: np.ndarray  # propellant mass flow (eq. 4.3), positive
+    mass_kg: np.ndarray  # whole motor (eq. 4.2)
+    cm_m: np.ndarray  # from the motor top (eq. 4.21)
+    inertia_kgm2: np.ndarray  # transverse, about the motor's own CM
+    burn_time_s: float
+    ejection_time_s: float | None  # burnout + delay, when an ejection charge fires
+    length_m: float
+    diameter_m: float
+    propellant_mass_kg: float
+    final_mass_kg: float  # casing after everything burnt (m_f)
+    delay_charge_kg: float
+    ejection_charge_kg: float
+    isp_s: float
+    total_impulse_ns: float
+
+
+def hollow_cylinder_inertia(m, r_out, r_in, length):
+    """Transverse inertia of a hollow cylinder about its centre (eq. 4.34)."""
+    return m * (3.0 * (r_out**2 + r_in**2) + length**2) / 12.0
+
+
+def cumulative_impulse(t, f):
+    """I(t) by the trapezoidal rule on the piecewise-linear curve (eq. 4.5)."""
+    return np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(t))])
+
+
+def motor_tables(data: MotorData, delay_s: float | None = None, grain: str = "end",
+                 thrust_scale: float = 1.0, samples: int = 400) -> MotorTables:
+    """Tabulate a motor. ``delay_s`` None or 0: no delay or ejection charge (booster or plugged)."""
+    tb = data.burn_time_s
+    td = float(delay_s) if delay_s else 0.0
+    grid = np.unique(np.concatenate([data.time_s, np.linspace(0.0, tb, samples),
+                                     np.linspace(tb, tb + td, 25) if td > 0 else []]))
+    f_curve = np.interp(grid, data.time_s, data.thrust_n, right=0.0)
+    thrust = thrust_scale * f_curve
+    itot = data.total_impulse_ns
+    mp0 = data.propellant_mass_kg
+    isp = itot / (mp0 * G0_MPS2)  # eq. 4.4
+    mdot_p = f_curve / (G0_MPS2 * isp)  # eq. 4.3 (unscaled: the propellant burns in the same time)
+    frac = np.clip(cumulative_impulse(grid, f_curve) / itot, 0.0, 1.0)
+    if data.propellant_mass_curve_kg is not None:
+        mp = np.interp(grid, data.time_s, data.propellant_mass_curve_kg, right=0.0)
+        mp = np.minimum(mp, mp0)
+    else:
+        mp = mp0 * (1.0 - frac)  # integral of eq. 4.3
+
+    r = data.diameter_m / 2
+    lm = data.length_m
+    r_int = CASE_INNER_RADIUS_FRACTION * r
+    area = math.pi * r_int**2
+    lg = CAP_GAP_FRACTION * lm
+    model_motor = data.diameter_m <= 0.0291
+    ejecting = td > 0
+    me0 = MODEL_EJECTION_CHARGE_KG if (ejecting and model_motor) else 0.0
+    casing_budget = data.total_mass_kg - mp0 - me0
+    md0 = min(DELAY_DENSITY_KGM3 * area * DELAY_LENGTH_RATE_MPS * td, 0.5 * casing_budget) if ejecting else 0.0
+    mf = data.total_mass_kg - mp0 - md0 - me0  # eq. 4.2 at the end
+    # delay charge burns at a constant rate during the coast (eq. 4.6), ejection fires at tb + td
+    md = np.where(grid <= tb, md0, md0 * np.clip(1 - (grid - tb) / td, 0, 1) if td > 0 else 0.0)
+    me = np.where(grid < tb + td, me0, 0.0) if ejecting else np.zeros_like(grid)
+
+    le0 = me0 / (BLACK_POWDER_DENSITY_KGM3 * area)  # eq. 4.28
+    ld0 = md0 / (DELAY_DENSITY_KGM3 * area)  # eq. 4.27
+    ld = md / (DELAY_DENSITY_KGM3 * area)
+    le = me / (BLACK_POWDER_DENSITY_KGM3 * area)
+    top_p = lg + le0 + ld0
+    if grain == "end":
+        rho_p = BLACK_POWDER_DENSITY_KGM3 if model_motor else COMPOSITE_DENSITY_KGM3
+        lp = mp / (rho_p * area)  # eq. 4.26
+        x_p = top_p + lp / 2  # eq. 4.22
+        i_p = hollow_cylinder_inertia(mp, r_int, 0.0, lp)
+    else:
+        lp0 = max(lm * (1 - NOZZLE_FRACTION) - top_p, 0.2 * lm)
+        rho_p = mp0 / (math.pi * (r_int**2 - (CORE_BORE_FRACTION * r_int) ** 2) * lp0)
+        bore = np.sqrt(np.clip(r_int**2 - mp / (rho_p * math.pi * lp0), 0, None))
+        lp = np.full_like(grid, lp0)
+        x_p = np.full_like(grid, top_p + lp0 / 2)  # core burner: length constant (4.29 note)
+        i_p = hollow_cylinder_inertia(mp, r_int, bore, lp0)
+    x_d = lg + le0 + ld / 2  # eq. 4.23 (burns from its aft face)
+    x_e = lg + le / 2  # eq. 4.24
+    x_f = lm / 2
+    mass = mf + mp + md + me  # eq. 4.2
+    if data.cg_curve_m is not None:
+        cm = np.interp(grid, data.time_s, data.cg_curve_m)
+    else:
+        cm = (mf * x_f + mp * x_p + md * x_d + me * x_e) / mass  # eq. 4.21
+    inertia = (hollow_cylinder_inertia(mf, r, r_int, lm) + mf * (x_f - cm) ** 2
+               + i_p + mp * (x_p - cm) ** 2
+               + hollow_cylinder_inertia(md, r_int, 0.0, ld) + md * (x_d - cm) ** 2
+               + hollow_cylinder_inertia(me, r_int, 0.0, le) + me * (x_e - cm) ** 2)  # eq. 4.31
+    return MotorTables(
+        time_s=grid, thrust_n=thrust, mass_flow_kgps=mdot_p, mass_kg=mass, cm_m=cm, inertia_kgm2=inertia,
+        burn_time_s=tb, ejection_time_s=(tb + td) if ejecting else None, length_m=lm, diameter_m=data.diameter_m,
+        propellant_mass_kg=mp0, final_mass_kg=mf, delay_charge_kg=md0, ejection_charge_kg=me0, isp_s=isp,
+        total_impulse_ns=itot)
+
+
+def custom_motor(name: str, propellant_mass_kg: float, total_mass_kg: float, diameter_m: float, length_m: float,
+                 thrust_n: float | None = None, burn_time_s: float | None = None,
+                 curve: list[tuple[float, float]] | None = None) -> MotorData:
+    """A motor given inline: constant thrust for a burn time (thesis Table 6.4), or a list of points."""
+    if curve is not None:
+        pts = sorted((float(t), float(f)) for t, f in curve)
+        t = np.array([p[0] for p in pts])
+        f = np.array([p[1] for p in pts])
+        if t[0] > 0:
+            t, f = np.r_[0.0, t], np.r_[0.0, f]
+    else:
+        t = np.array([0.0, burn_time_s])
+        f = np.array([thrust_n, thrust_n])
+    return MotorData(designation=name, manufacturer="custom", diameter_m=diameter_m, length_m=length_m,
+                     delays=("0",), propellant_mass_kg=propellant_mass_kg, total_mass_kg=total_mass_kg,
+                     time_s=t, thrust_n=f, source="inline")
