@@ -1,0 +1,494 @@
+"""Multi-stage assembly timeline (thesis section 5.2, Figs. 5.2-5.7).
+
+Stages are given in firing order (first stage, at the bottom, first). Along the axis from the nose tip:
+nose, last stage body, then for each lower stage its connector and body. The timeline places every
+event (ignitions, burnouts, drops of bodies, connectors and boosters, a motor-delay ejection) and, for
+each interval between events, tabulates what the flight kernel needs against time.
+
+The rocket description is read through attributes with the names of ``config.models.rocket`` (a
+protocol, not an import): this module knows nothing of files.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from rocketsim_cli.design import drag as dragmod
+from rocketsim_cli.design import fins as finmod
+from rocketsim_cli.design import nose as nosemod
+from rocketsim_cli.design import transition as trmod
+from rocketsim_cli.design.parts import MassPart, combine, ring_inertia
+from rocketsim_cli.errors import DesignError
+
+DEFAULT_NOSE_DENSITY = 1050.0
+DEFAULT_BODY_DENSITY = 680.0
+DEFAULT_FIN_DENSITY = 680.0
+DEFAULT_TRANSITION_DENSITY = 1050.0
+DEFAULT_WALL = 0.5e-3
+BURN_STEP_S = 0.005  # table spacing while a motor burns or a delay charge burns
+DIAMETER_TOLERANCE = 0.05  # connectors and noses must meet their neighbours within 5 %
+
+
+@dataclass
+class Piece:
+    """One component in place: static mass properties and its aerodynamic contribution."""
+
+    name: str
+    stage: int  # owning stage index; -1 for boosters
+    group: str  # "nose" | "connector" | "structure" | "booster" | "recovery"
+    mass: float
+    cm: float  # from the nose tip
+    inertia: float  # about its own CM (transverse)
+    cna_area: float = 0.0  # CNa times its reference area [m^2] (area-independent)
+    cp: float = 0.0
+    drag: list = field(default_factory=list)
+    diameter: float = 0.0  # largest diameter (for the reference area)
+    x_top: float = 0.0
+    x_bottom: float = 0.0
+    aft_diameter: float = 0.0
+
+
+@dataclass
+class MotorPlacement:
+    name: str
+    stage: int  # -1 for boosters
+    count: int
+    tables: object  # propulsion.motor.MotorTables
+    x_top: float
+    ignition_s: float
+    radial_distance: float = 0.0
+
+    @property
+    def burnout_s(self) -> float:
+        return self.ignition_s + self.tables.burn_time_s
+
+    @property
+    def x_nozzle(self) -> float:
+        return self.x_top + self.tables.length_m
+
+    def state(self, t):
+        """mass, cm (absolute), inertia (about own CM incl. ring term), thrust, mdot at times t (arrays)."""
+        mt = self.tables
+        tau = np.asarray(t, float) - self.ignition_s
+        before = tau < 0
+        tau = np.clip(tau, 0.0, None)
+        mass = np.interp(tau, mt.time_s, mt.mass_kg)
+        cm = np.interp(tau, mt.time_s, mt.cm_m)
+        inertia = np.interp(tau, mt.time_s, mt.inertia_kgm2)
+        burning = (tau < mt.burn_time_s) & ~before
+        thrust = np.where(burning, np.interp(tau, mt.time_s, mt.thrust_n), 0.0)
+        mdot = np.where(burning, np.interp(tau, mt.time_s, mt.mass_flow_kgps), 0.0)
+        n = self.count
+        return (n * mass, self.x_top + cm, n * inertia + ring_inertia(n * mass, self.radial_distance),
+                n * thrust, n * mdot)
+
+
+@dataclass
+class Event:
+    time_s: float
+    name: str
+    kind: str  # ignition | burnout | drop_body | drop_connector | drop_boosters | ejection
+
+
+@dataclass
+class Segment:
+    """The interval between two time events with everything the kernel interpolates."""
+
+    t0: float
+    t1: float
+    configuration: int
+    time_s: np.ndarray
+    mass: np.ndarray
+    cm: np.ndarray
+    inertia: np.ndarray
+    inertia_rate: np.ndarray
+    thrust: np.ndarray
+    mass_flow: np.ndarray
+    cna: np.ndarray
+    cp: np.ndarray
+    damping: np.ndarray  # sum CNa_i (x_cp_i - x_cm)^2 (eq. 3.40)
+    x_nozzle: np.ndarray
+    reference_area: np.ndarray
+
+
+@dataclass
+class Configuration:
+    """What flies between two drops: its pieces, reference area and drag."""
+
+    name: str
+    start_event: str
+    pieces: list[Piece]
+    motors: list[MotorPlacement]
+    reference_area: float
+    reference_diameter: float
+    length: float
+    cna: float  # on the reference area
+    cp: float
+    drag_model: dragmod.DragModel
+    cd_table: np.ndarray | None = None
+    induced_factor: float = 0.0
+
+
+@dataclass
+class Assembly:
+    configurations: list[Configuration]
+    segments: list[Segment]
+    events: list[Event]
+    stage_names: list[str]
+    gross_mass: float
+    motor_ejection_s: float | None
+    last_burnout_s: float
+    length: float
+    warnings: list[str] = field(default_factory=list)
+
+
+# ---------------------------------------------------------------- components
+
+def _override(part_mass, part_cm_rel, part_inertia, ov):
+    if ov is None:
+        return part_mass, part_cm_rel, part_inertia
+    return (ov.mass if ov.mass is not None else part_mass, ov.cm if ov.cm is not None else part_cm_rel,
+            ov.inertia if ov.inertia is not None else part_inertia)
+
+
+def nose_piece(nose, body_diameter: float, stage: int, ref_diameter: float) -> Piece:
+    d = nose.diameter or body_diameter
+    if abs(d - body_diameter) > DIAMETER_TOLERANCE * body_diameter:
+        raise DesignError(f"the nose base diameter {d * 1000:.1f} mm does not meet the body "
+                          f"({body_diameter * 1000:.1f} mm): the nose would be detached")
+    r, L = d / 2, nose.length
+    if nose.thickness is not None:
+        mass, xc, inertia = nosemod.shell_properties(nose.shape, L, r, nose.thickness, nose.mass,
+                                                     nose.density or DEFAULT_NOSE_DENSITY)
+    else:
+        xc, inertia_unit, vol = nosemod.solid_properties(nose.shape, L, r, 1.0)
+        mass = nose.mass if nose.mass is not None else (nose.density or DEFAULT_NOSE_DENSITY) * vol
+        inertia = inertia_unit * mass
+    mass, xc, inertia = _override(mass, xc, inertia, nose.override)
+    area = math.pi * r * r
+    eps = nosemod.half_angle_deg(L, r)
+    comp = dragmod.DragComponent("nose", "nose", length=L, wetted_area=nosemod.wetted_area(nose.shape, L, r),
+                                 pressure_area=area, half_angle_deg=eps, roughness=nose.roughness)
+    return Piece("nose", stage, "nose", mass, xc, inertia, cna_area=nosemod.NOSE_CNA * area,  # eq. 4.42
+                 cp=nosemod.barrowman_cp(nose.shape, L, r), drag=[comp], diameter=d, x_top=0.0, x_bottom=L, aft_diameter=d)
+
+
+def transition_piece(tr, x_top: float, stage: int, name: str, group: str) -> Piece:
+    df, da, L = tr.fore_diameter, tr.aft_diameter, tr.length
+    mass = tr.mass if tr.mass is not None else trmod.shell_mass(L, df / 2, da / 2, tr.thickness,
+                                                                tr.density or DEFAULT_TRANSITION_DENSITY)
+    xc = trmod.cm_from_fore(L, df, da)  # eq. 4.15
+    inertia = trmod.central_inertia(mass, L, df, da)  # eq. 4.35 moved to the CM
+    mass, xc, inertia = _override(mass, xc, inertia, tr.override)
+    cna_area = 2.0 * math.pi * ((da / 2) ** 2 - (df / 2) ** 2)  # eq. 4.46 times the reference area
+    cp = trmod.barrowman_cp(L, df, da)  # eq. 4.47
+    kind = "connector" if da >= df else "boattail"
+    comp = dragmod.DragComponent(kind, name, length=L, wetted_area=trmod.wetted_area(L, df, da),
+                                 pressure_area=max(math.pi / 4 * (da * da - df * df), 0.0),
+                                 half_angle_deg=math.degrees(math.atan(abs(da - df) / 2 / L)), roughness=tr.roughness)
+    return Piece(name, stage, group, mass, x_top + xc, inertia, cna_area=cna_area, cp=x_top + cp, drag=[comp],
+                 diameter=max(df, da), x_top=x_top, x_bottom=x_top + L, aft_diameter=da)
+
+
+def body_piece(body, x_top: float, stage: int, name: str) -> Piece:
+    ro = body.outer_diameter / 2
+    ri = (body.inner_diameter / 2) if body.inner_diameter else ro - DEFAULT_WALL
+    L = body.length
+    mass = body.mass if body.mass is not None else (body.density or DEFAULT_BODY_DENSITY) * math.pi * (ro**2 - ri**2) * L
+    inertia = mass * (3 * (ro**2 + ri**2) + L**2) / 12  # eq. 4.34
+    mass, xc, inertia = _override(mass, L / 2, inertia, body.override)  # eq. 4.14
+    comp = dragmod.DragComponent("body", name, length=L, wetted_area=2 * math.pi * ro * L, roughness=body.roughness)
+    return Piece(name, stage, "structure", mass, x_top + xc, inertia, drag=[comp], diameter=2 * ro,
+                 x_top=x_top, x_bottom=x_top + L, aft_diameter=2 * ro)
+
+
+def fin_geometry(fins) -> finmod.FinGeometry:
+    if fins.sweep_length is not None:
+        sweep = fins.sweep_length
+    elif fins.sweep_angle is not None:
+        sweep = fins.span * math.tan(fins.sweep_angle)
+    else:
+        sweep = fins.root_chord - fins.tip_chord  # default: trailing edge perpendicular to the body
+    return finmod.FinGeometry(fins.count, fins.root_chord, fins.tip_chord, fins.span, sweep, fins.thickness)
+
+
+def fin_piece(fins, body, x_body_top: float, stage: int, name: str, ref_diameter: float) -> Piece:
+    g = fin_geometry(fins)
+    pos = fins.position if fins.position is not None else body.length - fins.root_chord
+    if pos + fins.root_chord > body.length + 1e-9:
+        raise DesignError(f"{name}: the fin root ({pos * 100:.1f} + {fins.root_chord * 100:.1f} cm) extends past "
+                          f"the aft end of its body ({body.length * 100:.1f} cm)")
+    r_body = body.outer_diameter / 2
+    x_le = x_body_top + pos
+    area_total = g.area * g.count
+    mass = fins.mass if fins.mass is not None else (fins.density or DEFAULT_FIN_DENSITY) * fins.thickness * area_total
+    xbar = finmod.centroid_x(g)  # eq. 4.17
+    sigma = mass / area_total  # rho t
+    i_axial = sigma * g.count * (finmod.area_inertia_about_root_le(g) - g.area * xbar**2)  # eq. 4.36-4.39
+    i_radial = 0.5 * sigma * g.count * finmod.area_inertia_span(g, r_body)  # spread evenly around the body
+    inertia = i_axial + i_radial
+    mass, xbar, inertia = _override(mass, xbar, inertia, fins.override)
+    cna = finmod.barrowman_cna(g, r_body, ref_diameter)  # eq. 4.48 on the area of ref_diameter
+    comp = dragmod.DragComponent("fins", name, length=g.mean_chord, wetted_area=area_total,
+                                 thickness=fins.thickness, root_chord=fins.root_chord, body_radius=r_body,
+                                 count=g.count, roughness=fins.roughness)
+    return Piece(name, stage, "structure", mass, x_le + xbar, inertia,
+                 cna_area=cna * math.pi * ref_diameter**2 / 4, cp=x_le + finmod.barrowman_cp(g), drag=[comp],
+                 diameter=0.0, x_top=x_le, x_bottom=x_le + fins.root_chord)
+
+
+def lug_piece(lug, body, x_body_top: float, stage: int, name: str) -> Piece:
+    pos = lug.position if lug.position is not None else body.length / 2 - lug.length / 2
+    mass = lug.mass * lug.count
+    r_off = body.outer_diameter / 2 + lug.outer_diameter / 2
+    inertia = mass * lug.length**2 / 12 + mass * r_off**2  # off-axis: not spread around the body
+    ro, ri = lug.outer_diameter / 2, lug.inner_diameter / 2
+    comp = dragmod.DragComponent("lug", name, frontal_area=lug.count * math.pi * (ro**2 - ri**2),
+                                 wetted_area=lug.count * 2 * math.pi * (ro + ri) * lug.length)
+    return Piece(name, stage, "structure", mass, x_body_top + pos + lug.length / 2, inertia, drag=[comp],
+                 x_top=x_body_top + pos, x_bottom=x_body_top + pos + lug.length)
+
+
+# ---------------------------------------------------------------- assembly
+
+def assemble(rocket, resolve_motor, transition_reynolds: float | None = None) -> Assembly:
+    """Build the timeline of a rocket. ``resolve_motor(motor_ref) -> (label, MotorTables)``."""
+    stages = rocket.stages
+    n = len(stages)
+    names = [st.name or (f"stage {i + 1}" if n > 1 else "rocket") for i, st in enumerate(stages)]
+    ref_diameter_nose = (stages[-1].nose.diameter or stages[-1].body.outer_diameter)
+    pieces: list[Piece] = []
+    motors: list[MotorPlacement] = []
+    body_tops = [0.0] * n
+    body_bottoms = [0.0] * n
+
+    # geometry from the tip downward: nose, last body, then (connector, body) of each lower stage
+    x = 0.0
+    for k in range(n - 1, -1, -1):
+        st = stages[k]
+        if k == n - 1:
+            nose = nose_piece(st.nose, st.body.outer_diameter, k, ref_diameter_nose)
+            pieces.append(nose)
+            x = nose.x_bottom
+        elif st.connector is not None:
+            above = stages[k + 1].body.outer_diameter
+            c = st.connector
+            for label, got, want in (("fore", c.fore_diameter, above), ("aft", c.aft_diameter, st.body.outer_diameter)):
+                if abs(got - want) > DIAMETER_TOLERANCE * want:
+                    raise DesignError(f"{names[k]}: the connector's {label} diameter {got * 1000:.1f} mm does not meet "
+                                      f"the body it joins ({want * 1000:.1f} mm): detached components")
+            piece = transition_piece(c, x, k, f"{names[k]} connector", "connector")
+            pieces.append(piece)
+            x = piece.x_bottom
+        body_tops[k] = x
+        pieces.append(body_piece(st.body, x, k, f"{names[k]} body"))
+        body_bottoms[k] = x + st.body.length
+        x = body_bottoms[k]
+        if st.boattail is not None:
+            bt = transition_piece(st.boattail, x, k, f"{names[k]} boat tail", "structure")
+            pieces.append(bt)
+            # a boat tail of a lower stage sits between bodies only if it is the bottom stage
+            if k != 0:
+                raise DesignError(f"{names[k]}: a boat tail is only possible on the first (bottom) stage")
+            x = bt.x_bottom
+    length = x
+
+    for k, st in enumerate(stages):
+        x_top = body_tops[k]
+        if st.fins is not None:
+            pieces.append(fin_piece(st.fins, st.body, x_top, k, f"{names[k]} fins", ref_diameter_nose))
+        for j, lug in enumerate(st.launch_lugs):
+            pieces.append(lug_piece(lug, st.body, x_top, k, f"{names[k]} lug {j + 1}"))
+        for pm in st.point_masses:
+            pieces.append(Piece(f"{names[k]} {pm.name}", k, "structure", pm.mass, x_top + pm.position, pm.inertia,
+                                x_top=x_top + pm.position, x_bottom=x_top + pm.position))
+        if st.override is not None:
+            group = [p for p in pieces if p.stage == k and p.group == "structure"]
+            m, xc, ii = combine([p.mass for p in group], [p.cm for p in group], [p.inertia for p in group])
+            ov = st.override
+            m_new = ov.mass if ov.mass is not None else m
+            xc_new = x_top + ov.cm if ov.cm is not None else xc
+            i_new = ov.inertia if ov.inertia is not None else ii
+            for p in group:
+                p.mass, p.cm, p.inertia = 0.0, xc_new, 0.0
+            group[0].mass, group[0].inertia = m_new, i_new
+        if st.motor is None:
+            raise DesignError(f"{names[k]} has no motor")
+
+    for dev in rocket.recovery:
+        if dev.mass > 0:
+            k = n - 1
+            pieces.append(Piece(dev.name, k, "structure", dev.mass, body_tops[k] + 0.02, 0.0))
+
+    # timeline: ignitions, burnouts, drops (Fig. 5.7)
+    events: list[Event] = []
+    t_ign = 0.0
+    motor_ejection = None
+    last_burnout = 0.0
+    for k, st in enumerate(stages):
+        label, tables = resolve_motor(st.motor)
+        pos = st.motor.position if st.motor.position is not None else st.body.length - tables.length_m
+        if pos < -1e-9:
+            raise DesignError(f"{names[k]}: the motor {label} ({tables.length_m * 100:.1f} cm) is longer than its "
+                              f"body ({st.body.length * 100:.1f} cm) and would reach into the stage above")
+        mp = MotorPlacement(label, k, 1, tables, body_tops[k] + pos, t_ign)
+        motors.append(mp)
+        if st.cluster is not None:
+            motors.append(MotorPlacement(f"{label} x{st.cluster.count}", k, st.cluster.count, tables,
+                                         body_tops[k] + pos, t_ign, st.cluster.radial_distance))
+        events.append(Event(t_ign, f"{names[k]} ignition", "ignition"))
+        tb = mp.burnout_s
+        events.append(Event(tb, f"{names[k]} burnout", "burnout"))
+        last_burnout = tb
+        d = st.delays
+        if k < n - 1:
+            t_body = tb + d.body
+            t_conn = t_body + d.connector
+            events.append(Event(t_body, f"{names[k]} body dropped", "drop_body"))
+            if st.connector is not None:
+                events.append(Event(t_conn, f"{names[k]} connector dropped", "drop_connector"))
+            t_ign = t_conn + d.next_ignition
+        else:
+            if tables.ejection_time_s is not None:
+                motor_ejection = t_ign + tables.ejection_time_s
+            elif d.body + d.connector + d.next_ignition > 0:
+                motor_ejection = tb + d.body + d.connector + d.next_ignition  # section 5.2: sum of the delays
+
+    if rocket.boosters is not None:
+        b = rocket.boosters
+        label, tables = resolve_motor(b.motor)
+        r_axis = b.radial_distance or (stages[0].body.outer_diameter / 2 + b.diameter / 2)
+        x_b = body_tops[0] + b.position
+        mass = b.mass * b.count
+        inertia = mass * (3 * (b.diameter / 2) ** 2 + b.length**2) / 12 + ring_inertia(mass, r_axis)
+        comp = dragmod.DragComponent("booster", "boosters", length=b.length,
+                                     wetted_area=b.count * math.pi * b.diameter * b.length,
+                                     pressure_area=b.count * math.pi * b.diameter**2 / 4 if b.nose_length > 0 else 0,
+                                     half_angle_deg=math.degrees(math.atan(b.diameter / 2 / b.nose_length))
+                                     if b.nose_length > 0 else 0.0)
+        pieces.append(Piece("boosters", -1, "booster", mass, x_b + b.length / 2, inertia,
+                            cna_area=b.count * b.cna * math.pi * ref_diameter_nose**2 / 4, cp=x_b + b.cp, drag=[comp],
+                            x_top=x_b, x_bottom=x_b + b.length))
+        mpb = MotorPlacement(f"{label} booster x{b.count}", -1, b.count, tables,
+                             x_b + b.length - tables.length_m, 0.0, r_axis)
+        motors.append(mpb)
+        events.append(Event(mpb.burnout_s, "boosters burnout", "burnout"))
+        events.append(Event(mpb.burnout_s + b.drop_delay, "boosters dropped", "drop_boosters"))
+    if motor_ejection is not None:
+        events.append(Event(motor_ejection, "motor ejection charge", "ejection"))
+    events.sort(key=lambda e: (e.time_s, e.kind != "burnout"))
+
+    def present(t):
+        """Pieces and motors flying at time t (drops at their event time are already gone)."""
+        gone_body = {k for k in range(n - 1) if any(e.kind == "drop_body" and e.name.startswith(names[k])
+                                                     and e.time_s <= t + 1e-12 for e in events)}
+        gone_conn = {k for k in range(n - 1) if any(e.kind == "drop_connector" and e.name.startswith(names[k])
+                                                     and e.time_s <= t + 1e-12 for e in events)}
+        boosters_gone = any(e.kind == "drop_boosters" and e.time_s <= t + 1e-12 for e in events)
+        ps = [p for p in pieces if not ((p.group == "structure" and p.stage in gone_body)
+                                        or (p.group == "connector" and p.stage in gone_conn)
+                                        or (p.group == "booster" and boosters_gone))]
+        ms = [m for m in motors if not ((m.stage >= 0 and m.stage in gone_body) or (m.stage < 0 and boosters_gone))]
+        return ps, ms
+
+    # configurations: one per distinct set of pieces, from each drop
+    configurations: list[Configuration] = []
+    drop_times = [0.0] + sorted({e.time_s for e in events if e.kind.startswith("drop")})
+    config_at = {}
+    for i, t in enumerate(drop_times):
+        ps, ms = present(t + 1e-9)
+        start = "lift-off" if i == 0 else ", ".join(e.name for e in events if e.kind.startswith("drop")
+                                                    and abs(e.time_s - t) < 1e-12)
+        config_at[t] = len(configurations)
+        configurations.append(_configuration(ps, ms, start, transition_reynolds, stages, body_bottoms))
+
+    # segments between consecutive event times
+    times = sorted({0.0} | {e.time_s for e in events})
+    segments = []
+    for i, t0 in enumerate(times):
+        t1 = times[i + 1] if i + 1 < len(times) else math.inf
+        ci = max(j for tt, j in config_at.items() if tt <= t0 + 1e-12)
+        ps, ms = present(t0 + 1e-9)
+        segments.append(_segment(t0, t1, ci, configurations[ci], ps, ms))
+
+    gross = float(segments[0].mass[0])
+    if not segments[0].cp[0] > segments[0].cm[0] and not rocket.allow_unstable:
+        c = configurations[0]
+        raise DesignError(
+            f"the rocket is unstable at lift-off: CP {segments[0].cp[0] * 100:.1f} cm is ahead of the CM "
+            f"{segments[0].cm[0] * 100:.1f} cm from the nose tip (static margin "
+            f"{(segments[0].cp[0] - segments[0].cm[0]) / c.reference_diameter:.2f} cal); enlarge the fins, add nose "
+            f"weight, or set rocket.allow_unstable: true")
+    return Assembly(configurations, segments, events, names, gross, motor_ejection, last_burnout, length)
+
+
+def _configuration(ps, ms, start, re_tr, stages, body_bottoms) -> Configuration:
+    diam = max(p.diameter for p in ps if p.group != "booster")
+    aref = math.pi * diam**2 / 4
+    cna_area = sum(p.cna_area for p in ps)
+    cp = sum(p.cna_area * p.cp for p in ps) / cna_area if cna_area != 0 else 0.0  # eq. 4.40, 4.41
+    length = max(p.x_bottom for p in ps if p.group != "booster")
+    # base diameter: the aft end of the lowest piece still flying
+    lowest = max((p for p in ps if p.group in ("structure", "nose", "connector") and p.diameter > 0),
+                 key=lambda p: p.x_bottom)
+    base_d = lowest.aft_diameter
+    fins = [p for p in ps if any(c.kind == "fins" for c in p.drag)]
+    fin_cna = sum(p.cna_area for p in fins) / aref
+    fin_comp = fins[-1].drag[0] if fins else None
+    model = dragmod.DragModel(
+        components=[c for p in ps for c in p.drag], reference_area=aref, reference_diameter=diam, base_diameter=base_d,
+        transition_reynolds=re_tr or 5e5, fin_cna=fin_cna,
+        fin_area=(fin_comp.wetted_area / fin_comp.count) if fin_comp else 0.0,
+        fin_aspect_ratio=(2 * (fin_comp.wetted_area / fin_comp.count / fin_comp.length) ** 2
+                          / (2 * fin_comp.wetted_area / fin_comp.count)) if fin_comp else 1.0)
+    return Configuration(name=start, start_event=start, pieces=ps, motors=ms,
+                         reference_area=aref, reference_diameter=diam, length=length, cna=cna_area / aref, cp=cp,
+                         drag_model=model, induced_factor=dragmod.induced_drag_factor(model))
+
+
+def _segment(t0, t1, ci, conf: Configuration, ps, ms) -> Segment:
+    burning = [m for m in ms if m.ignition_s <= t0 + 1e-12 < m.burnout_s - 1e-12]
+    charging = [m for m in ms if m.tables.ejection_time_s is not None
+                and m.burnout_s <= t0 + 1e-12 < m.ignition_s + m.tables.ejection_time_s]
+    if math.isinf(t1) or not (burning or charging):
+        t_end = t0 + 1.0 if math.isinf(t1) else t1
+        grid = np.array([t0, t_end])
+    else:
+        npts = int(min(max(math.ceil((t1 - t0) / BURN_STEP_S), 2), 4000)) + 1
+        grid = np.linspace(t0, t1, npts)
+        extra = []
+        for m in burning:
+            extra.extend(m.ignition_s + m.tables.time_s)
+        extra = [e for e in extra if t0 < e < t1]
+        grid = np.unique(np.concatenate([grid, extra]))
+    masses, cms, inertias = [], [], []
+    for p in ps:
+        masses.append(np.full_like(grid, p.mass))
+        cms.append(np.full_like(grid, p.cm))
+        inertias.append(np.full_like(grid, p.inertia))
+    thrust = np.zeros_like(grid)
+    mdot = np.zeros_like(grid)
+    x_noz = np.full_like(grid, conf.length)
+    # evaluate motors just inside the segment so that a burnout at t1 keeps the thrust of the segment
+    tq = grid.copy()
+    tq[-1] = tq[-1] - 1e-9 if len(tq) > 1 else tq[-1]
+    tq[0] = tq[0] + 1e-12
+    for m in ms:
+        mm, xc, ii, th, md = m.state(tq)
+        masses.append(mm)
+        cms.append(xc)
+        inertias.append(ii)
+        thrust += th
+        mdot += md
+        if m in burning and m.stage >= 0:
+            x_noz = np.full_like(grid, m.x_nozzle)
+    mass, xcm, inertia = combine(masses, cms, inertias)
+    idot = np.gradient(inertia, grid) if len(grid) > 2 else np.zeros_like(grid)
+    aref = conf.reference_area
+    damping = sum((p.cna_area / aref) * (p.cp - xcm) ** 2 for p in ps if p.cna_area != 0)
+    damping = damping if isinstance(damping, np.ndarray) else np.zeros_like(grid)
+    return Segment(t0, t1, ci, grid, mass, xcm, inertia, idot, thrust, mdot, np.full_like(grid, conf.cna),
+                   np.full_like(grid, conf.cp), damping, x_noz, np.full_like(grid, aref))

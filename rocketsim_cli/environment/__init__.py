@@ -1,0 +1,1 @@
+"""Atmosphere, wind and the Earth. Knows nothing of files' formats beyond pure parsers, or of screens."""

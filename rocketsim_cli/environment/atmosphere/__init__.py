@@ -1,0 +1,1 @@
+"""Atmosphere models: each gives temperature and pressure at geometric altitudes; the rest follows."""

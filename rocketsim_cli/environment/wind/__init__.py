@@ -1,0 +1,1 @@
+"""Wind as a horizontal vector against height above ground."""

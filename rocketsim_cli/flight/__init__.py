@@ -1,0 +1,1 @@
+"""Flights: config -> FlightModel (build), the numba kernel, and FlightResult."""
