@@ -65,7 +65,7 @@ def _upper_temperature(z_m):
 
 
 _Z86 = 86000.0
-_T86, _P86 = (float(v) for v in _lower(np.array([_Z86])))
+_T86, _P86 = (float(v[0]) for v in _lower(np.array([_Z86])))
 _ZU = np.linspace(_Z86, 1000e3, 9141)
 _TU = _upper_temperature(_ZU)
 _GU = G0 * (R0_M / (R0_M + _ZU)) ** 2

@@ -1,0 +1,195 @@
+"""Config -> FlightModel: the rocket timeline, the environment and the site as flat arrays for the kernel."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from rocketsim_cli.constants import G0_MPS2, MU_EARTH_M3_S2
+from rocketsim_cli.design import drag as dragmod
+from rocketsim_cli.design.recovery import parachute_cd, streamer_cd
+from rocketsim_cli.environment.earth import geocentric_radius, rotation_vector_enu
+from rocketsim_cli.errors import DesignError
+from rocketsim_cli.flight.build_environment import EnvironmentTables, build_environment
+from rocketsim_cli.flight.build_rocket import build_assembly
+from rocketsim_cli.flight.kernel import layout as L
+
+
+@dataclass
+class FlightModel:
+    """Plain arrays and scalars for the kernel, plus what the outputs need to name things."""
+
+    kernel: L.KernelModel
+    y0: np.ndarray
+    liftoff_s: float
+    assembly: object
+    environment: EnvironmentTables
+    device_names: list[str]
+    gust_count: int
+    site: dict
+    name: str
+    output_rate_hz: float
+    max_time_s: float
+    warnings: list[str] = field(default_factory=list)
+
+
+def _liftoff_time(asm, sin_el: float) -> float:
+    """First time the thrust exceeds the weight component along the rail (the rocket sits until then)."""
+    for seg in asm.segments:
+        excess = seg.thrust - seg.mass * G0_MPS2 * sin_el
+        idx = np.flatnonzero(excess > 0)
+        if len(idx):
+            i = idx[0]
+            if i == 0:
+                return float(seg.time_s[0])
+            t0, t1 = seg.time_s[i - 1], seg.time_s[i]
+            e0, e1 = excess[i - 1], excess[i]
+            return float(t0 + (t1 - t0) * (-e0) / (e1 - e0))
+        if seg.t0 > 0 and np.all(seg.thrust == 0) and seg.configuration > 0:
+            break
+    s0 = asm.segments[0]
+    raise DesignError(
+        f"the motor does not lift the rocket off the rail: the first stage's largest thrust "
+        f"{float(np.max(s0.thrust)):.2f} N never exceeds the weight along the rail "
+        f"{float(s0.mass[0] * G0_MPS2 * sin_el):.2f} N ({float(s0.mass[0]) * 1000:.1f} g)")
+
+
+def _device_arrays(cfg, asm):
+    trig, value, delay, cda, names = [], [], [], [], []
+    codes = {"apogee": L.TR_APOGEE, "altitude": L.TR_ALTITUDE, "dynamic_pressure": L.TR_DYNQ, "time": L.TR_TIME,
+             "motor_delay": L.TR_MOTOR}
+    for dev in cfg.rocket.recovery:
+        if dev.type == "parachute":
+            cd = dev.cd if dev.cd is not None else parachute_cd(dev.shape)
+            area = dev.area if dev.area is not None else math.pi * dev.diameter**2 / 4
+            cda.append(cd * area)
+        else:
+            cd = dev.cd if dev.cd is not None else streamer_cd(dev.material_density * 1000.0, dev.length)
+            cda.append(cd * dev.length * dev.width)
+        code = codes[dev.deploy.at]
+        v = dev.deploy.value or 0.0
+        if code == L.TR_MOTOR:
+            if asm.motor_ejection_s is None:
+                raise DesignError(f"{dev.name} deploys at the motor delay, but the last stage's motor has no delay "
+                                  "(give it as 'C6-5' or motor.delay)")
+            v = asm.motor_ejection_s
+        trig.append(code)
+        value.append(v)
+        delay.append(dev.deploy.delay)
+        names.append(dev.name)
+    return (np.array(trig, np.int64), np.array(value, float), np.array(delay, float), np.array(cda, float), names)
+
+
+def _gust_arrays(cfg, env_tables):
+    ts, es, ns = [], [], []
+    w = cfg.environment.wind
+    default_to = 0.0
+    if w.model in ("constant", "abl"):
+        default_to = w.to_direction if w.to_direction is not None else w.from_direction + math.pi
+    for g in sorted(cfg.environment.gusts, key=lambda g: g.time):
+        if g.to_direction is not None:
+            d = g.to_direction
+        elif g.from_direction is not None:
+            d = g.from_direction + math.pi
+        else:
+            d = default_to
+        ts.append(g.time)
+        es.append(g.speed * math.sin(d))
+        ns.append(g.speed * math.cos(d))
+    return np.array(ts, float), np.array(es, float), np.array(ns, float)
+
+
+def build_flight_model(cfg, library=None) -> FlightModel:
+    asm = build_assembly(cfg, library)
+    env = build_environment(cfg)
+    site = cfg.site
+    sim = cfg.simulation
+    el, az = site.rail.elevation, site.rail.azimuth
+    e_l = np.array([math.cos(el) * math.sin(az), math.cos(el) * math.cos(az), math.sin(el)])  # eq. 3.36 in ENU
+    t0 = _liftoff_time(asm, math.sin(el))
+
+    # segments
+    seg_t0, seg_t1, seg_off, seg_n, seg_cfg, rows_t, rows = [], [], [], [], [], [], []
+    off = 0
+    for s in asm.segments:
+        n = len(s.time_s)
+        seg_t0.append(s.t0)
+        seg_t1.append(s.t1 if math.isfinite(s.t1) else 1e300)
+        seg_off.append(off)
+        seg_n.append(n)
+        seg_cfg.append(s.configuration)
+        block = np.empty((n, L.NPROP))
+        block[:, L.P_MASS] = s.mass
+        block[:, L.P_CM] = s.cm
+        block[:, L.P_INERTIA] = s.inertia
+        block[:, L.P_IDOT] = s.inertia_rate
+        block[:, L.P_THRUST] = s.thrust
+        block[:, L.P_MDOT] = s.mass_flow
+        block[:, L.P_CNA] = s.cna
+        block[:, L.P_CP] = s.cp
+        block[:, L.P_DAMP] = s.damping
+        block[:, L.P_XNOZ] = s.x_nozzle
+        block[:, L.P_AREF] = s.reference_area
+        rows.append(block)
+        rows_t.append(s.time_s)
+        off += n
+    cd = np.stack([c.cd_table for c in asm.configurations])
+    k_ind = np.array([c.induced_factor for c in asm.configurations])
+
+    atm = np.empty((len(env.height_m), L.NATM))
+    atm[:, L.A_T] = env.temperature_k
+    atm[:, L.A_P] = env.pressure_pa
+    atm[:, L.A_RHO] = env.density_kgm3
+    atm[:, L.A_SOUND] = env.sound_speed_mps
+    atm[:, L.A_MU] = env.viscosity_pas
+    atm[:, L.A_WE] = env.wind_east_mps
+    atm[:, L.A_WN] = env.wind_north_mps
+
+    omega = rotation_vector_enu(site.latitude)
+    r0 = geocentric_radius(site.latitude) + site.altitude
+    p = np.zeros(L.NPARAM)
+    p[L.PR_RAIL_LEN] = site.rail.length
+    p[L.PR_EL_X], p[L.PR_EL_Y], p[L.PR_EL_Z] = e_l
+    p[L.PR_OMX], p[L.PR_OMY], p[L.PR_OMZ] = omega
+    p[L.PR_R0] = r0
+    p[L.PR_MU] = MU_EARTH_M3_S2
+    p[L.PR_GCONST] = 1.0 if sim.gravity == "constant" else 0.0
+    p[L.PR_ROTATION] = 1.0 if sim.earth_rotation else 0.0
+    p[L.PR_ATTITUDE] = 1.0 if sim.attitude else 0.0
+    nose_height = site.nose_height if site.nose_height is not None else asm.length * math.sin(el)
+    p[L.PR_Z0] = nose_height
+    from rocketsim_cli.flight.build_environment import H0_M
+
+    p[L.PR_H0] = H0_M
+    p[L.PR_DU] = env.u_step
+    p[L.PR_MACH0] = dragmod.MACH_GRID[0]
+    p[L.PR_DMACH] = dragmod.MACH_GRID[1] - dragmod.MACH_GRID[0]
+    p[L.PR_RE0] = dragmod.LOG10_RE_GRID[0]
+    p[L.PR_DRE] = dragmod.LOG10_RE_GRID[1] - dragmod.LOG10_RE_GRID[0]
+    p[L.PR_RTOL] = sim.rtol
+    p[L.PR_ATOL] = sim.atol
+    p[L.PR_HMAX] = sim.max_step
+    p[L.PR_HFIX] = sim.step or 0.0
+    p[L.PR_TMAX] = sim.max_time
+    p[L.PR_OUTDT] = 1.0 / sim.output_rate
+    p[L.PR_T0] = t0
+    p[L.PR_ELEV] = el
+    p[L.PR_FRAME_Z] = -(omega[1] ** 2) * r0  # vertical part of Omega x (Omega x R_o)
+
+    trig, value, delay, cda, dev_names = _device_arrays(cfg, asm)
+    gt, ge, gn = _gust_arrays(cfg, env)
+    km = L.KernelModel(
+        params=p, seg_t0=np.array(seg_t0), seg_t1=np.array(seg_t1), seg_off=np.array(seg_off, np.int64),
+        seg_n=np.array(seg_n, np.int64), seg_cfg=np.array(seg_cfg, np.int64), prop_t=np.concatenate(rows_t),
+        props=np.ascontiguousarray(np.concatenate(rows)), cd=np.ascontiguousarray(cd), k_ind=k_ind,
+        atm=np.ascontiguousarray(atm), dev_trigger=trig, dev_value=value, dev_delay=delay, dev_cda=cda,
+        gust_t=gt, gust_e=ge, gust_n=gn)
+    y0 = np.zeros(L.NSTATE)
+    y0[L.IZ] = nose_height
+    return FlightModel(kernel=km, y0=y0, liftoff_s=t0, assembly=asm, environment=env, device_names=dev_names,
+                       gust_count=len(gt), name=cfg.name or cfg.rocket.name,
+                       site={"latitude_deg": site.latitude, "longitude_deg": site.longitude,
+                             "altitude_m": site.altitude},
+                       output_rate_hz=sim.output_rate, max_time_s=sim.max_time)

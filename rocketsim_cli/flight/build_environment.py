@@ -1,0 +1,213 @@
+"""Config -> atmosphere and wind, exact (for `rocketsim environment`) and tabulated (for the kernel).
+
+The kernel's altitude table is uniform in u = ln(1 + h/H0) with h the height above the site: spacing is
+a few millimetres at the ground, where the boundary-layer profile curves most, and 170 m at 100 km.
+Interpolation error of linear lookups on this grid (benchmarks/table_error.py): below 1e-5 relative in
+density and below 1 mm/s in wind, far below the models' own errors.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from rocketsim_cli.environment.atmosphere import properties
+from rocketsim_cli.environment.atmosphere.local_correction import blend
+from rocketsim_cli.environment.atmosphere.us1976 import us1976
+from rocketsim_cli.environment.wind import abl as ablmod
+from rocketsim_cli.environment.wind.profiles import Veer, WindProfile, constant_speed, table_vector
+from rocketsim_cli.errors import EnvironmentModelError
+
+H0_M = 10.0
+N_GRID = 8001
+TOP_M = 200e3
+
+
+@dataclass
+class EnvironmentTables:
+    u_step: float  # grid step in u = ln(1 + h/H0)
+    height_m: np.ndarray  # above the site
+    temperature_k: np.ndarray
+    pressure_pa: np.ndarray
+    density_kgm3: np.ndarray
+    sound_speed_mps: np.ndarray
+    viscosity_pas: np.ndarray
+    wind_east_mps: np.ndarray
+    wind_north_mps: np.ndarray
+    site_altitude_m: float
+    abl: object | None
+    model: str
+    wind_model: str
+
+
+def _date(env):
+    if env.date is not None:
+        return env.date
+    return dt.date(2015, env.month or 6, 15)
+
+
+def atmosphere_function(cfg):
+    """callable(z above the ellipsoid [m]) -> (T [K], p [Pa]), with the local correction applied."""
+    env, site = cfg.environment, cfg.site
+    atm = env.atmosphere
+    date = _date(env)
+    cira = None
+    if atm.model == "us1976":
+        base = us1976
+    elif atm.model == "nrlmsis":
+        from rocketsim_cli.environment.atmosphere.nrlmsis import nrlmsis
+
+        def base(z):
+            return nrlmsis(z, date.isoformat(), site.latitude, site.longitude, atm.f107, atm.f107a, atm.ap)
+    elif atm.model == "cira86":
+        cira = load_cira(atm)
+        from rocketsim_cli.environment.atmosphere.cira86 import cira86_profile
+
+        def base(z):
+            t, p, _ = cira86_profile(cira, z, site.latitude, date.month, date.day)
+            return t, p
+    elif atm.model == "table":
+        from rocketsim_cli.environment.atmosphere.sounding import parse_sounding
+
+        snd = parse_sounding(open(atm.file).read(), atm.file)
+
+        def base(z):
+            z = np.asarray(z, float)
+            return (np.interp(z, snd.altitude_m, snd.temperature_k),
+                    np.exp(np.interp(z, snd.altitude_m, np.log(snd.pressure_pa))))
+    elif atm.model == "constant":
+        def base(z):
+            z = np.asarray(z, float)
+            return np.full_like(z, atm.temperature), np.full_like(z, atm.pressure)
+    else:  # vacuum
+        def base(z):
+            z = np.asarray(z, float)
+            return np.full_like(z, 288.15), np.zeros_like(z)
+
+    loc = atm.local
+    if loc is None or (loc.temperature is None and loc.pressure is None) or atm.model == "vacuum":
+        return base
+    zl = loc.altitude if loc.altitude is not None else site.altitude
+    tl_model, pl_model = (float(v[0]) for v in base(np.array([zl])))
+
+    def corrected(z):
+        t, p = base(z)
+        if loc.temperature is not None:
+            t = blend(t, z, zl, loc.temperature, tl_model, loc.temperature_rate)  # eq. 5.1
+        if loc.pressure is not None:
+            p = blend(p, z, zl, loc.pressure, pl_model, loc.pressure_rate)  # eq. 5.1 for pressure
+        return t, p
+
+    return corrected
+
+
+def load_cira(atm):
+    from rocketsim_cli.environment.atmosphere.cira86 import OFFICIAL, read_twp
+
+    if atm.cira86_dir is None:
+        raise EnvironmentModelError("the cira86 atmosphere (and the cira86 upper wind) need environment.atmosphere."
+                                    f"cira86_dir: a folder with the official twp.lsn or twp.dat table. {OFFICIAL}. "
+                                    "Without them use model: nrlmsis, the climatology this tool ships.")
+    return read_twp(atm.cira86_dir)
+
+
+def _to_direction(w) -> float:
+    return w.to_direction if w.to_direction is not None else (w.from_direction + math.pi) % (2 * math.pi)
+
+
+def wind_model(cfg):
+    """(WindProfile or None, ABLProfile or None) for heights above ground."""
+    w = cfg.environment.wind
+    site = cfg.site
+    if w.model == "none":
+        return None, None
+    if w.model == "table":
+        if w.points is not None:
+            h, s, f = (np.array(c, float) for c in zip(*w.points))
+        else:
+            h, s, f = _read_wind_csv(w.file)
+        fn = table_vector(h, s * w.speed_scale, f)
+        return WindProfile(constant_speed(0.0), 0.0, None, upper_fn=fn, constant_to_m=-1.0, blend_height_m=1e-9), None
+    veer = Veer(_to_direction(w.veer), w.veer.altitude) if w.veer is not None else None
+    if w.model == "constant":
+        return WindProfile(constant_speed(w.speed), _to_direction(w), veer), None
+    # boundary layer (eq. 3.7-3.20)
+    z0 = w.roughness if w.roughness is not None else ablmod.roughness_of(w.surface)
+    stability = w.stability
+    if stability == "auto":
+        stability = ablmod.deduce_stability(w.time_of_day, w.sky, w.temperature_gradient)
+        if stability != "neutral":
+            cls = ablmod.stability_class(w.obukhov_length)
+            if (stability == "stable") != (w.obukhov_length > 0):
+                raise EnvironmentModelError(
+                    f"the weather given (a {w.time_of_day} with {w.sky} sky) means a {stability} atmosphere, but the "
+                    f"Obukhov length {w.obukhov_length:g} m is {cls} (Table 3.2)")
+    prof = ablmod.abl_profile(w.speed, w.height, z0, site.latitude, stability, w.obukhov_length, w.kappa, w.c,
+                              w.abl_depth)
+    upper_fn = None
+    up = w.upper
+    if up.profile == "cira86":
+        cira = load_cira(cfg.environment.atmosphere)
+        from rocketsim_cli.environment.atmosphere.cira86 import cira86_profile
+
+        date = _date(cfg.environment)
+
+        def upper_fn(z):
+            _, _, u = cira86_profile(cira, np.asarray(z) + site.altitude, site.latitude, date.month, date.day)
+            return u, np.zeros_like(u)
+    elif up.profile == "table":
+        h, s, f = _read_wind_csv(up.file)
+        upper_fn = table_vector(h, s, f)
+    return WindProfile(prof.speed, _to_direction(w), veer, top_m=prof.depth_m,
+                       constant_to_m=up.constant_to if upper_fn else math.inf, blend_height_m=up.blend_height,
+                       upper_fn=upper_fn), prof
+
+
+def _read_wind_csv(path):
+    import csv
+
+    try:
+        with open(path, newline="") as fh:
+            rows = [r for r in csv.reader(fh) if r and not r[0].lstrip().startswith("#")]
+        head = [c.strip().lower() for c in rows[0]]
+        data = np.array([[float(x) for x in r] for r in rows[1:]])
+        col = {h: data[:, i] for i, h in enumerate(head)}
+        return col["altitude_m"], col["wind_speed_mps"], col["wind_from_deg"]
+    except (OSError, KeyError, ValueError, IndexError) as exc:
+        raise EnvironmentModelError(f"cannot read the wind table {path}: expected columns altitude_m, wind_speed_mps,"
+                                    f" wind_from_deg ({exc})") from None
+
+
+def profiles_at(cfg, heights_m):
+    """Exact (untabulated) profiles at heights above the site: dict of arrays."""
+    h = np.asarray(heights_m, float)
+    t, p = atmosphere_function(cfg)(h + cfg.site.altitude)
+    rho = properties.density(p, t)
+    wind, _ = wind_model(cfg)
+    if wind is None:
+        e = n = np.zeros_like(h)
+    else:
+        e, n = wind.vector(h)
+    return {"height_m": h, "temperature_k": t, "pressure_pa": p, "density_kgm3": rho,
+            "speed_of_sound_mps": properties.speed_of_sound(t), "viscosity_pas": properties.sutherland_viscosity(t),
+            "wind_east_mps": np.asarray(e, float), "wind_north_mps": np.asarray(n, float)}
+
+
+def build_environment(cfg) -> EnvironmentTables:
+    u_top = math.log(1 + TOP_M / H0_M)
+    u = np.linspace(0.0, u_top, N_GRID)
+    h = H0_M * np.expm1(u)
+    prof = profiles_at(cfg, h)
+    _, abl = wind_model(cfg)
+    t = prof["temperature_k"]
+    if np.any(~np.isfinite(t)) or np.any(t <= 0):
+        raise EnvironmentModelError("the atmosphere model gave non-physical temperatures")
+    return EnvironmentTables(
+        u_step=u[1] - u[0], height_m=h, temperature_k=t, pressure_pa=prof["pressure_pa"],
+        density_kgm3=prof["density_kgm3"], sound_speed_mps=prof["speed_of_sound_mps"],
+        viscosity_pas=prof["viscosity_pas"], wind_east_mps=prof["wind_east_mps"],
+        wind_north_mps=prof["wind_north_mps"], site_altitude_m=cfg.site.altitude, abl=abl,
+        model=cfg.environment.atmosphere.model, wind_model=cfg.environment.wind.model)

@@ -1,0 +1,141 @@
+"""The equations of motion (thesis eq. 3.29-3.36, 3.38-3.50): one function for the RHS and the outputs.
+
+Frame: East-North-Up at the launch site, origin on the ground, position = the nose tip (thesis 5.1).
+Gravity mu/(R0 + z)^2 (3.34); Earth rotation: Coriolis -2 Omega x v and centripetal -Omega x (Omega x r)
+(3.29, 3.31). The frame acceleration a_o = Omega x (Omega x R_o) of eq. 3.29 is kept only along the local
+vertical: 'up' is the plumb line of the site (a level rail defines it), whose horizontal component the
+centrifugal term is balanced by; keeping it would push every rocket ~1.7 cm/s^2 towards the equator.
+"""
+
+import math
+
+import numpy as np
+
+from rocketsim_cli.flight.kernel.interp import atmosphere, drag_coefficient, segment_props
+from rocketsim_cli.flight.kernel.jit import njit
+from rocketsim_cli.flight.kernel.layout import (
+    A_MU, A_RHO, A_SOUND, A_WE, A_WN, IA, IAD, IVX, IVY, IVZ, IX, IY, IZ, NATM, NPROP, P_AREF, P_CM, P_CNA, P_CP,
+    P_DAMP, P_IDOT, P_INERTIA, P_MASS, P_MDOT, P_THRUST, P_XNOZ, PH_DESCENT, PH_RAIL, PR_ATTITUDE, PR_EL_X, PR_EL_Y,
+    PR_EL_Z, PR_FRAME_Z, PR_GCONST, PR_MU, PR_OMX, PR_OMY, PR_OMZ, PR_R0, PR_ROTATION,
+)
+
+# diagnostics written next to the derivatives
+(D_MACH, D_Q, D_CD, D_THRUST, D_DRAG, D_RHO, D_WE, D_WN, D_AX, D_AY, D_AZ, D_ALONG, D_MASS, D_CM, D_CP, D_VAIR,
+ D_G, D_REUNIT, D_AREF, D_INERTIA) = range(20)
+NDIAG = 20
+
+
+@njit
+def gravity(m, z):
+    p = m.params
+    if p[PR_GCONST] > 0.5:
+        return 9.80665
+    r = p[PR_R0] + z
+    return p[PR_MU] / (r * r)  # eq. 3.34
+
+
+@njit
+def derivatives(m, t, y, phase, seg, cfg, cda, dy, diag, prop, atm):
+    """dy/dt of the state y in ``phase``; diagnostics into ``diag``. ``prop`` and ``atm`` are work arrays."""
+    p = m.params
+    segment_props(m, seg, t, prop)
+    z = y[IZ]
+    atmosphere(m, z, atm)
+    rho = atm[A_RHO]
+    mass = prop[P_MASS]
+    vx, vy, vz = y[IVX], y[IVY], y[IVZ]
+    # air-relative velocity, eq. 2.1
+    ax_ = vx - atm[A_WE]
+    ay_ = vy - atm[A_WN]
+    az_ = vz
+    vair = math.sqrt(ax_ * ax_ + ay_ * ay_ + az_ * az_)
+    g = gravity(m, z)
+    # Earth rotation (eq. 3.29, 3.31)
+    cx = cy = cz = 0.0
+    if p[PR_ROTATION] > 0.5:
+        ox, oy, oz = p[PR_OMX], p[PR_OMY], p[PR_OMZ]
+        # -2 Omega x v
+        cx = -2.0 * (oy * vz - oz * vy)
+        cy = -2.0 * (oz * vx - ox * vz)
+        cz = -2.0 * (ox * vy - oy * vx)
+        # -Omega x (Omega x r), r relative to the site
+        rx, ry, rz = y[IX], y[IY], y[IZ]
+        wr_x = oy * rz - oz * ry
+        wr_y = oz * rx - ox * rz
+        wr_z = ox * ry - oy * rx
+        cx -= oy * wr_z - oz * wr_y
+        cy -= oz * wr_x - ox * wr_z
+        cz -= ox * wr_y - oy * wr_x
+        cz -= p[PR_FRAME_Z]  # vertical part of -Omega x (Omega x R_o)
+    sound = atm[A_SOUND]
+    aref = prop[P_AREF]
+    thrust_p = prop[P_THRUST]
+    speed_for_cd = vair
+    if phase == PH_RAIL:
+        speed_for_cd = math.sqrt(vx * vx + vy * vy + vz * vz)
+    mach = speed_for_cd / sound if sound > 0 else 0.0
+    re_unit = rho * speed_for_cd / atm[A_MU] if atm[A_MU] > 0 else 0.0
+    alpha = y[IA]
+    cd = drag_coefficient(m, cfg, mach, re_unit) + m.k_ind[cfg] * alpha * alpha  # eq. 4.55 as k alpha^2
+    q = 0.5 * rho * vair * vair
+    dy[IX] = vx
+    dy[IY] = vy
+    dy[IZ] = vz
+    dy[IA] = 0.0
+    dy[IAD] = 0.0
+    thrust = 0.0
+    drag = 0.0
+    if phase == PH_RAIL:
+        ex, ey, ez = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
+        s = vx * ex + vy * ey + vz * ez
+        drag = 0.5 * rho * s * abs(s) * aref * cd  # eq. 3.35 uses the ground speed on the rail
+        thrust = thrust_p
+        along = (thrust - drag) / mass - g * ez + (cx * ex + cy * ey + cz * ez)  # eq. 3.35 projected on e_l
+        dy[IVX] = along * ex
+        dy[IVY] = along * ey
+        dy[IVZ] = along * ez
+        q = 0.5 * rho * s * s
+    elif phase == PH_DESCENT:
+        drag = 0.5 * rho * vair * cda  # recovery devices (section 4.5.3): D = 1/2 rho |vt| CdA vt
+        dy[IVX] = -drag * ax_ / mass + cx
+        dy[IVY] = -drag * ay_ / mass + cy
+        dy[IVZ] = -drag * az_ / mass - g + cz
+        drag = drag * vair
+        cd = cda / aref
+    else:
+        inv = 1.0 / vair if vair > 1e-9 else 0.0
+        thrust = thrust_p * math.cos(alpha)  # eq. 3.32
+        dfac = 0.5 * rho * vair * aref * cd  # eq. 3.33
+        tx = thrust * inv
+        dy[IVX] = (tx - dfac) * ax_ / mass + cx
+        dy[IVY] = (tx - dfac) * ay_ / mass + cy
+        dy[IVZ] = (tx - dfac) * az_ / mass - g + cz
+        drag = dfac * vair
+        if p[PR_ATTITUDE] > 0.5:
+            inertia = prop[P_INERTIA]
+            xcm = prop[P_CM]
+            arm = prop[P_XNOZ] - xcm
+            c_md = 0.5 * rho * vair * aref * prop[P_DAMP] + prop[P_MDOT] * arm * arm  # eq. 3.40, 3.43
+            c_ms = 0.5 * rho * vair * vair * aref * prop[P_CNA] * (prop[P_CP] - xcm)  # eq. 3.38
+            dy[IA] = y[IAD]
+            dy[IAD] = -((c_md + prop[P_IDOT]) * y[IAD] + c_ms * alpha) / inertia  # eq. 3.47
+    diag[D_MACH] = mach
+    diag[D_Q] = q
+    diag[D_CD] = cd
+    diag[D_THRUST] = thrust
+    diag[D_DRAG] = drag
+    diag[D_RHO] = rho
+    diag[D_WE] = atm[A_WE]
+    diag[D_WN] = atm[A_WN]
+    diag[D_AX] = dy[IVX]
+    diag[D_AY] = dy[IVY]
+    diag[D_AZ] = dy[IVZ]
+    diag[D_ALONG] = (thrust - drag) / mass
+    diag[D_MASS] = mass
+    diag[D_CM] = prop[P_CM]
+    diag[D_CP] = prop[P_CP]
+    diag[D_VAIR] = vair
+    diag[D_G] = g
+    diag[D_REUNIT] = re_unit
+    diag[D_AREF] = aref
+    diag[D_INERTIA] = prop[P_INERTIA]

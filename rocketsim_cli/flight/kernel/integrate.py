@@ -1,0 +1,380 @@
+"""The phase loop: adaptive (or fixed) Dormand-Prince steps, events found on the dense output, sampling.
+
+Time events (segment boundaries: ignitions, burnouts, drops; scheduled deployments; gusts; the time limit)
+are hit exactly by clipping the step. State events (rail exit, apogee, deployment altitude or dynamic
+pressure, landing, a stall on the rail) are located by the Illinois method on the dense output. After
+every event the integrator restarts from the event state. Outputs are sampled from the dense output at
+fixed times plus every event, so they do not depend on the internal steps.
+"""
+
+import math
+
+import numpy as np
+
+from rocketsim_cli.flight.kernel.dopri54 import dense, step
+from rocketsim_cli.flight.kernel.forces import NDIAG, derivatives
+from rocketsim_cli.flight.kernel.interp import atmosphere
+from rocketsim_cli.flight.kernel.jit import njit
+from rocketsim_cli.flight.kernel.layout import (
+    A_RHO, A_WE, A_WN, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT,
+    IA, IAD, IVX, IVY, IVZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_EL_X, PR_EL_Y,
+    PR_EL_Z, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
+    ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, TR_ALTITUDE, TR_APOGEE, TR_DYNQ, TR_MOTOR, TR_TIME,
+)
+
+# state events
+SE_RAIL_EXIT, SE_RAIL_STALL, SE_APOGEE, SE_LANDING = 0, 1, 2, 3
+NSE_FIXED = 4
+INF = 1e300
+
+
+@njit
+def _dynamic_pressure(m, y, atm):
+    atmosphere(m, y[IZ], atm)
+    ux = y[IVX] - atm[A_WE]
+    uy = y[IVY] - atm[A_WN]
+    uz = y[IVZ]
+    return 0.5 * atm[A_RHO] * (ux * ux + uy * uy + uz * uz)
+
+
+@njit
+def _event_values(m, y, phase, apogee_found, rail_exited, dev_armed, r0, g, atm):
+    """Values of every state-event function at state y (a crossing of zero, in the stated direction)."""
+    p = m.params
+    ex, ey, ez = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
+    g[SE_RAIL_EXIT] = (y[IX] - r0[0]) * ex + (y[IY] - r0[1]) * ey + (y[IZ] - r0[2]) * ez - p[PR_RAIL_LEN]
+    g[SE_RAIL_STALL] = y[IVX] * ex + y[IVY] * ey + y[IVZ] * ez
+    g[SE_APOGEE] = y[IVZ]
+    g[SE_LANDING] = y[IZ]
+    for d in range(m.dev_trigger.shape[0]):
+        if m.dev_trigger[d] == TR_ALTITUDE:
+            g[NSE_FIXED + d] = y[IZ] - m.dev_value[d]
+        elif m.dev_trigger[d] == TR_DYNQ:
+            g[NSE_FIXED + d] = m.dev_value[d] - _dynamic_pressure(m, y, atm)
+        else:
+            g[NSE_FIXED + d] = 1.0
+
+
+@njit
+def _active(j, phase, apogee_found, rail_exited, dev_armed, dev_done):
+    if j == SE_RAIL_EXIT or j == SE_RAIL_STALL:
+        return phase == PH_RAIL
+    if j == SE_APOGEE:
+        return (not apogee_found) and phase != PH_RAIL
+    if j == SE_LANDING:
+        return rail_exited and phase != PH_RAIL
+    d = j - NSE_FIXED
+    return dev_armed[d] and not dev_done[d]
+
+
+@njit
+def _crossed(j, g0, g1):
+    """Direction of each event: rail exit upward; stall, apogee, landing, altitude and dyn. pressure downward."""
+    if j == SE_RAIL_EXIT:
+        return g0 < 0.0 and g1 >= 0.0
+    return g0 > 0.0 and g1 <= 0.0
+
+
+@njit
+def _alpha_from(v, w_e, w_n):
+    """eq. 2.2: angle between the velocity and the air speed v - w."""
+    vx, vy, vz = v[0], v[1], v[2]
+    tx, ty, tz = vx - w_e, vy - w_n, vz
+    nv = math.sqrt(vx * vx + vy * vy + vz * vz)
+    nt = math.sqrt(tx * tx + ty * ty + tz * tz)
+    if nv < 1e-12 or nt < 1e-12:
+        return 0.0
+    c = (vx * tx + vy * ty + vz * tz) / (nv * nt)
+    return math.acos(min(1.0, max(-1.0, c)))
+
+
+@njit
+def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
+    """Fly from the lift-off state y0 at params[PR_T0]. Returns (status, n_out, n_ev)."""
+    p = m.params
+    t = p[PR_T0]
+    tmax = p[PR_TMAX]
+    rtol, atol = p[PR_RTOL], p[PR_ATOL]
+    hmax = p[PR_HMAX]
+    hfix = p[PR_HFIX]
+    dt_out = p[PR_OUTDT]
+    ndev = m.dev_trigger.shape[0]
+    nse = NSE_FIXED + ndev
+    cap = out_t.shape[0]
+    cap_ev = ev_t.shape[0]
+
+    y = y0.copy()
+    ynew = np.empty(NSTATE)
+    ytmp = np.empty(NSTATE)
+    yev = np.empty(NSTATE)
+    k = np.empty((7, NSTATE))
+    cont = np.empty((5, NSTATE))
+    diag = np.empty(NDIAG)
+    prop = np.empty(NPROP)
+    atm = np.empty(NATM)
+    g0 = np.empty(nse)
+    g1 = np.empty(nse)
+    gm = np.empty(nse)
+    r0 = y0[:3].copy()
+
+    nseg = m.seg_t0.shape[0]
+    seg = 0
+    while seg < nseg - 1 and m.seg_t1[seg] <= t:
+        seg += 1
+    cfg = m.seg_cfg[seg]
+    phase = PH_RAIL if p[PR_RAIL_LEN] > 0.0 else PH_FREE
+    cda = 0.0
+    apogee_found = False
+    rail_exited = phase != PH_RAIL
+    dev_sched = np.full(ndev, INF)
+    dev_done = np.zeros(ndev, dtype=np.bool_)
+    dev_armed = np.zeros(ndev, dtype=np.bool_)
+    for d in range(ndev):
+        if m.dev_trigger[d] == TR_TIME or m.dev_trigger[d] == TR_MOTOR:
+            dev_sched[d] = m.dev_value[d] + m.dev_delay[d]
+    gi = 0
+    while gi < m.gust_t.shape[0] and m.gust_t[gi] <= t:
+        gi += 1
+
+    n_out = 0
+    n_ev = 0
+    # first sample and the lift-off event
+    out_t[0] = t
+    out_y[0, :] = y
+    out_phase[0] = phase
+    out_seg[0] = seg
+    out_cda[0] = 0.0
+    n_out = 1
+    ev_t[0] = t
+    ev_kind[0] = EV_LIFTOFF
+    ev_info[0] = seg
+    ev_y[0, :] = y
+    n_ev = 1
+    next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
+
+    derivatives(m, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+    h = hfix if hfix > 0 else min(1e-3, hmax)
+    status = ST_MAX_TIME
+    while True:
+        if t >= tmax - 1e-12:
+            status = ST_MAX_TIME
+            if n_ev < cap_ev:
+                ev_t[n_ev] = t
+                ev_kind[n_ev] = EV_MAXTIME
+                ev_info[n_ev] = 0
+                ev_y[n_ev, :] = y
+                n_ev += 1
+            break
+        t_evt = tmax
+        if m.seg_t1[seg] < t_evt:
+            t_evt = m.seg_t1[seg]
+        for d in range(ndev):
+            if not dev_done[d] and dev_sched[d] < t_evt:
+                t_evt = dev_sched[d]
+        if gi < m.gust_t.shape[0] and m.gust_t[gi] < t_evt:
+            t_evt = m.gust_t[gi]
+        hit_time_event = False
+        hstep = hfix if hfix > 0 else h
+        if hstep > hmax:
+            hstep = hmax
+        if t + hstep >= t_evt - 1e-12:
+            hstep = t_evt - t
+            hit_time_event = True
+        if hstep <= 0.0:
+            hstep = 0.0
+        if hstep > 0.0:
+            err = step(m, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm, rtol, atol)
+        else:
+            err = 0.0
+            for i in range(NSTATE):
+                ynew[i] = y[i]
+                cont[0, i] = y[i]
+                cont[1, i] = 0.0
+                cont[2, i] = 0.0
+                cont[3, i] = 0.0
+                cont[4, i] = 0.0
+                k[6, i] = k[0, i]
+        finite = True
+        for i in range(NSTATE):
+            if not math.isfinite(ynew[i]):
+                finite = False
+        if hfix <= 0.0 and (err > 1.0 or not finite):
+            fac = 0.2 if not finite else max(0.2, 0.9 * err ** -0.2)
+            h = hstep * fac
+            if h < 1e-12:
+                status = ST_STEP_TOO_SMALL if finite else ST_NOT_FINITE
+                break
+            continue
+        if not finite:
+            status = ST_NOT_FINITE
+            break
+        # state events inside the accepted step
+        _event_values(m, y, phase, apogee_found, rail_exited, dev_armed, r0, g0, atm)
+        _event_values(m, ynew, phase, apogee_found, rail_exited, dev_armed, r0, g1, atm)
+        best = -1
+        best_theta = 2.0
+        for j in range(nse):
+            if not _active(j, phase, apogee_found, rail_exited, dev_armed, dev_done):
+                continue
+            if not _crossed(j, g0[j], g1[j]):
+                continue
+            # Illinois on theta in [0, 1]
+            a, b = 0.0, 1.0
+            fa, fb = g0[j], g1[j]
+            side = 0
+            theta = 1.0
+            for _ in range(80):
+                theta = (a * fb - b * fa) / (fb - fa) if fb != fa else 0.5 * (a + b)
+                if (b - a) * hstep < 1e-11:
+                    break
+                dense(cont, theta, yev)
+                _event_values(m, yev, phase, apogee_found, rail_exited, dev_armed, r0, gm, atm)
+                fm = gm[j]
+                if (fm > 0.0) == (fa > 0.0) and fm != 0.0:
+                    a, fa = theta, fm
+                    if side == -1:
+                        fb *= 0.5
+                    side = -1
+                else:
+                    b, fb = theta, fm
+                    if side == 1:
+                        fa *= 0.5
+                    side = 1
+                if fm == 0.0:
+                    break
+            theta = b  # the first point at or past the crossing
+            if theta < best_theta:
+                best_theta = theta
+                best = j
+        t_end = t + hstep if best < 0 else t + best_theta * hstep
+        # output samples in (t, t_end]
+        while next_out <= t_end + 1e-12 and next_out < tmax + 1e-9:
+            if n_out >= cap:
+                status = ST_BUFFER_FULL
+                return status, n_out, n_ev
+            theta = (next_out - t) / hstep if hstep > 0 else 0.0
+            dense(cont, min(max(theta, 0.0), 1.0), yev)
+            out_t[n_out] = next_out
+            out_y[n_out, :] = yev
+            out_phase[n_out] = phase
+            out_seg[n_out] = seg
+            out_cda[n_out] = cda
+            n_out += 1
+            next_out += dt_out
+        if best >= 0:
+            dense(cont, best_theta, y)
+            t = t_end
+        else:
+            for i in range(NSTATE):
+                y[i] = ynew[i]
+            t = t + hstep
+        ev_code = -1
+        ev_extra = 0
+        stop = False
+        restart = best >= 0
+        if best == SE_RAIL_EXIT:
+            phase = PH_FREE
+            rail_exited = True
+            atmosphere(m, y[IZ], atm)
+            y[IA] = _alpha_from(y[IVX:IVZ + 1], atm[A_WE], atm[A_WN])  # eq. 2.2 at rail exit
+            y[IAD] = 0.0
+            ev_code = EV_RAIL_EXIT
+        elif best == SE_RAIL_STALL:
+            status = ST_RAIL_STALL
+            stop = True
+        elif best == SE_APOGEE:
+            apogee_found = True
+            ev_code = EV_APOGEE
+            for d in range(ndev):
+                if m.dev_trigger[d] == TR_APOGEE and not dev_done[d]:
+                    dev_sched[d] = t + m.dev_delay[d]
+                elif m.dev_trigger[d] == TR_ALTITUDE or m.dev_trigger[d] == TR_DYNQ:
+                    dev_armed[d] = True
+        elif best == SE_LANDING:
+            ev_code = EV_LANDING
+            status = ST_LANDED
+            stop = True
+        elif best >= NSE_FIXED:
+            d = best - NSE_FIXED
+            dev_armed[d] = False
+            dev_sched[d] = t + m.dev_delay[d]
+        if ev_code >= 0:
+            if n_ev < cap_ev:
+                ev_t[n_ev] = t
+                ev_kind[n_ev] = ev_code
+                ev_info[n_ev] = ev_extra
+                ev_y[n_ev, :] = y
+                n_ev += 1
+        # time events at t (after a state event too: a deployment scheduled with no delay)
+        if hit_time_event and best < 0:
+            restart = True
+            if seg < nseg - 1 and t >= m.seg_t1[seg] - 1e-12:
+                seg += 1
+                cfg = m.seg_cfg[seg]
+                if n_ev < cap_ev:
+                    ev_t[n_ev] = t
+                    ev_kind[n_ev] = EV_SEGMENT
+                    ev_info[n_ev] = seg
+                    ev_y[n_ev, :] = y
+                    n_ev += 1
+            while gi < m.gust_t.shape[0] and m.gust_t[gi] <= t + 1e-12:
+                if phase == PH_FREE:
+                    atmosphere(m, y[IZ], atm)
+                    y[IA] = _alpha_from(y[IVX:IVZ + 1], atm[A_WE] + m.gust_e[gi], atm[A_WN] + m.gust_n[gi])
+                    y[IAD] = 0.0
+                if n_ev < cap_ev:
+                    ev_t[n_ev] = t
+                    ev_kind[n_ev] = EV_GUST
+                    ev_info[n_ev] = gi
+                    ev_y[n_ev, :] = y
+                    n_ev += 1
+                gi += 1
+        for d in range(ndev):
+            if not dev_done[d] and dev_sched[d] <= t + 1e-12:
+                dev_done[d] = True
+                cda += m.dev_cda[d]
+                if phase != PH_RAIL:
+                    phase = PH_DESCENT
+                    y[IA] = 0.0
+                    y[IAD] = 0.0
+                restart = True
+                if n_ev < cap_ev:
+                    ev_t[n_ev] = t
+                    ev_kind[n_ev] = EV_DEPLOY
+                    ev_info[n_ev] = d
+                    ev_y[n_ev, :] = y
+                    n_ev += 1
+        if restart or stop:
+            if n_out < cap:
+                out_t[n_out] = t
+                out_y[n_out, :] = y
+                out_phase[n_out] = phase
+                out_seg[n_out] = seg
+                out_cda[n_out] = cda
+                n_out += 1
+        if stop:
+            break
+        if restart:
+            derivatives(m, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+        else:
+            for i in range(NSTATE):
+                k[0, i] = k[6, i]
+        if hfix <= 0.0 and hstep > 0.0:
+            fac = 5.0 if err <= 1e-10 else min(5.0, max(0.2, 0.9 * err ** -0.2))
+            h = hstep * fac if not (best >= 0) else max(h, 1e-6)
+            if hit_time_event and best < 0:
+                h = max(h, 1e-4)
+    return status, n_out, n_ev
+
+
+@njit
+def evaluate_outputs(m, out_t, out_y, out_phase, out_seg, out_cda, n, diag_out):
+    """Diagnostics (Mach, q, CD, thrust, ...) at the output samples, from the same function as the RHS."""
+    dy = np.empty(NSTATE)
+    diag = np.empty(NDIAG)
+    prop = np.empty(NPROP)
+    atm = np.empty(NATM)
+    for i in range(n):
+        seg = out_seg[i]
+        derivatives(m, out_t[i], out_y[i], out_phase[i], seg, m.seg_cfg[seg], out_cda[i], dy, diag, prop, atm)
+        diag_out[i, :] = diag

@@ -1,0 +1,151 @@
+"""Run the kernel on a FlightModel and turn its arrays into a FlightResult (the only place kernel status codes
+become words)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from rocketsim_cli.environment.earth import enu_to_geodetic
+from rocketsim_cli.flight.kernel import layout as L
+from rocketsim_cli.flight.kernel.forces import (
+    D_AREF, D_AX, D_AY, D_AZ, D_ALONG, D_CD, D_CM, D_CP, D_DRAG, D_INERTIA, D_MACH, D_MASS, D_Q, D_REUNIT, D_RHO,
+    D_THRUST, D_VAIR, D_WE, D_WN, NDIAG,
+)
+from rocketsim_cli.flight.result import FlightEvent, FlightResult
+
+EVENT_NAMES = {L.EV_LIFTOFF: "lift-off", L.EV_RAIL_EXIT: "rail exit", L.EV_APOGEE: "apogee", L.EV_LANDING: "landing",
+               L.EV_MAXTIME: "time limit"}
+STATUS_WORDS = {L.ST_LANDED: "landed", L.ST_MAX_TIME: "max_time", L.ST_STEP_TOO_SMALL: "solver_failed",
+                L.ST_RAIL_STALL: "rail_stall", L.ST_BUFFER_FULL: "buffer_full", L.ST_NOT_FINITE: "not_finite"}
+
+
+def run_kernel(model):
+    from rocketsim_cli.flight.kernel.integrate import evaluate_outputs, integrate
+
+    km = model.kernel
+    dt = km.params[L.PR_OUTDT]
+    cap = int(model.max_time_s / dt) + 200 + 4 * len(km.seg_t0) + 8 * (len(km.dev_trigger) + model.gust_count)
+    out_t = np.empty(cap)
+    out_y = np.empty((cap, L.NSTATE))
+    out_phase = np.empty(cap, np.int64)
+    out_seg = np.empty(cap, np.int64)
+    out_cda = np.empty(cap)
+    ncap = 16 + 2 * len(km.seg_t0) + 2 * len(km.dev_trigger) + 2 * model.gust_count
+    ev_t = np.empty(ncap)
+    ev_kind = np.empty(ncap, np.int64)
+    ev_info = np.empty(ncap, np.int64)
+    ev_y = np.empty((ncap, L.NSTATE))
+    status, n, ne = integrate(km, model.y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y)
+    diag = np.empty((n, NDIAG))
+    evaluate_outputs(km, out_t, out_y, out_phase, out_seg, out_cda, n, diag)
+    return (int(status), out_t[:n], out_y[:n], out_phase[:n], diag,
+            ev_t[:ne], ev_kind[:ne], ev_info[:ne], ev_y[:ne])
+
+
+def solve(model, config_text: str = "") -> FlightResult:
+    status, t, y, phase, diag, ev_t, ev_kind, ev_info, ev_y = run_kernel(model)
+    asm = model.assembly
+    site = model.site
+    lat, lon, h_msl = enu_to_geodetic(y[:, L.IX], y[:, L.IY], y[:, L.IZ], site["latitude_deg"],
+                                      site["longitude_deg"], site["altitude_m"])
+    v = y[:, L.IVX:L.IVZ + 1]
+    speed = np.linalg.norm(v, axis=1)
+    acc = diag[:, [D_AX, D_AY, D_AZ]]
+    d_ref = np.sqrt(4 * diag[:, D_AREF] / math.pi)
+    s = {
+        "time": t, "east": y[:, L.IX], "north": y[:, L.IY], "altitude": y[:, L.IZ], "latitude": lat,
+        "longitude": lon, "altitude_msl": h_msl, "velocity_east": v[:, 0], "velocity_north": v[:, 1],
+        "velocity_up": v[:, 2], "speed": speed, "acceleration_east": acc[:, 0], "acceleration_north": acc[:, 1],
+        "acceleration_up": acc[:, 2], "acceleration": np.linalg.norm(acc, axis=1),
+        "longitudinal_acceleration": diag[:, D_ALONG], "mach": diag[:, D_MACH], "dynamic_pressure": diag[:, D_Q],
+        "angle_of_attack": np.degrees(y[:, L.IA]),
+        "flight_path_angle": np.degrees(np.arctan2(v[:, 2], np.hypot(v[:, 0], v[:, 1]))),
+        "cd": diag[:, D_CD], "thrust": diag[:, D_THRUST], "drag": diag[:, D_DRAG], "mass": diag[:, D_MASS],
+        "cm": diag[:, D_CM], "cp": diag[:, D_CP], "static_margin": (diag[:, D_CP] - diag[:, D_CM]) / d_ref,
+        "reference_area": diag[:, D_AREF], "inertia": diag[:, D_INERTIA], "wind_east": diag[:, D_WE],
+        "wind_north": diag[:, D_WN], "air_density": diag[:, D_RHO], "air_speed": diag[:, D_VAIR],
+        "reynolds_per_m": diag[:, D_REUNIT], "phase": phase.astype(float),
+    }
+    for key, arr in s.items():
+        if not np.all(np.isfinite(arr)):
+            s[key] = np.nan_to_num(arr, nan=0.0, posinf=0.0, neginf=0.0)
+
+    events: list[FlightEvent] = []
+    for e in asm.events:
+        if e.time_s <= model.liftoff_s + 1e-12:
+            events.append(FlightEvent(e.name, e.time_s, float(model.y0[L.IZ]), e.kind))
+    for tt, kind, info, ye in zip(ev_t, ev_kind, ev_info, ev_y):
+        if kind == L.EV_SEGMENT:
+            for e in asm.events:
+                if abs(e.time_s - tt) < 1e-9 and e.time_s > model.liftoff_s + 1e-12:
+                    events.append(FlightEvent(e.name, float(tt), float(ye[L.IZ]), e.kind))
+            continue
+        if kind == L.EV_DEPLOY:
+            name = f"{model.device_names[info]} deployed"
+        elif kind == L.EV_GUST:
+            name = f"gust {info + 1}"
+        else:
+            name = EVENT_NAMES[int(kind)]
+        kind_word = {L.EV_LIFTOFF: "liftoff", L.EV_RAIL_EXIT: "rail_exit", L.EV_APOGEE: "apogee",
+                     L.EV_DEPLOY: "deployment", L.EV_LANDING: "landing", L.EV_GUST: "gust",
+                     L.EV_MAXTIME: "max_time"}[int(kind)]
+        events.append(FlightEvent(name, float(tt), float(ye[L.IZ]), kind_word))
+    events.sort(key=lambda e: e.time_s)
+
+    summary = summarize(model, s, events, ev_t, ev_kind, ev_y, status)
+    reason = L.STATUS_TEXT[status]
+    return FlightResult(model.name, s, events, summary, status == L.ST_LANDED, STATUS_WORDS[status], reason,
+                        config_text, list(model.warnings) + list(asm.warnings))
+
+
+def _event_state(ev_t, ev_kind, ev_y, kind):
+    idx = np.flatnonzero(ev_kind == kind)
+    return (float(ev_t[idx[0]]), ev_y[idx[0]]) if len(idx) else (None, None)
+
+
+def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
+    t = s["time"]
+    t_apo, y_apo = _event_state(ev_t, ev_kind, ev_y, L.EV_APOGEE)
+    t_rail, y_rail = _event_state(ev_t, ev_kind, ev_y, L.EV_RAIL_EXIT)
+    t_land, y_land = _event_state(ev_t, ev_kind, ev_y, L.EV_LANDING)
+    t_dep, _ = _event_state(ev_t, ev_kind, ev_y, L.EV_DEPLOY)
+    ascent = t <= (t_apo if t_apo is not None else t[-1])
+    boost = t < (t_dep if t_dep is not None else np.inf)
+    site = model.site
+    out = {
+        "name": model.name,
+        "complete": status == L.ST_LANDED,
+        "status": STATUS_WORDS[status],
+        "liftoff_time_s": model.liftoff_s,
+        "apogee_m": float(y_apo[L.IZ]) if y_apo is not None else float(np.max(s["altitude"])),
+        "apogee_time_s": t_apo,
+        "apogee_east_m": float(y_apo[L.IX]) if y_apo is not None else None,
+        "apogee_north_m": float(y_apo[L.IY]) if y_apo is not None else None,
+        "max_speed_mps": float(np.max(s["speed"])),
+        "max_mach": float(np.max(s["mach"])),
+        "max_acceleration_mps2": float(np.max(s["acceleration"][boost])) if boost.any() else 0.0,
+        "max_dynamic_pressure_pa": float(np.max(s["dynamic_pressure"][boost])) if boost.any() else 0.0,
+        "rail_exit_speed_mps": float(np.linalg.norm(y_rail[L.IVX:L.IVZ + 1])) if y_rail is not None else None,
+        "rail_exit_time_s": t_rail,
+        "landing_time_s": t_land,
+        "landing_east_m": float(y_land[L.IX]) if y_land is not None else None,
+        "landing_north_m": float(y_land[L.IY]) if y_land is not None else None,
+        "landing_distance_m": float(math.hypot(y_land[L.IX], y_land[L.IY])) if y_land is not None else None,
+        "landing_latitude_deg": None, "landing_longitude_deg": None,
+        "descent_speed_mps": float(abs(y_land[L.IVZ])) if y_land is not None else None,
+        "min_static_margin_cal": float(np.min(s["static_margin"][ascent & (s["phase"] == L.PH_FREE)]))
+        if np.any(ascent & (s["phase"] == L.PH_FREE)) else float(np.min(s["static_margin"][:1])),
+        "static_margin_rail_exit_cal": float(np.interp(t_rail, t, s["static_margin"])) if t_rail else None,
+        "burnout_time_s": model.assembly.last_burnout_s,
+        "optimum_delay_s": (t_apo - model.assembly.last_burnout_s) if t_apo is not None else None,
+        "max_angle_of_attack_deg": float(np.max(np.abs(s["angle_of_attack"]))),
+        "events": [{"name": e.name, "time_s": e.time_s, "altitude_m": e.altitude_m} for e in events],
+    }
+    if y_land is not None:
+        lat, lon, _ = enu_to_geodetic(y_land[L.IX], y_land[L.IY], 0.0, site["latitude_deg"], site["longitude_deg"],
+                                      site["altitude_m"])
+        out["landing_latitude_deg"] = float(lat)
+        out["landing_longitude_deg"] = float(lon)
+    return out

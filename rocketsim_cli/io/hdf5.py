@@ -1,0 +1,71 @@
+"""HDF5: /flight/<series> with units, /events, the summary as attributes, the resolved config and version."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+from rocketsim_cli import __version__
+from rocketsim_cli.flight.result import SERIES_UNITS
+from rocketsim_cli.io.atomic import atomic_path
+
+
+def _attr(value):
+    if value is None:
+        return "none"
+    if isinstance(value, (list, dict)):
+        return json.dumps(value)
+    return value
+
+
+def write_hdf5(result, path) -> None:
+    import h5py
+
+    with atomic_path(path) as tmp:
+        with h5py.File(tmp, "w") as f:
+            f.attrs["program"] = "rocketsim"
+            f.attrs["version"] = __version__
+            f.attrs["name"] = result.name
+            f.attrs["complete"] = bool(result.complete)
+            f.attrs["status"] = result.status
+            f.attrs["reason"] = result.reason
+            f.attrs["config"] = result.config_text
+            grp = f.create_group("flight")
+            for n, unit in SERIES_UNITS.items():
+                if n in result.series:
+                    ds = grp.create_dataset(n, data=np.asarray(result.series[n], float), compression="gzip",
+                                            compression_opts=4)
+                    ds.attrs["units"] = unit
+            ev = f.create_group("events")
+            ev.create_dataset("name", data=np.array([e.name for e in result.events], dtype=h5py.string_dtype()))
+            ev.create_dataset("time", data=np.array([e.time_s for e in result.events], float)).attrs["units"] = "s"
+            ev.create_dataset("altitude", data=np.array([e.altitude_m for e in result.events], float)).attrs[
+                "units"] = "m"
+            ev.create_dataset("kind", data=np.array([e.kind for e in result.events], dtype=h5py.string_dtype()))
+            summ = f.create_group("summary")
+            for k, v in result.summary.items():
+                summ.attrs[k] = _attr(v)
+            f.attrs["summary_json"] = json.dumps(result.summary)
+
+
+def read_hdf5(path):
+    """Read a stored flight back into a FlightResult."""
+    import h5py
+
+    from rocketsim_cli.errors import OutputError
+    from rocketsim_cli.flight.result import FlightEvent, FlightResult
+
+    try:
+        with h5py.File(path, "r") as f:
+            series = {k: f["flight"][k][()] for k in f["flight"]}
+            ev = f["events"]
+            names = [n.decode() if isinstance(n, bytes) else n for n in ev["name"][()]]
+            kinds = [n.decode() if isinstance(n, bytes) else n for n in ev["kind"][()]]
+            events = [FlightEvent(n, float(t), float(a), k) for n, t, a, k in
+                      zip(names, ev["time"][()], ev["altitude"][()], kinds)]
+            summary = json.loads(f.attrs["summary_json"])
+            return FlightResult(str(f.attrs["name"]), series, events, summary, bool(f.attrs["complete"]),
+                                str(f.attrs["status"]), str(f.attrs["reason"]), str(f.attrs["config"]))
+    except (OSError, KeyError) as exc:
+        raise OutputError(f"{path} is not a rocketsim flight file: {exc}") from None
