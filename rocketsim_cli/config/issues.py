@@ -123,9 +123,13 @@ def allowed_keys(model: type[BaseModel], key: tuple, data) -> list[str]:
 def issues_from_validation(exc: ValidationError, doc: RawDocument, model: type[BaseModel]) -> list[ConfigIssue]:
     issues: list[ConfigIssue] = []
     seen = set()
-    for err in exc.errors(include_url=False):
-        key = _clean_loc(tuple(err["loc"]), doc.data)
+    errors = exc.errors(include_url=False)
+    keys = [_clean_loc(tuple(e["loc"]), doc.data) for e in errors]
+    for err, key in zip(errors, keys):
         etype = err["type"]
+        raw_here = _raw_value(doc.data, key)
+        if etype in _TYPE_WORDS and isinstance(raw_here, dict) and sum(k[:len(key)] == key for k in keys) > 1:
+            continue  # a union member of another type (e.g. a motor given as a mapping, not a name)
         msg = err.get("msg", "")
         suggestion = None
         if etype == "extra_forbidden":

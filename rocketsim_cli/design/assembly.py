@@ -218,6 +218,9 @@ def fin_geometry(fins) -> finmod.FinGeometry:
 def fin_piece(fins, body, x_body_top: float, stage: int, name: str, ref_diameter: float) -> Piece:
     g = fin_geometry(fins)
     pos = fins.position if fins.position is not None else body.length - fins.root_chord
+    if pos < -1e-9:
+        raise DesignError(f"{name}: the fin root chord {fins.root_chord * 100:.1f} cm is longer than its body "
+                          f"({body.length * 100:.1f} cm): the fins would be detached")
     if pos + fins.root_chord > body.length + 1e-9:
         raise DesignError(f"{name}: the fin root ({pos * 100:.1f} + {fins.root_chord * 100:.1f} cm) extends past "
                           f"the aft end of its body ({body.length * 100:.1f} cm)")
@@ -315,8 +318,8 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None) ->
             for p in group:
                 p.mass, p.cm, p.inertia = 0.0, xc_new, 0.0
             group[0].mass, group[0].inertia = m_new, i_new
-        if st.motor is None:
-            raise DesignError(f"{names[k]} has no motor")
+        if st.motor is None and k == 0:
+            raise DesignError(f"{names[k]} has no motor: the first stage needs one to lift off")
 
     for dev in rocket.recovery:
         if dev.mass > 0:
@@ -329,6 +332,14 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None) ->
     motor_ejection = None
     last_burnout = 0.0
     for k, st in enumerate(stages):
+        if st.motor is None:  # an unpowered upper stage (payload section)
+            if k < n - 1:
+                d = st.delays
+                tb = t_ign
+                events.append(Event(tb + d.body, f"{names[k]} body dropped", "drop_body"))
+                if st.connector is not None:
+                    events.append(Event(tb + d.body + d.connector, f"{names[k]} connector dropped", "drop_connector"))
+            continue
         label, tables = resolve_motor(st.motor)
         pos = st.motor.position if st.motor.position is not None else st.body.length - tables.length_m
         if pos < -1e-9:

@@ -36,6 +36,19 @@ class MotorData:
         return self.total_impulse_ns / self.burn_time_s
 
     @property
+    def nar_burn_time_s(self) -> float:
+        """Burn time as certification data define it: while the thrust is at least 5 % of its peak."""
+        t = np.linspace(0.0, self.burn_time_s, 20001)
+        f = np.interp(t, self.time_s, self.thrust_n)
+        on = t[f >= 0.05 * f.max()]
+        return float(on[-1] - on[0])
+
+    @property
+    def nar_average_thrust_n(self) -> float:
+        """Total impulse over the 5 %-of-peak burn time: the number a designation carries."""
+        return self.total_impulse_ns / self.nar_burn_time_s
+
+    @property
     def max_thrust_n(self) -> float:
         return float(self.thrust_n.max())
 

@@ -10,7 +10,7 @@ from rocketsim_cli.units import DIMENSIONS, UnitError, to_si
 
 
 class Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True, validate_default=True)
 
 
 def _quantity(dimension: str):

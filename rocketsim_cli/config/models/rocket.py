@@ -128,8 +128,8 @@ class MotorRef(Model):
 
     @model_validator(mode="after")
     def _one_kind(self):
-        kinds = [self.name is not None or self.file is not None,
-                 self.thrust is not None or self.thrust_curve is not None]
+        custom = self.thrust is not None or self.thrust_curve is not None
+        kinds = [self.file is not None or (self.name is not None and not custom), custom]
         if sum(kinds) != 1:
             raise ValueError("expected either a library motor (name or file) or a custom motor (thrust with "
                              "burn_time, or thrust_curve)")

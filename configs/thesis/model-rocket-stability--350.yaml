@@ -1,0 +1,8 @@
+# Thesis section 6.4.3 (Figs. 6.9-6.12): the vertical model rocket with the same 4.3 m/s at 6 m but a
+# unstable boundary layer with Obukhov length L = -350 m.
+extends: model-rocket.yaml
+name: thesis model rocket, unstable ABL, L = -350 m
+environment:
+  wind:
+    stability: unstable
+    obukhov_length: -350 m

@@ -1,0 +1,156 @@
+"""Rocket design formulas against hand calculations and numerical integration (thesis chapter 4)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from rocketsim_cli.config.issues import load_config
+from rocketsim_cli.design import drag as dragmod
+from rocketsim_cli.design import fins as finmod
+from rocketsim_cli.design import nose as nosemod
+from rocketsim_cli.design import transition as trmod
+from rocketsim_cli.errors import DesignError
+from rocketsim_cli.flight.build_rocket import build_assembly
+from tests.conftest import CONFIGS
+
+
+def test_cone_cm_and_inertia_match_closed_forms():
+    L, R, m = 0.10, 0.0125, 0.013
+    xc, inertia, vol = nosemod.solid_properties("conical", L, R, m)
+    assert xc == pytest.approx(nosemod.cone_cm(L), rel=1e-5)  # eq. 4.10: 3L/4
+    assert vol == pytest.approx(math.pi * R * R * L / 3, rel=1e-5)
+    i_tip = nosemod.cone_inertia_about_tip(m, R, L)  # eq. 4.32 about the apex
+    assert inertia == pytest.approx(i_tip - m * (0.75 * L) ** 2, rel=1e-4)  # parallel axis to the CM
+
+
+def test_ogive_profile_is_tangent_and_its_cm_matches_a_fine_integration():
+    L, R = 0.10, 0.0125
+    xi = np.linspace(0, L, 200001)
+    r = nosemod.radius("ogive", xi, L, R)
+    assert r[0] == pytest.approx(0.0, abs=1e-12) and r[-1] == pytest.approx(R, rel=1e-12)
+    assert np.gradient(r, xi)[-1] == pytest.approx(0.0, abs=1e-3)  # tangent to the body (App. A)
+    v = np.trapezoid(np.pi * r * r, xi)
+    xc_fine = np.trapezoid(xi * np.pi * r * r, xi) / v
+    xc, _, _ = nosemod.solid_properties("ogive", L, R, 1.0)
+    assert xc == pytest.approx(xc_fine, rel=1e-5)
+
+
+def test_fin_centroid_and_area_inertia_against_a_polygon():
+    g = finmod.FinGeometry(3, 0.12, 0.06, 0.12, 0.12 * math.tan(math.radians(63.4)), 0.004)
+    pts = np.array([[0, 0], [g.root_chord, 0], [g.sweep + g.tip_chord, g.span], [g.sweep, g.span]])
+    x, y = pts[:, 0], pts[:, 1]
+    x1, y1 = np.roll(x, -1), np.roll(y, -1)
+    cross = x * y1 - x1 * y
+    area = cross.sum() / 2
+    cx = ((x + x1) * cross).sum() / (6 * area)
+    ixx = ((x * x + x * x1 + x1 * x1) * cross).sum() / 12  # integral of x^2 dA (polygon formula)
+    assert g.area == pytest.approx(area, rel=1e-12)
+    assert finmod.centroid_x(g) == pytest.approx(cx, rel=1e-12)  # eq. 4.17-4.20
+    assert finmod.area_inertia_about_root_le(g) == pytest.approx(ixx, rel=1e-12)  # eq. 4.37-4.39
+
+
+def test_barrowman_hand_calculation_of_the_thesis_sustainer():
+    # ogive nose 10 cm on a 2.5 cm body: CNa 2, x_cp = 0.466 L (eq. 4.42, 4.45)
+    assert nosemod.barrowman_cp("ogive", 0.10, 0.0125) == pytest.approx(0.0466)
+    # 3 fins: cr = ct = 5 cm, b = 3.4 cm, sweep 39.8 deg -> s = 2.834 cm, l_c = sqrt(3.4^2 + 2.834^2) = 4.426 cm,
+    # kf = 1 + 1.25/(1.25 + 3.4) = 1.2688; CNa = 4*3*1.2688*(3.4/2.5)^2 / (1 + sqrt(1 + (2*4.426/10)^2)) = 12.058
+    g = finmod.FinGeometry(3, 0.05, 0.05, 0.034, 0.034 * math.tan(math.radians(39.8)), 0.002)
+    assert finmod.barrowman_cna(g, 0.0125, 0.025) == pytest.approx(12.058, abs=2e-3)
+    # eq. 4.51: s(cr + 2ct)/(3(cr + ct)) + (cr + ct - cr ct/(cr + ct))/6 = 2.834/2 + (10 - 2.5)/6 = 2.667 cm
+    assert finmod.barrowman_cp(g) == pytest.approx(0.02834 / 2 + 0.075 / 6, rel=1e-3)
+
+
+def test_connector_cm_and_inertia_against_integration_of_the_shell():
+    L, r1, r2, t, rho = 0.3, 0.175, 0.21, 0.002, 2700.0
+    m = trmod.shell_mass(L, r1, r2, t, rho)
+    s = np.linspace(0, 1, 200001)
+    y = s * L  # axial position from the fore end
+    dm = rho * t * 2 * np.pi * (r1 + (r2 - r1) * s) * math.hypot(L, r2 - r1)
+    assert np.trapezoid(dm, s) == pytest.approx(m, rel=1e-9)
+    cm = np.trapezoid(y * dm, s) / m
+    assert trmod.cm_from_fore(L, 2 * r1, 2 * r2) == pytest.approx(cm, rel=1e-8)  # eq. 4.15 / B.7
+    i_fore = np.trapezoid(y * y * dm, s)
+    assert trmod.inertia_about_fore(m, L, 2 * r1, 2 * r2) == pytest.approx(i_fore, rel=1e-8)  # eq. 4.35 / B.12
+    assert trmod.barrowman_cna(0.35, 0.42, 0.35) == pytest.approx(2 * ((0.42 / 0.35) ** 2 - 1))  # eq. 4.46
+
+
+@pytest.mark.parametrize("re", [1e5, 5e5, 1e6, 1e7])
+def test_skin_friction_follows_eq_4_61(re):
+    re_tr = 5e5
+    expected = 1.33 * re**-0.5 if re <= re_tr else \
+        0.074 * re**-0.2 - re_tr / re * (0.074 * re_tr**-0.2 - 1.33 * re_tr**-0.5)
+    assert float(dragmod.skin_friction(re, 0.0, re_tr)) == pytest.approx(expected, rel=1e-12)
+    # compressibility: turbulent part x (1 - 0.12 M^2) subsonic (eq. 4.67)
+    if re > 1e6:
+        assert float(dragmod.skin_friction(re, 0.5, re_tr)) < expected
+
+
+def test_thesis_model_rocket_masses_lengths_and_stability():
+    cfg, _ = load_config(CONFIGS / "thesis" / "model-rocket.yaml")
+    asm = build_assembly(cfg)
+    assert asm.gross_mass == pytest.approx(0.11387, abs=1e-6)  # Table 6.3: 113.87 g
+    after = asm.segments[-1].mass[-1]
+    assert after == pytest.approx(0.04406, abs=1e-6)  # 44.06 g after the second burnout
+    assert asm.configurations[0].length == pytest.approx(0.505)  # 50.5 cm
+    assert asm.configurations[-1].length == pytest.approx(0.40)  # 40 cm at the second ignition
+    areas = [c.reference_area for c in asm.configurations]
+    assert areas[0] == areas[1] > areas[2]  # the reference area steps down when the connector drops (Fig. 6.1f)
+    for seg in asm.segments:
+        assert np.all(seg.cp > seg.cm)  # CM always ahead of the CP (Fig. 6.1c-d)
+    times = {e.name: e.time_s for e in asm.events}
+    assert times["booster body dropped"] == pytest.approx(1.65)  # Table 6.3
+    assert times["booster connector dropped"] == pytest.approx(2.15)
+    assert times["sustainer ignition"] == pytest.approx(2.65)
+
+
+def test_thesis_sounding_rocket_masses_and_lengths():
+    cfg, _ = load_config(CONFIGS / "thesis" / "sounding-rocket.yaml")
+    asm = build_assembly(cfg)
+    assert asm.gross_mass == pytest.approx(1171.5, abs=1e-6)  # Table 6.6
+    assert asm.segments[-1].mass[-1] == pytest.approx(271.0, abs=1e-6)
+    assert asm.configurations[0].length == pytest.approx(7.5)
+    times = {e.name: e.time_s for e in asm.events}
+    assert (times["Nike body dropped"], times["Nike connector dropped"], times["Orion ignition"]) == \
+        pytest.approx((4.65, 6.1, 9.0))
+
+
+def test_model_rocket_cd_lies_in_the_band_of_fig_6_4g():
+    cfg, _ = load_config(CONFIGS / "thesis" / "model-rocket.yaml")
+    asm = build_assembly(cfg)
+    for conf in asm.configurations:
+        for v in (20.0, 60.0, 120.0):
+            cd = float(dragmod.cd_build_up(conf.drag_model, v / 340.0, 1.225 * v / 1.79e-5))
+            assert 0.5 <= cd <= 0.95, (conf.name, v, cd)
+
+
+def test_cd_is_continuous_across_mach_0_7_and_1_and_shows_wave_drag():
+    cfg, _ = load_config(CONFIGS / "thesis" / "sounding-rocket.yaml")
+    model = build_assembly(cfg).configurations[-1].drag_model
+    for m0 in (0.7, 1.0):
+        lo = float(dragmod.cd_build_up(model, m0 - 1e-7, 1e7))
+        hi = float(dragmod.cd_build_up(model, m0 + 1e-7, 1e7))
+        assert hi == pytest.approx(lo, rel=1e-5)
+    mach = np.linspace(0.1, 3, 300)
+    cd = dragmod.cd_build_up(model, mach, 1e7)
+    peak = mach[np.argmax(cd)]
+    assert 0.9 <= peak <= 1.25 and cd[-1] < cd.max()  # rise to the transonic peak, then falls (Fig. 5.16 shape)
+
+
+def test_impossible_designs_are_named(tmp_path):
+    base = (CONFIGS / "examples" / "model-rocket.yaml").read_text()
+    bad = tmp_path / "unstable.yaml"
+    bad.write_text(base.replace("span: 4 cm", "span: 0.5 cm").replace("mass: 12 g", "mass: 1 g"))
+    cfg, _ = load_config(bad)
+    with pytest.raises(DesignError, match="unstable at lift-off"):
+        build_assembly(cfg)
+    cfg2, _ = load_config(bad, ["rocket.allow_unstable=true"])
+    build_assembly(cfg2)
+    long = tmp_path / "long.yaml"
+    long.write_text(base.replace("root_chord: 6 cm", "root_chord: 60 cm"))
+    with pytest.raises(DesignError, match="longer than its body"):
+        build_assembly(load_config(long)[0])
+    aft = tmp_path / "aft.yaml"
+    aft.write_text(base.replace("thickness: 2 mm", "thickness: 2 mm\n        position: 38 cm"))
+    with pytest.raises(DesignError, match="extends past the aft end"):
+        build_assembly(load_config(aft)[0])

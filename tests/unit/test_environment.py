@@ -1,0 +1,184 @@
+"""Atmospheres, the local correction, CIRA-86 reader, boundary-layer wind, Earth geometry."""
+
+import csv
+import math
+
+import numpy as np
+import pytest
+
+from rocketsim_cli.environment.atmosphere import cira86
+from rocketsim_cli.environment.atmosphere.local_correction import blend
+from rocketsim_cli.environment.atmosphere.nrlmsis import nrlmsis
+from rocketsim_cli.environment.atmosphere.us1976 import us1976
+from rocketsim_cli.environment.earth import enu_to_geodetic, geodetic_to_enu
+from rocketsim_cli.environment.wind import abl
+from rocketsim_cli.errors import EnvironmentModelError
+from tests.conftest import SHARED
+
+CHECK = SHARED / "reference" / "atmosphere" / "us1976-check-values.csv"
+
+
+def _check_rows():
+    rows = [r for r in csv.reader(CHECK.open()) if r and not r[0].startswith("#")]
+    return [dict(zip(rows[0], r)) for r in rows[1:]]
+
+
+@pytest.mark.skipif(not CHECK.exists(), reason="shared reference data not present")
+def test_us1976_against_the_report_up_to_86_km():
+    n = 0
+    for r in _check_rows():
+        z = float(r["z_km"]) * 1000
+        if z > 86000:
+            continue
+        t, p = us1976(z)
+        assert float(t[0]) == pytest.approx(float(r["T_K"]), rel=1e-3)
+        assert float(p[0]) == pytest.approx(float(r["p_Pa"]), rel=1e-3)  # 0.1 %
+        assert float(p[0] / (287.05287 * t[0])) == pytest.approx(float(r["rho_kg_m3"]), rel=1e-3)
+        n += 1
+    assert n >= 25
+
+
+def test_us1976_is_continuous_at_layer_boundaries():
+    for hb in (11000, 20000, 32000, 47000, 51000, 71000):
+        z = 6356766 * hb / (6356766 - hb)
+        t, p = us1976([z - 1e-3, z + 1e-3])
+        assert t[1] == pytest.approx(t[0], abs=1e-4)
+        assert p[1] == pytest.approx(p[0], rel=1e-6)  # dp/dz over 2 mm is 3e-7
+
+
+def test_nrlmsis_wrapper_matches_pymsis_directly():
+    from pymsis import msis
+
+    z = np.array([0.0, 1000.0, 20000.0, 80000.0])
+    t, p = nrlmsis(z, "2015-06-15", 40.0, -9.0, 150, 150, 4)
+    out = msis.calculate(np.datetime64("2015-06-15T12:00"), -9.0, 40.0, z / 1000, f107s=150, f107as=150,
+                         aps=[[4] * 7], version=2.1).reshape(len(z), -1)
+    assert np.allclose(t, out[:, msis.Variable.TEMPERATURE])
+    rho = out[:, msis.Variable.MASS_DENSITY]
+    assert np.allclose(p / (287.0 * t), rho, rtol=0.02)  # p = n k T, rho from the ideal gas with R = 287
+    assert 280 < t[0] < 300 and 205 < t[2] < 225
+
+
+def test_local_correction_fig_5_9_case():
+    # 40N, June, local 300 K at 100 m, k = 4 km (thesis Fig. 5.9): the correction decays with height
+    z = np.array([100.0, 4100.0, 8100.0, 25000.0])
+    tm, _ = nrlmsis(z, "2015-06-15", 40.0, 0.0)
+    tc = blend(tm, z, 100.0, 300.0, tm[0], 4000.0)
+    assert tc[0] == pytest.approx(300.0)  # the measured value at the launch altitude
+    off = tc - tm
+    assert off[1] == pytest.approx(off[0] / math.e, rel=1e-9)  # eq. 5.1: one e-folding per k
+    assert off[2] == pytest.approx(off[0] / math.e**2, rel=1e-9)
+    assert abs(off[3]) < 0.01 * abs(off[0])  # back on the model by 25 km
+
+
+def _write_twp(path, t_value=250.0, month_offset=0.0):
+    """A twp.lsn in the exact layout: 12 blocks of 92 lines, T/U at 0..120 km, p at 20..120 km."""
+    lines = []
+    for m in range(12):
+        block = [""] * 92
+        block[0] = f"MONTH{m + 1:>3} ZONAL MEAN TEMPERATURE"
+        for i, h in enumerate(range(0, 121, 5)):
+            vals = []
+            for j, lat in enumerate(range(-80, 81, 10)):
+                v = t_value - 0.5 * h + 0.1 * lat + month_offset * m
+                if i < 2 and lat in (-80, -70):
+                    v = 999.9  # the defect the thesis corrects (section 5.3)
+                vals.append(f"{v:7.1f}")
+            block[6 + i] = f"{h:4d}" + "".join(vals)
+            block[38 + i] = f"{h:4d}" + "".join(f"{10.0 + 0.1 * h:7.1f}" for _ in range(17))
+        for i, h in enumerate(range(20, 121, 5)):
+            p_mb = 55.0 * math.exp(-(h - 20) / 7.0)
+            exp = math.floor(math.log10(p_mb))
+            block[70 + i] = f"{h:4d}" + "".join(f"{p_mb / 10**exp:7.3f}" for _ in range(17)) + f" E{exp:+d}"
+        lines.extend(block)
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_cira86_reader_on_a_test_written_table(tmp_path):
+    _write_twp(tmp_path / "twp.lsn", month_offset=1.0)
+    tables = cira86.read_twp(tmp_path)
+    # the 999.9 K values at 0 and 5 km of 80S and 70S are replaced by extrapolation of 10 and 15 km
+    assert tables.temperature_k[0, 0, 0] == pytest.approx(250.0 - 8.0, abs=1e-9)
+    assert tables.temperature_k[0, 1, 1] == pytest.approx(250.0 - 2.5 - 7.0, abs=1e-9)
+    t, p, u = cira86.cira86_profile(tables, [0.0, 50000.0], 45.0, 6, 15)
+    # 45N between 40N and 50N; 15 June lies 0.5 day before mid-June (15.5): months interpolate linearly
+    assert t[0] == pytest.approx(250.0 + 4.5 + 1.0 * (5 - 0.5 / 30.5), abs=1e-6)
+    assert u[1] == pytest.approx(10.0 + 0.1 * 50 * 1.0, rel=0.02)  # geopotential 49.6 km
+    t0, _, _ = cira86.cira86_profile(tables, [10000.0], 45.0, 6, 30)
+    t1, _, _ = cira86.cira86_profile(tables, [10000.0], 45.0, 7, 1)
+    assert t1[0] - t0[0] == pytest.approx(1.0 / 30.5, rel=0.05)  # continuous between months
+    assert p[0] > 90000  # surface pressure extrapolated hydrostatically from 20 km
+
+
+def test_cira86_without_tables_says_where_to_get_them(tmp_path):
+    with pytest.raises(EnvironmentModelError, match="SPARC"):
+        cira86.read_twp(tmp_path)
+
+
+def test_abl_passes_through_the_measurement_and_follows_the_log_law():
+    prof = abl.abl_profile(2.0, 2.0, 0.07, 37.0, "neutral", kappa=0.4, c=0.4)
+    assert float(prof.speed(2.0)) == pytest.approx(2.0, rel=1e-10)
+    z = np.array([0.5, 1.0, 3.0])
+    log_law = prof.friction_velocity_mps / 0.4 * np.log(z / 0.07)  # eq. 3.11
+    assert np.allclose(prof.speed(z), log_law, rtol=0.01)
+    # Fig. 5.10: rises to about 6 m/s at 1200 m
+    assert 5.5 < float(prof.speed(1200.0)) < 6.3
+
+
+@pytest.mark.parametrize("stability,L", [("stable", 30), ("stable", 125), ("stable", 350), ("unstable", -75),
+                                         ("unstable", -150), ("unstable", -350)])
+def test_abl_figs_6_9_and_6_11_pass_through_4_3_mps_at_6_m(stability, L):
+    prof = abl.abl_profile(4.3, 6.0, 0.07, 38.72, stability, L)
+    assert float(prof.speed(6.0)) == pytest.approx(4.3, rel=1e-10)
+    assert prof.depth_m > 6.0
+
+
+def test_abl_stable_depth_decreases_with_stability():
+    depths = [abl.abl_profile(4.3, 6.0, 0.07, 38.72, "stable", L).depth_m for L in (30, 125, 350)]
+    assert depths[0] < depths[1] < depths[2]  # Fig. 6.9: "the ABL thickness decreases"
+
+
+def test_psi_matches_its_integral_definition():
+    # psi(zeta) = integral_0^zeta (1 - phi_m)/zeta' dzeta' with phi_m = (1 - 12 zeta)^(-1/3) (notes/abl.md)
+    for zeta in (-0.1, -0.5, -2.0):
+        s = np.linspace(zeta, 0, 200001)[:-1]
+        integrand = (1 - (1 - 12 * s) ** (-1 / 3)) / s
+        assert float(abl.psi_unstable(zeta)) == pytest.approx(-np.trapezoid(integrand, s), rel=1e-4)
+
+
+@pytest.mark.parametrize("kwargs,words", [
+    (dict(speed_mps=4, height_m=0.05, roughness_m=0.07, latitude_deg=38), "below the measurement height"),
+    (dict(speed_mps=4, height_m=6, roughness_m=0.07, latitude_deg=0.0), "not valid near the equator"),
+    (dict(speed_mps=4, height_m=6, roughness_m=0.07, latitude_deg=38, stability="stable", obukhov_length_m=-50),
+     "contradicts"),
+])
+def test_abl_bad_inputs_are_named(kwargs, words):
+    with pytest.raises(EnvironmentModelError, match=words):
+        abl.abl_profile(**kwargs)
+
+
+def test_stability_classes_of_table_3_2():
+    assert abl.stability_class(30) == "very stable" and abl.stability_class(125) == "stable"
+    assert abl.stability_class(350) == "near stable" and abl.stability_class(1e4) == "neutral"
+    assert abl.stability_class(-75) == "very unstable" and abl.stability_class(-350) == "near unstable"
+    assert abl.deduce_stability("night", "clear", None) == "stable"
+    assert abl.deduce_stability("day", "cloudy", None) == "neutral"
+
+
+def test_heat_flux_error_eq_3_25_by_hand():
+    # C_H = 0.01, U = 7.32 m/s, dT = dT0 = 0.1 K, dz = dz0 = 1 mm, dU = 0.1 m/s, theta - theta0 = 0.5 K:
+    # 0.01*7.32*(0.1 + 0.1 + 0.0098*0.002) + 0.01*0.5*0.1 = 0.0146443 + 0.0005 = 0.0151443 K m/s.
+    # (Table 3.3's 1.6651e-2 at 300 m needs a U and T(z0) the thesis does not state.)
+    err = abl.heat_flux_error(0.01, 7.32, 0.5, 0.1, 0.1, 1e-3, 1e-3, 0.1)
+    assert err == pytest.approx(0.0151443, rel=1e-5)
+    flux = abl.kinematic_heat_flux(0.01, 7.32, 0.5)
+    assert flux == pytest.approx(-0.0366)  # eq. 3.22 / (rho cp)
+    assert abl.obukhov_length(0.35, 288.0, flux) == pytest.approx(0.35**3 / (0.4 * 9.80665 / 288.0 * 0.0366))
+
+
+def test_geodesy_round_trip_within_a_millimetre():
+    e, n, u = np.array([1000.0, -7000.0, 55000.0]), np.array([2000.0, 7100.0, -37000.0]), np.array([0.0, 30.0, 0.0])
+    lat, lon, h = enu_to_geodetic(e, n, u, 38.72, -9.14, 53.0)
+    e2, n2, u2 = geodetic_to_enu(lat, lon, h, 38.72, -9.14, 53.0)
+    assert np.allclose(e2, e, atol=1e-3) and np.allclose(n2, n, atol=1e-3) and np.allclose(u2, u, atol=1e-3)
+    assert lat[1] == pytest.approx(38.72 + 7100 / 111_000, abs=2e-3)
