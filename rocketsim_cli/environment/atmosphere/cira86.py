@@ -102,12 +102,26 @@ def read_twp(folder: str | Path) -> CiraTables:
     raise EnvironmentModelError(f"no twp.lsn or twp.dat in {folder}. {OFFICIAL}")
 
 
+_MONTH_START = np.cumsum([0, 31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30])
+
+
 def _month_weights(month: int, day: int):
-    """Linear interpolation between mid-month values (tables are monthly means)."""
-    pos = (month - 1) + (day - 15.5) / 30.5
-    m0 = int(np.floor(pos)) % 12
-    w = pos - np.floor(pos)
-    return m0, (m0 + 1) % 12, w
+    """Linear interpolation in time between mid-month values (the tables are monthly means), continuous
+    across month ends: position in months from the middle of January, by day of year."""
+    month_days = 365.0 / 12.0
+    doy = _MONTH_START[month - 1] + day - 0.5
+    mids = _MONTH_START + np.array([31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31]) / 2.0
+    k = int(np.searchsorted(mids, doy) - 1)
+    if k < 0:
+        m0, m1 = 11, 0
+        w = (doy + 365 - mids[11]) / (mids[0] + 365 - mids[11])
+    elif k >= 11:
+        m0, m1 = 11, 0
+        w = (doy - mids[11]) / (mids[0] + 365 - mids[11])
+    else:
+        m0, m1 = k, k + 1
+        w = (doy - mids[k]) / (mids[k + 1] - mids[k])
+    return m0, m1, float(w)
 
 
 def cira86_profile(tables: CiraTables, z_m, latitude_deg: float, month: int, day: int = 15):

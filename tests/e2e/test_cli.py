@@ -1,0 +1,113 @@
+"""The real CLI in a subprocess: exit codes, messages, JSON contracts."""
+
+import json
+import subprocess
+import sys
+
+import h5py
+import pytest
+
+from tests.conftest import CONFIGS, ROOT
+
+EXE = [sys.executable, "-m", "rocketsim_cli"]
+
+
+def run(*args, cwd=None):
+    return subprocess.run(EXE + list(args), capture_output=True, text=True, cwd=cwd or ROOT, timeout=300)
+
+
+def test_version():
+    r = run("--version")
+    assert r.returncode == 0 and r.stdout.startswith("rocketsim ")
+
+
+def test_validate_good_and_bad(tmp_path):
+    r = run("validate", str(CONFIGS / "examples" / "model-rocket.yaml"), str(CONFIGS / "examples" / "model-rocket.toml"))
+    assert r.returncode == 0 and r.stdout.count("OK") == 2
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((CONFIGS / "examples" / "model-rocket.yaml").read_text()
+                   .replace("span: 4 cm", "spam: 4 cm").replace("length: 40 cm", "length: -40 cm"))
+    r = run("validate", str(bad))
+    assert r.returncode == 2
+    assert "Traceback" not in r.stderr
+    assert f"{bad}:" in r.stderr and "rocket.stages[0].fins.spam" in r.stderr and "did you mean 'span'?" in r.stderr
+    assert "rocket.stages[0].body.length: expected a value greater than 0, found '-40 cm'" in r.stderr
+    assert "3 problems found." in r.stderr  # unknown key, missing span, negative length
+
+
+def test_schema_prints_json():
+    r = run("schema")
+    assert r.returncode == 0 and json.loads(r.stdout)["title"] == "rocketsim configuration"
+
+
+def test_fly_writes_files_and_prints_the_summary_contract(tmp_path):
+    r = run("fly", str(CONFIGS / "examples" / "model-rocket.yaml"), "--out", str(tmp_path), "--json")
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    for key in ("apogee_m", "apogee_time_s", "max_speed_mps", "max_mach", "max_acceleration_mps2",
+                "max_dynamic_pressure_pa", "rail_exit_speed_mps", "landing_time_s", "landing_east_m",
+                "landing_north_m", "landing_latitude_deg", "landing_longitude_deg", "descent_speed_mps",
+                "min_static_margin_cal", "optimum_delay_s", "events"):
+        assert key in s, key
+    assert s["complete"] and 150 < s["apogee_m"] < 500
+    with h5py.File(tmp_path / "model-rocket.h5") as f:
+        assert f["flight/altitude"].attrs["units"] == "m"
+        assert "rocket:" in f.attrs["config"] and f.attrs["version"]
+        assert len(f["events/time"]) == len(s["events"])
+    header = (tmp_path / "model-rocket.csv").read_text().splitlines()[0]
+    assert header.startswith("time [s],east [m],north [m],altitude [m]")
+    assert not list(tmp_path.glob(".*part"))  # atomic writes leave no temporary files
+
+
+def test_fly_set_overrides_and_a_motor_that_cannot_lift_fails_cleanly(tmp_path):
+    r = run("fly", str(CONFIGS / "examples" / "model-rocket.yaml"), "--out", str(tmp_path), "--json",
+            "--set", "rocket.stages[0].motor=Estes 1/4A3-3T", "--set", "rocket.stages[0].body.mass=2 kg")
+    assert r.returncode == 2 and "does not lift the rocket off the rail" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_fly_that_hits_max_time_is_marked_incomplete(tmp_path):
+    r = run("fly", str(CONFIGS / "examples" / "model-rocket.yaml"), "--out", str(tmp_path), "--json",
+            "--set", "simulation.max_time=5")
+    assert r.returncode == 3 and "maximum simulation time" in r.stderr
+    assert json.loads(r.stdout)["complete"] is False
+    assert (tmp_path / "model-rocket.csv").read_text().startswith("# INCOMPLETE")
+
+
+def test_motors_search_and_show_json():
+    r = run("motors", "search", "", "--json")
+    recs = json.loads(r.stdout)
+    assert r.returncode == 0 and len(recs) >= 40
+    assert set(recs[0]) >= {"manufacturer", "designation", "impulse_class", "total_impulse_ns", "average_thrust_n",
+                            "max_thrust_n", "burn_time_s", "diameter_m", "length_m", "propellant_mass_kg",
+                            "total_mass_kg", "delays_s", "source"}
+    r = run("motors", "show", "Estes D12-5", "--json")
+    assert json.loads(r.stdout)["designation"] == "D12"
+    r = run("motors", "show", "Estes D13")
+    assert r.returncode == 2 and "closest" in r.stderr
+
+
+def test_inspect_json_of_the_thesis_model_rocket():
+    r = run("inspect", str(CONFIGS / "thesis" / "model-rocket.yaml"), "--json")
+    assert r.returncode == 0, r.stderr
+    info = json.loads(r.stdout)
+    assert info["gross_mass_kg"] == pytest.approx(0.11387, abs=1e-6)
+    c = info["configurations"][0]
+    assert set(c) >= {"name", "start_event", "mass_kg", "cm_m", "cp_m", "cna", "static_margin_cal",
+                      "reference_area_m2", "length_m", "cd_mach03", "components"}
+    assert c["cp_m"] > c["cm_m"] and len(info["configurations"]) == 3
+
+
+def test_environment_json():
+    r = run("environment", str(CONFIGS / "thesis" / "model-rocket.yaml"), "--altitudes", "0,6,100", "--json")
+    assert r.returncode == 0, r.stderr
+    recs = json.loads(r.stdout)
+    assert recs[1]["wind_speed_mps"] == pytest.approx(4.3, rel=1e-9)
+    assert recs[1]["wind_from_deg"] == pytest.approx(225.0)  # downwind 45 deg = from 225 deg
+    assert recs[0]["temperature_k"] == pytest.approx(288.05, abs=0.01)  # the local 14.9 degC
+    assert recs[0]["stability"] == "neutral" and recs[0]["abl_depth_m"] > 100
+
+
+@pytest.mark.parametrize("cmd", ["dispersion", "plot", "check", "import", "sensitivity", "optimize", "export"])
+def test_commands_not_built_yet_say_so(cmd):
+    r = run(cmd, "x")
+    assert r.returncode == 2 and "not built yet" in r.stderr
