@@ -1,0 +1,1 @@
+"""Monte Carlo dispersion (thesis chapter 7): sampling, executors, statistics."""
