@@ -13,9 +13,9 @@ from rocketsim_cli.environment.atmosphere.us1976 import us1976
 from rocketsim_cli.environment.earth import enu_to_geodetic, geodetic_to_enu
 from rocketsim_cli.environment.wind import abl
 from rocketsim_cli.errors import EnvironmentModelError
-from tests.conftest import SHARED
+from tests.conftest import ROOT
 
-CHECK = SHARED / "reference" / "atmosphere" / "us1976-check-values.csv"
+CHECK = ROOT / "tests" / "data" / "us1976-check-values.csv"  # copied from shared/reference/atmosphere
 
 
 def _check_rows():
@@ -23,7 +23,6 @@ def _check_rows():
     return [dict(zip(rows[0], r)) for r in rows[1:]]
 
 
-@pytest.mark.skipif(not CHECK.exists(), reason="shared reference data not present")
 def test_us1976_against_the_report_up_to_86_km():
     n = 0
     for r in _check_rows():
