@@ -58,7 +58,8 @@ def fly_command(file: Path = typer.Argument(..., help="config file"),
                 hdf5: bool = typer.Option(None, "--hdf5/--no-hdf5", help="write RESULT.h5 (default: config)"),
                 csv: bool = typer.Option(None, "--csv/--no-csv", help="write RESULT.csv (default: config)"),
                 as_json: bool = typer.Option(False, "--json", help="print the summary as one JSON object"),
-                set_: list[str] = typer.Option([], "--set", help="override a field: path=value")):
+                set_: list[str] = typer.Option([], "--set", help="override a field: path=value"),
+                motors: list[Path] = typer.Option([], "--motors", help="extra motor folder or file")):
     """Fly the rocket of FILE: summary table, HDF5 and CSV files; exit 3 if the flight cannot complete."""
     from rocketsim_cli.config.issues import load_config
     from rocketsim_cli.flight.build import build_flight_model
@@ -66,7 +67,9 @@ def fly_command(file: Path = typer.Argument(..., help="config file"),
     from rocketsim_cli.io.json_summary import summary_json
 
     cfg, doc = load_config(file, set_)
-    model = build_flight_model(cfg)
+    from rocketsim_cli.flight.build_rocket import motor_library
+
+    model = build_flight_model(cfg, motor_library(cfg, [str(m) for m in motors]))
     import yaml
 
     result = solve(model, yaml.safe_dump(doc.data, sort_keys=False))

@@ -49,6 +49,7 @@ def inspection(cfg, asm) -> dict:
 
 def inspect_command(file: Path = typer.Argument(..., help="config file"),
                     set_: list[str] = typer.Option([], "--set", help="override a field: path=value"),
+                    motors: list[Path] = typer.Option([], "--motors", help="extra motor folder or file"),
                     as_json: bool = typer.Option(False, "--json", help="print one JSON object"),
                     plot: Path = typer.Option(None, "--plot", help="write the properties over time (Fig. 6.1) here")):
     """The rocket's mass, CM, CP, CNa, static margin and CD, per configuration and per component."""
@@ -56,7 +57,9 @@ def inspect_command(file: Path = typer.Argument(..., help="config file"),
     from rocketsim_cli.flight.build_rocket import build_assembly
 
     cfg, _ = load_config(file, set_)
-    asm = build_assembly(cfg)
+    from rocketsim_cli.flight.build_rocket import motor_library
+
+    asm = build_assembly(cfg, motor_library(cfg, [str(m) for m in motors]))
     info = inspection(cfg, asm)
     if plot is not None:
         from rocketsim_cli.plots.properties import plot_properties

@@ -47,6 +47,18 @@ class MotorTables:
     total_impulse_ns: float
 
 
+BLACK_POWDER_MOLAR_MASS_KG_MOL = 34.75e-3  # thesis section 4.1
+BLACK_POWDER_COMBUSTION_K = 2600.0
+
+
+def ejection_charge_mass(opening_force_n: float, interior_length_m: float) -> float:
+    """eq. 4.8: black powder needed to push the rocket open, m_e = M_bp F l_int / (R T_bp) [kg]."""
+    from rocketsim_cli.constants import R_UNIVERSAL_J_MOLK
+
+    return BLACK_POWDER_MOLAR_MASS_KG_MOL * opening_force_n * interior_length_m / (
+        R_UNIVERSAL_J_MOLK * BLACK_POWDER_COMBUSTION_K)
+
+
 def hollow_cylinder_inertia(m, r_out, r_in, length):
     """Transverse inertia of a hollow cylinder about its centre (eq. 4.34)."""
     return m * (3.0 * (r_out**2 + r_in**2) + length**2) / 12.0

@@ -140,3 +140,13 @@ def test_schema_documents_every_field():
     fins = schema["$defs"]["FinSet"]["properties"]
     assert "Barrowman" in fins["count"]["description"]
     assert "[m]" in fins["span"]["description"]
+
+
+def test_every_field_of_every_model_has_a_description():
+    from rocketsim_cli.config.models import Config
+
+    schema = Config.model_json_schema()
+    missing = [f"{name}.{prop}" for name, d in schema["$defs"].items()
+               for prop, v in d.get("properties", {}).items() if "description" not in v]
+    missing += [f"Config.{p}" for p, v in schema["properties"].items() if "description" not in v]
+    assert not missing

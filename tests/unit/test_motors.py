@@ -136,3 +136,11 @@ def test_rse_reader_reads_mass_and_cg_columns():
     assert m.propellant_mass_curve_kg is not None and m.propellant_mass_curve_kg[0] == pytest.approx(0.0108)
     assert m.cg_curve_m[0] == pytest.approx(0.035)
     assert m.total_impulse_ns == pytest.approx(8.817, rel=2e-3)
+
+
+def test_ejection_charge_from_the_ideal_gas_eq_4_8():
+    from rocketsim_cli.propulsion.motor import ejection_charge_mass
+
+    # 150 N to pop the nose of a 30 cm interior: 34.75e-3 * 150 * 0.3 / (8.314 * 2600) = 7.23e-5 kg
+    assert ejection_charge_mass(150.0, 0.3) == pytest.approx(34.75e-3 * 150 * 0.3 / (8.314462618 * 2600), rel=1e-12)
+    assert 0.05e-3 < ejection_charge_mass(150.0, 0.3) < 0.5e-3  # the 0.3-0.5 g range of section 4.1 or below

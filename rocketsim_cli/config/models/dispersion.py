@@ -13,12 +13,12 @@ class Distribution(Model):
     distribution: Literal["normal", "truncnormal", "uniform", "triangular", "choice", "values"] = Field(
         description="normal(mean, std), truncnormal(mean, std, low, high), uniform(low, high), "
                     "triangular(low, mode, high), choice(values), values (fixed list, factorial mode)")
-    mean: float | str | None = None
-    std: float | str | None = None
-    low: float | str | None = None
-    high: float | str | None = None
-    mode: float | str | None = None
-    values: list[float | str] | None = None
+    mean: float | str | None = Field(None, description="mean, in the units of the path (strings with units allowed)")
+    std: float | str | None = Field(None, description="standard deviation")
+    low: float | str | None = Field(None, description="lower bound")
+    high: float | str | None = Field(None, description="upper bound")
+    mode: float | str | None = Field(None, description="most likely value (triangular)")
+    values: list[float | str] | None = Field(None, description="the values to choose from or to combine")
 
     @model_validator(mode="after")
     def _params(self):

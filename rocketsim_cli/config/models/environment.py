@@ -75,17 +75,17 @@ class UpperWind(Model):
 
 
 class NoWind(Model):
-    model: Literal["none"] = "none"
+    model: Literal["none"] = Field("none", description="still air")
 
 
 class ConstantWind(_Direction):
-    model: Literal["constant"] = "constant"
+    model: Literal["constant"] = Field("constant", description="the same speed at every height")
     speed: Speed = Field(ge=0, le=100, description="wind speed [m/s]")
-    veer: Veer | None = None
+    veer: Veer | None = Field(None, description="direction turning with height")
 
 
 class TableWind(Model):
-    model: Literal["table"] = "table"
+    model: Literal["table"] = Field("table", description="a tabulated profile")
     file: str | None = Field(None, description="CSV altitude_m, wind_speed_mps, wind_from_deg (heights above ground)")
     points: list[tuple[float, float, float]] | None = Field(None, description="inline [[height m, speed m/s, "
                                                                               "from deg], ...]")
@@ -101,7 +101,7 @@ class TableWind(Model):
 class ABLWind(_Direction):
     """Gryning boundary-layer profiles, thesis eq. 3.7-3.20."""
 
-    model: Literal["abl"] = "abl"
+    model: Literal["abl"] = Field("abl", description="boundary-layer profiles (thesis eq. 3.7-3.20)")
     speed: Speed = Field(ge=0, le=60, description="measured wind speed [m/s]")
     height: Length = Field(10.0, gt=0, le=200, description="height of the measurement above ground [m]")
     roughness: Length | None = Field(None, gt=0, le=3, description="roughness length z0 [m]")
@@ -111,15 +111,15 @@ class ABLWind(_Direction):
     stability: Literal["neutral", "stable", "unstable", "auto"] = Field(
         "neutral", description="stability class; auto deduces it from time_of_day, sky and temperature_gradient")
     obukhov_length: Length | None = Field(None, description="Obukhov length L [m] (Table 3.2): >0 stable, <0 unstable")
-    time_of_day: Literal["day", "night"] | None = None
-    sky: Literal["clear", "cloudy"] | None = None
+    time_of_day: Literal["day", "night"] | None = Field(None, description="for stability: auto (section 3.1)")
+    sky: Literal["clear", "cloudy"] | None = Field(None, description="for stability: auto; cloudy means neutral")
     temperature_gradient: Literal["positive", "negative"] | None = Field(
         None, description="sign of dT/dz near the ground: positive (inversion) means stable")
     kappa: float = Field(0.4, gt=0.3, lt=0.45, description="von Karman constant")
     c: float = Field(0.4, ge=0.05, le=0.5, description="empirical constant of eq. 3.12 (0.1 to 0.4)")
     abl_depth: Length | None = Field(None, gt=0, description="boundary-layer depth h [m]; default eq. 3.12/3.13")
-    veer: Veer | None = None
-    upper: UpperWind = Field(default_factory=UpperWind)
+    veer: Veer | None = Field(None, description="direction turning with height")
+    upper: UpperWind = Field(default_factory=UpperWind, description="the wind above the boundary layer")
 
     @model_validator(mode="after")
     def _inputs(self):
@@ -140,16 +140,19 @@ class Gust(Model):
 
     time: Time = Field(gt=0, description="time after ignition [s]")
     speed: Speed = Field(gt=0, le=100, description="gust speed [m/s]")
-    from_direction: Angle | None = None
-    to_direction: Angle | None = Field(None, description="default: along the wind at the rocket")
+    from_direction: Angle | None = Field(None, description="direction the gust comes from [deg]")
+    to_direction: Angle | None = Field(None, description="direction the gust blows to [deg]; default: the "
+                                                         "ground wind's direction")
 
 
 class Environment(Model):
     date: dt.date | None = Field(None, description="launch date (sets the month and day of year)")
     month: int | None = Field(None, ge=1, le=12, description="launch month, if no date is given")
-    atmosphere: Atmosphere = Field(default_factory=Atmosphere)
-    wind: Wind = Field(default_factory=NoWind)
-    gusts: list[Gust] = Field(default_factory=list)
+    atmosphere: Atmosphere = Field(default_factory=Atmosphere, description="temperature, pressure, density")
+    wind: Wind = Field(default_factory=NoWind, description="horizontal wind against height (model: none, "
+                                                           "constant, abl, table)")
+    gusts: list[Gust] = Field(default_factory=list, description="gusts that restart the angle-of-attack "
+                                                                "oscillation (section 5.4.1)")
 
     @model_validator(mode="after")
     def _date(self):

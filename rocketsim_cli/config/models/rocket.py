@@ -40,7 +40,7 @@ class BodyTube(Model):
     inner_diameter: Length | None = Field(None, gt=0, description="inner diameter [m]; default: outer minus 2 x 0.5 mm")
     mass: Mass | None = Field(None, gt=0, description="mass of the tube and everything not listed elsewhere [kg]")
     density: Density | None = Field(None, gt=0, description="material density [kg/m^3]; default 680 (cardboard)")
-    override: MassOverride | None = None
+    override: MassOverride | None = Field(None, description="measured CM (from the tube top) and inertia")
     roughness: Length = Field(20e-6, ge=0, description="surface roughness height [m]")
 
     @model_validator(mode="after")
@@ -59,7 +59,7 @@ class Transition(Model):
     thickness: Length = Field(1e-3, gt=0, description="wall thickness [m]")
     mass: Mass | None = Field(None, gt=0, description="mass [kg]; default: density x shell volume")
     density: Density | None = Field(None, gt=0, description="material density [kg/m^3]; default 1050")
-    override: MassOverride | None = None
+    override: MassOverride | None = Field(None, description="measured CM (from the fore end) and inertia")
     roughness: Length = Field(20e-6, ge=0, description="surface roughness height [m]")
 
 
@@ -78,7 +78,8 @@ class FinSet(Model):
     mass: Mass | None = Field(None, gt=0, description="mass of the whole fin set [kg]; default: density x volume")
     density: Density | None = Field(None, gt=0, description="material density [kg/m^3]; default 680 (balsa 170, "
                                                              "plywood 630, G10 1850)")
-    override: MassOverride | None = None
+    override: MassOverride | None = Field(None, description="measured CM (from the root leading edge) and "
+                                                            "inertia of the fin set")
     roughness: Length = Field(20e-6, ge=0, description="surface roughness height [m]")
 
     @model_validator(mode="after")
@@ -161,14 +162,15 @@ class Stage(Model):
     name: str | None = Field(None, description="label used in tables and events")
     nose: NoseCone | None = Field(None, description="the nose (last stage only)")
     connector: Transition | None = Field(None, description="connector to the stage above (not on the last stage)")
-    body: BodyTube
-    fins: FinSet | None = None
+    body: BodyTube = Field(description="the stage's body tube")
+    fins: FinSet | None = Field(None, description="the stage's fin set")
     boattail: Transition | None = Field(None, description="a transition at the aft end of the body")
     motor: MotorRef | str | None = Field(None, description="the motor: a library name or a table")
     cluster: Cluster | None = Field(None, description="more motors around the core (first stage only)")
-    delays: Delays = Field(default_factory=Delays)
-    launch_lugs: list[LaunchLug] = Field(default_factory=list)
-    point_masses: list[PointMass] = Field(default_factory=list)
+    delays: Delays = Field(default_factory=Delays, description="burnout -> body drop -> connector drop -> next "
+                                                              "ignition (thesis Fig. 5.7)")
+    launch_lugs: list[LaunchLug] = Field(default_factory=list, description="launch lugs or rail buttons")
+    point_masses: list[PointMass] = Field(default_factory=list, description="payload, avionics, ballast")
     override: MassOverride | None = Field(None, description="measured mass/CM (from the stage top)/inertia of the "
                                                             "whole stage structure without motors")
 
@@ -182,7 +184,7 @@ class Boosters(Model):
     """External boosters around the first stage, dropped after their delay (thesis 5.2)."""
 
     count: int = Field(ge=2, le=8, description="number of identical boosters")
-    motor: MotorRef | str
+    motor: MotorRef | str = Field(description="the motor of each booster")
     position: Length = Field(ge=0, description="distance from the top of the first stage body to the booster top [m]")
     length: Length = Field(gt=0, description="booster length including its nose [m]")
     diameter: Length = Field(gt=0, description="booster body diameter [m]")
@@ -229,8 +231,8 @@ class Deployment(Model):
 
 
 class Parachute(Model):
-    type: Literal["parachute"] = "parachute"
-    name: str = "parachute"
+    type: Literal["parachute"] = Field("parachute", description="a parachute")
+    name: str = Field("parachute", description="label in events (drogue, main)")
     diameter: Length | None = Field(None, gt=0, description="canopy reference (nominal) diameter [m]")
     area: Area | None = Field(None, gt=0, description="canopy reference area [m^2] instead of the diameter")
     cd: float | None = Field(None, gt=0, le=3, description="drag coefficient on the reference area; default "
@@ -238,7 +240,7 @@ class Parachute(Model):
     shape: Literal["flat_circular", "conical", "biconical", "triconical", "hemispherical", "annular", "cross"] = Field(
         "hemispherical", description="canopy shape (thesis Table 4.1)")
     mass: Mass = Field(0.0, ge=0, description="mass, if not already in a stage's masses [kg]")
-    deploy: Deployment = Field(default_factory=Deployment)
+    deploy: Deployment = Field(default_factory=Deployment, description="when it opens (default: at apogee)")
 
     @model_validator(mode="after")
     def _size(self):
@@ -248,15 +250,16 @@ class Parachute(Model):
 
 
 class Streamer(Model):
-    type: Literal["streamer"] = "streamer"
-    name: str = "streamer"
+    type: Literal["streamer"] = Field("streamer", description="a streamer")
+    name: str = Field("streamer", description="label in events")
     length: Length = Field(gt=0, description="streamer length [m]")
     width: Length = Field(gt=0, description="streamer width [m]")
-    material_density: float = Field(0.05, gt=0, description="surface density of the material [kg/m^2] "
-                                                            "(eq. 4.70 uses kg/m^3 x thickness)")
+    material_density: float = Field(0.021, gt=0, description="surface density of the material [kg/m^2]; eq. 4.70 "
+                                                             "(OpenRocket's fit) takes it in g/m^2; 0.021 = thin "
+                                                             "polyethylene")
     cd: float | None = Field(None, gt=0, description="drag coefficient on length x width; default eq. 4.70")
-    mass: Mass = Field(0.0, ge=0)
-    deploy: Deployment = Field(default_factory=Deployment)
+    mass: Mass = Field(0.0, ge=0, description="mass, if not already in a stage's masses [kg]")
+    deploy: Deployment = Field(default_factory=Deployment, description="when it opens (default: at apogee)")
 
 
 class Drag(Model):
@@ -281,10 +284,10 @@ class Rocket(Model):
     name: str = Field("rocket", description="name shown in outputs")
     stages: list[Stage] = Field(min_length=1, description="stages in firing order: the first stage (bottom) first, "
                                                            "the last stage carries the nose")
-    boosters: Boosters | None = None
+    boosters: Boosters | None = Field(None, description="external boosters on the first stage")
     recovery: list[Parachute | Streamer] = Field(default_factory=list, description="recovery devices of the last "
                                                                                    "stage, in any order")
-    drag: Drag = Field(default_factory=Drag)
+    drag: Drag = Field(default_factory=Drag, description="drag model: build-up, constant or table")
     allow_unstable: bool = Field(False, description="fly even if the CP is ahead of the CM at lift-off")
 
     @model_validator(mode="after")

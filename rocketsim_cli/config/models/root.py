@@ -15,12 +15,12 @@ class Config(Model):
     """A flight: the rocket, where and in what weather it flies, and how to solve it."""
 
     name: str | None = Field(None, description="name of the case, shown in outputs")
-    description: str | None = None
+    description: str | None = Field(None, description="free text")
     motors: list[str] = Field(default_factory=list, description="extra motor folders or files (relative paths)")
-    rocket: Rocket
-    site: Site
-    environment: Environment = Field(default_factory=Environment)
-    simulation: Simulation = Field(default_factory=Simulation)
-    dispersion: Dispersion | None = None
+    rocket: Rocket = Field(description="the rocket, stage by stage")
+    site: Site = Field(description="where it is launched from")
+    environment: Environment = Field(default_factory=Environment, description="atmosphere, wind and gusts")
+    simulation: Simulation = Field(default_factory=Simulation, description="solver and output options")
+    dispersion: Dispersion | None = Field(None, description="Monte Carlo dispersion (`rocketsim dispersion`)")
     expect: dict[str, Expectation] = Field(default_factory=dict, description="metric -> expectation for "
                                                                              "`rocketsim check`")

@@ -23,4 +23,4 @@ class Simulation(Model):
     gravity: Literal["inverse_square", "constant"] = Field("inverse_square", description="mu/(R0+z)^2 (eq. 3.34) "
                                                                                          "or constant g0")
     attitude: bool = Field(True, description="angle-of-attack oscillator (eq. 3.47); off = thrust along the air speed")
-    outputs: Outputs = Field(default_factory=Outputs)
+    outputs: Outputs = Field(default_factory=Outputs, description="which result files `fly` writes")

@@ -17,6 +17,6 @@ class Site(Model):
     latitude: float = Field(ge=-90, le=90, description="geodetic latitude [deg]")
     longitude: float = Field(ge=-180, le=360, description="longitude, east positive [deg]")
     altitude: Length = Field(0.0, ge=-500, le=9000, description="ground altitude above the WGS-84 ellipsoid [m]")
-    rail: Rail = Field(default_factory=Rail)
+    rail: Rail = Field(default_factory=Rail, description="the launch rail or rod")
     nose_height: Length | None = Field(None, gt=0, le=200, description="initial height of the nose tip above the "
                                                                        "ground [m]; default: the rocket's length")
