@@ -28,7 +28,7 @@ DEFAULT_BODY_DENSITY = 680.0
 DEFAULT_FIN_DENSITY = 680.0
 DEFAULT_TRANSITION_DENSITY = 1050.0
 DEFAULT_WALL = 0.5e-3
-BURN_STEP_S = 0.005  # table spacing while a motor burns or a delay charge burns
+BURN_STEP_S = 0.002  # uniform table spacing while a motor or a delay charge burns
 DIAMETER_TOLERANCE = 0.05  # connectors and noses must meet their neighbours within 5 %
 
 
@@ -468,13 +468,8 @@ def _segment(t0, t1, ci, conf: Configuration, ps, ms) -> Segment:
         t_end = t0 + 1.0 if math.isinf(t1) else t1
         grid = np.array([t0, t_end])
     else:
-        npts = int(min(max(math.ceil((t1 - t0) / BURN_STEP_S), 2), 4000)) + 1
-        grid = np.linspace(t0, t1, npts)
-        extra = []
-        for m in burning:
-            extra.extend(m.ignition_s + m.tables.time_s)
-        extra = [e for e in extra if t0 < e < t1]
-        grid = np.unique(np.concatenate([grid, extra]))
+        npts = int(min(max(math.ceil((t1 - t0) / BURN_STEP_S), 2), 20000)) + 1
+        grid = np.linspace(t0, t1, npts)  # uniform: the kernel finds its row by division
     masses, cms, inertias = [], [], []
     for p in ps:
         masses.append(np.full_like(grid, p.mass))

@@ -15,8 +15,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-MACH_GRID = np.round(np.arange(0.0, 8.0001, 0.01), 10)
-LOG10_RE_GRID = np.round(np.arange(1.0, 9.0001, 0.05), 10)  # Reynolds number per metre
+MACH_GRID = np.round(np.arange(0.0, 6.0001, 0.02), 10)
+LOG10_RE_GRID = np.round(np.arange(1.0, 9.0001, 0.1), 10)  # Reynolds number per metre
 MIN_RE_L = 100.0
 OSWALD_E = 0.9  # eq. 4.55: e <= 1 (1 for elliptical planforms); trapezoidal fins ~0.9
 
@@ -68,13 +68,15 @@ def _lam_factor(mach):
     return np.where(mach < 1.0, 1.0, 1 / (1 + 0.045 * mach**2) ** 0.25)  # eq. 4.66, 4.68
 
 
-def skin_friction(re_l, mach, re_tr=5e5, roughness_over_length=0.0):
-    """Flat-plate friction coefficient with transition (eq. 4.61) and compressibility (4.66-4.69)."""
+def skin_friction(re_l, mach, re_tr=5e5, roughness_over_length=0.0, factors=None):
+    """Flat-plate friction coefficient with transition (eq. 4.61) and compressibility (4.66-4.69).
+    ``factors`` = (turbulent, laminar) compressibility factors at ``mach``, if already computed."""
     re_l = np.maximum(np.asarray(re_l, float), MIN_RE_L)
     mach = np.asarray(mach, float)
-    turb = 0.074 * re_l**-0.2 * _turb_factor(mach)
-    lam_full = 1.33 * re_l**-0.5 * _lam_factor(mach)
-    corr = re_tr / re_l * (0.074 * re_tr**-0.2 * _turb_factor(mach) - 1.33 * re_tr**-0.5 * _lam_factor(mach))
+    tf, lf = factors if factors is not None else (_turb_factor(mach), _lam_factor(mach))
+    turb = 0.074 * re_l**-0.2 * tf
+    lam_full = 1.33 * re_l**-0.5 * lf
+    corr = re_tr / re_l * (0.074 * re_tr**-0.2 * tf - 1.33 * re_tr**-0.5 * lf)
     cf = np.where(re_l <= re_tr, lam_full, turb - corr)  # eq. 4.61
     if roughness_over_length > 0:
         rough = 0.032 * roughness_over_length**0.2 * np.where(mach < 1, 1 - 0.1 * mach**2, 1 / (1 + 0.18 * mach**2))
@@ -90,17 +92,19 @@ def _incompressible_parts(model: DragModel, mach, re_unit):
     press = np.zeros_like(fric)
     wave_angle = None
     wave_area = 0.0
+    factors = (_turb_factor(mach), _lam_factor(mach))
     for c in model.components:
         if c.kind == "fins":
             chord = c.length
-            cf = skin_friction(re_unit * chord, mach, model.transition_reynolds, c.roughness / chord)
+            cf = skin_friction(re_unit * chord, mach, model.transition_reynolds, c.roughness / chord, factors)
             fric = fric + 2 * cf * (1 + 2 * c.thickness / chord) * c.wetted_area / s  # eq. 4.54
             fric = fric + 2 * cf * c.root_chord * c.body_radius * c.count / s  # eq. 4.56
             continue
         if c.kind == "lug":
             press = press + (1.2 * c.frontal_area + 0.0045 * c.wetted_area) / s  # eq. 4.58
             continue
-        cf = skin_friction(re_unit * c.length, mach, model.transition_reynolds, c.roughness / max(c.length, 1e-6))
+        cf = skin_friction(re_unit * c.length, mach, model.transition_reynolds, c.roughness / max(c.length, 1e-6),
+                           factors)
         term_f = cf * c.wetted_area / s
         term_p = 0.0
         if c.kind in ("nose", "connector", "booster") and c.pressure_area > 0:

@@ -111,7 +111,7 @@ def build_flight_model(cfg, library=None) -> FlightModel:
     t0 = _liftoff_time(asm, math.sin(el))
 
     # segments
-    seg_t0, seg_t1, seg_off, seg_n, seg_cfg, rows_t, rows = [], [], [], [], [], [], []
+    seg_t0, seg_t1, seg_off, seg_n, seg_cfg, seg_dt, rows_t, rows = [], [], [], [], [], [], [], []
     off = 0
     for s in asm.segments:
         n = len(s.time_s)
@@ -120,6 +120,7 @@ def build_flight_model(cfg, library=None) -> FlightModel:
         seg_off.append(off)
         seg_n.append(n)
         seg_cfg.append(s.configuration)
+        seg_dt.append((s.time_s[-1] - s.time_s[0]) / (n - 1) if n > 1 else 1.0)
         block = np.empty((n, L.NPROP))
         block[:, L.P_MASS] = s.mass
         block[:, L.P_CM] = s.cm
@@ -182,7 +183,7 @@ def build_flight_model(cfg, library=None) -> FlightModel:
     gt, ge, gn = _gust_arrays(cfg, env)
     km = L.KernelModel(
         params=p, seg_t0=np.array(seg_t0), seg_t1=np.array(seg_t1), seg_off=np.array(seg_off, np.int64),
-        seg_n=np.array(seg_n, np.int64), seg_cfg=np.array(seg_cfg, np.int64), prop_t=np.concatenate(rows_t),
+        seg_n=np.array(seg_n, np.int64), seg_cfg=np.array(seg_cfg, np.int64), seg_dt=np.array(seg_dt), prop_t=np.concatenate(rows_t),
         props=np.ascontiguousarray(np.concatenate(rows)), cd=np.ascontiguousarray(cd), k_ind=k_ind,
         atm=np.ascontiguousarray(atm), dev_trigger=trig, dev_value=value, dev_delay=delay, dev_cda=cda,
         gust_t=gt, gust_e=ge, gust_n=gn)

@@ -51,6 +51,13 @@ def read_motor_file(path: Path) -> list[MotorData]:
     raise MotorFileError(str(path), None, "expected a .eng or .rse file")
 
 
+@functools.lru_cache(maxsize=4096)
+def _file_entries(path: str, mtime_ns: int) -> tuple[Entry, ...]:
+    """Parsed once per file version and process (dispersion builds many models)."""
+    return tuple(Entry(m, canonical_manufacturer(m.manufacturer), _base_of(m.designation))
+                 for m in read_motor_file(Path(path)))
+
+
 def _base_of(designation: str) -> str:
     try:
         return parse_designation(designation).base
@@ -75,8 +82,7 @@ class MotorLibrary:
             for p in self.paths:
                 files = sorted(p.glob("*.eng")) + sorted(p.glob("*.rse")) if p.is_dir() else [p] if p.exists() else []
                 for f in files:
-                    for m in read_motor_file(f):
-                        entries.append(Entry(m, canonical_manufacturer(m.manufacturer), _base_of(m.designation)))
+                    entries.extend(_file_entries(str(f), f.stat().st_mtime_ns))
             # the first file of a motor wins (.eng before .rse); other files stay reachable by `file:`
             by_key: dict = {}
             for e in entries:

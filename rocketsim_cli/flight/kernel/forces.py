@@ -11,12 +11,13 @@ import math
 
 import numpy as np
 
-from rocketsim_cli.flight.kernel.interp import atmosphere, drag_coefficient, segment_props
+from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit
 from rocketsim_cli.flight.kernel.layout import (
     A_MU, A_RHO, A_SOUND, A_WE, A_WN, IA, IAD, IVX, IVY, IVZ, IX, IY, IZ, NATM, NPROP, P_AREF, P_CM, P_CNA, P_CP,
-    P_DAMP, P_IDOT, P_INERTIA, P_MASS, P_MDOT, P_THRUST, P_XNOZ, PH_DESCENT, PH_RAIL, PR_ATTITUDE, PR_EL_X, PR_EL_Y,
-    PR_EL_Z, PR_FRAME_Z, PR_GCONST, PR_MU, PR_OMX, PR_OMY, PR_OMZ, PR_R0, PR_ROTATION,
+    P_DAMP, P_IDOT, P_INERTIA, P_MASS, P_MDOT, P_THRUST, P_XNOZ, PH_DESCENT, PH_RAIL, PR_ATTITUDE, PR_DMACH, PR_DRE,
+    PR_DU, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_FRAME_Z, PR_GCONST, PR_H0, PR_MACH0, PR_MU, PR_OMX, PR_OMY, PR_OMZ, PR_R0,
+    PR_RE0, PR_ROTATION,
 )
 
 # diagnostics written next to the derivatives
@@ -38,9 +39,9 @@ def gravity(m, z):
 def derivatives(m, t, y, phase, seg, cfg, cda, dy, diag, prop, atm):
     """dy/dt of the state y in ``phase``; diagnostics into ``diag``. ``prop`` and ``atm`` are work arrays."""
     p = m.params
-    segment_props(m, seg, t, prop)
+    segment_rows(m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, seg, t, prop)
     z = y[IZ]
-    atmosphere(m, z, atm)
+    atmosphere_rows(m.atm, p[PR_H0], p[PR_DU], z, atm)
     rho = atm[A_RHO]
     mass = prop[P_MASS]
     vx, vy, vz = y[IVX], y[IVY], y[IVZ]
@@ -49,7 +50,10 @@ def derivatives(m, t, y, phase, seg, cfg, cda, dy, diag, prop, atm):
     ay_ = vy - atm[A_WN]
     az_ = vz
     vair = math.sqrt(ax_ * ax_ + ay_ * ay_ + az_ * az_)
-    g = gravity(m, z)
+    g = 9.80665
+    if p[PR_GCONST] < 0.5:
+        r = p[PR_R0] + z
+        g = p[PR_MU] / (r * r)  # eq. 3.34
     # Earth rotation (eq. 3.29, 3.31)
     cx = cy = cz = 0.0
     if p[PR_ROTATION] > 0.5:
@@ -76,7 +80,8 @@ def derivatives(m, t, y, phase, seg, cfg, cda, dy, diag, prop, atm):
     mach = speed_for_cd / sound if sound > 0 else 0.0
     re_unit = rho * speed_for_cd / atm[A_MU] if atm[A_MU] > 0 else 0.0
     alpha = y[IA]
-    cd = drag_coefficient(m, cfg, mach, re_unit) + m.k_ind[cfg] * alpha * alpha  # eq. 4.55 as k alpha^2
+    cd = (drag_table(m.cd, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
+          + m.k_ind[cfg] * alpha * alpha)  # eq. 4.55 as k alpha^2
     q = 0.5 * rho * vair * vair
     dy[IX] = vx
     dy[IY] = vy

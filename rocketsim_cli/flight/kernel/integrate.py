@@ -154,6 +154,8 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
 
     derivatives(m, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
     h = hfix if hfix > 0 else min(1e-3, hmax)
+    err_old = 1e-4  # PI step control (Gustafsson; Hairer's DOPRI5 uses beta = 0.04)
+    rejected = False
     status = ST_MAX_TIME
     while True:
         if t >= tmax - 1e-12:
@@ -200,6 +202,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 finite = False
         if hfix <= 0.0 and (err > 1.0 or not finite):
             fac = 0.2 if not finite else max(0.2, 0.9 * err ** -0.2)
+            rejected = True
             h = hstep * fac
             if h < 1e-12:
                 status = ST_STEP_TOO_SMALL if finite else ST_NOT_FINITE
@@ -360,10 +363,15 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             for i in range(NSTATE):
                 k[0, i] = k[6, i]
         if hfix <= 0.0 and hstep > 0.0:
-            fac = 5.0 if err <= 1e-10 else min(5.0, max(0.2, 0.9 * err ** -0.2))
-            h = hstep * fac if not (best >= 0) else max(h, 1e-6)
-            if hit_time_event and best < 0:
-                h = max(h, 1e-4)
+            e = max(err, 1e-10)
+            fac = 0.9 * e ** -0.17 * err_old ** 0.04  # PI controller: exponents 0.2 - 0.75 beta and beta
+            fac = min(1.0 if rejected else 5.0, max(0.2, fac))
+            err_old = max(err, 1e-4)
+            rejected = False
+            if best >= 0 or (hit_time_event and hstep < h):
+                h = max(h, 1e-6)  # a step cut short by an event keeps the size the controller had
+            else:
+                h = hstep * fac
     return status, n_out, n_ev
 
 

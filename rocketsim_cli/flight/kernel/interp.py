@@ -11,57 +11,68 @@ from rocketsim_cli.flight.kernel.layout import NATM, NPROP, PR_DMACH, PR_DRE, PR
 @njit
 def segment_props(m, seg, t, out):
     """Linear interpolation of the rocket properties of segment ``seg`` at time t into ``out`` (NPROP,)."""
-    off = m.seg_off[seg]
-    n = m.seg_n[seg]
-    tt = m.prop_t
-    if n == 1 or t <= tt[off]:
+    segment_rows(m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, seg, t, out)
+
+
+@njit
+def segment_rows(seg_off, seg_n, seg_dt, prop_t, props, seg, t, out):
+    """Rows are uniform in time within a segment; values are held outside it. (Arrays, not the model tuple:
+    numba passes a tuple of arrays by value, which costs more than the lookup.)"""
+    off = seg_off[seg]
+    n = seg_n[seg]
+    u = (t - prop_t[off]) / seg_dt[seg]
+    if n == 1 or u <= 0.0:
         for j in range(NPROP):
-            out[j] = m.props[off, j]
+            out[j] = props[off, j]
         return
-    if t >= tt[off + n - 1]:
+    if u >= n - 1:
         for j in range(NPROP):
-            out[j] = m.props[off + n - 1, j]
+            out[j] = props[off + n - 1, j]
         return
-    lo = off
-    hi = off + n - 1
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if tt[mid] <= t:
-            lo = mid
-        else:
-            hi = mid
-    w = (t - tt[lo]) / (tt[hi] - tt[lo])
+    i = int(u)
+    w = u - i
+    lo = off + i
     for j in range(NPROP):
-        out[j] = m.props[lo, j] + w * (m.props[hi, j] - m.props[lo, j])
+        a = props[lo, j]
+        out[j] = a + w * (props[lo + 1, j] - a)
 
 
 @njit
 def atmosphere(m, h, out):
     """Atmosphere and wind at height h above the site into ``out`` (NATM,)."""
-    p = m.params
+    atmosphere_rows(m.atm, m.params[PR_H0], m.params[PR_DU], h, out)
+
+
+@njit
+def atmosphere_rows(atm, h0, du, h, out):
     hh = h if h > 0.0 else 0.0
-    u = math.log1p(hh / p[PR_H0]) / p[PR_DU]
-    n = m.atm.shape[0]
+    u = math.log1p(hh / h0) / du
+    n = atm.shape[0]
     i = int(u)
     if i >= n - 1:
         for j in range(NATM):
-            out[j] = m.atm[n - 1, j]
+            out[j] = atm[n - 1, j]
         return
     w = u - i
     for j in range(NATM):
-        out[j] = m.atm[i, j] + w * (m.atm[i + 1, j] - m.atm[i, j])
+        a = atm[i, j]
+        out[j] = a + w * (atm[i + 1, j] - a)
 
 
 @njit
 def drag_coefficient(m, cfg, mach, re_unit):
     """Bilinear CD(Mach, log10 Re per metre) of configuration cfg."""
     p = m.params
-    table = m.cd
+    return drag_table(m.cd, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
+
+
+@njit
+def drag_table(table, mach0, dmach, re0, dre, cfg, mach, re_unit):
     nm = table.shape[1]
     nr = table.shape[2]
-    x = (mach - p[PR_MACH0]) / p[PR_DMACH]
+    x = (mach - mach0) / dmach
     lr = math.log10(re_unit) if re_unit > 1.0 else 0.0
-    y = (lr - p[PR_RE0]) / p[PR_DRE]
+    y = (lr - re0) / dre
     x = min(max(x, 0.0), nm - 1.000001)
     y = min(max(y, 0.0), nr - 1.000001)
     i = int(x)

@@ -52,6 +52,7 @@ class KernelModel(NamedTuple):
     seg_off: np.ndarray  # int64 offsets into prop rows
     seg_n: np.ndarray  # int64 row counts
     seg_cfg: np.ndarray  # int64 drag configuration index
+    seg_dt: np.ndarray  # uniform row spacing of each segment [s]
     prop_t: np.ndarray  # (nrows,) time of each row
     props: np.ndarray  # (nrows, NPROP)
     cd: np.ndarray  # (ncfg, nmach, nre)
