@@ -2,8 +2,9 @@
 
 The kernel's altitude table is uniform in u = ln(1 + h/H0) with h the height above the site: spacing is
 a few millimetres at the ground, where the boundary-layer profile curves most, and 170 m at 100 km.
-Interpolation error of linear lookups on this grid (benchmarks/table_error.py): below 1e-5 relative in
-density and below 1 mm/s in wind, far below the models' own errors.
+Interpolation error of the kernel's linear lookups on this grid, against the exact profiles at 6,000 random
+heights from 0.1 m to 100 km (tests/unit/test_tabulation.py): 6e-5 relative in density, 1 mK in temperature
+and 1.2 mm/s in the boundary-layer wind, far below the models' own errors.
 """
 
 from __future__ import annotations
