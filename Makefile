@@ -20,6 +20,7 @@ run: $(STAMP)
 test: $(STAMP)
 	$(BIN)/lint-imports
 	$(BIN)/python -m pytest
+	$(BIN)/rocketsim check configs/
 
 
 schema: $(STAMP)

@@ -29,5 +29,5 @@ simulation:
   earth_rotation: false
   gravity: constant
   attitude: false
-  max_time: 41 s
+  max_time: 60 s
   output_rate: 20 Hz

@@ -12,7 +12,6 @@ PENDING = {
     "optimize": "design optimization",
     "plot": "figures from stored results",
     "export": "KML export",
-    "check": "config-suite regression",
     "import": "OpenRocket .ork import",
 }
 

@@ -154,6 +154,7 @@ def load_document(path: str | Path, _chain: tuple = ()) -> RawDocument:
         f, line, col = source.get(("extends",), (str(path), None, None))
         raise ConfigError([ConfigIssue(f, line, col, "extends", "an existing file", str(base_path))])
     base = load_document(base_path, _chain + (path,))
+    base.data.pop("expect", None)  # expectations belong to the file that states them, not to its children
     merged_source = dict(base.source)
     merged_source.update({k: v for k, v in source.items() if k != ()})
     merged_source[()] = source[()]

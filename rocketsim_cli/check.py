@@ -1,0 +1,226 @@
+"""Config-suite regression: run every config that carries expectations and compare its summary.
+
+Expectations live in an ``expect:`` block of the config or in a sidecar ``NAME.expect.yaml`` next to it:
+
+    apogee_m: {value: 438.7, rel: 0.01, why: "regression baseline"}
+    max_mach: {range: [0.3, 0.45], why: "thesis Fig. 6.4d: about 0.4"}
+
+``update`` rewrites the ``value:`` scalars in place (keeping tolerances, comments and layout) by
+replacing exactly the characters of each value node, located from the YAML marks.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+from rocketsim_cli.errors import ConfigError, ConfigIssue, RocketsimError
+
+CONFIG_SUFFIXES = (".yaml", ".yml", ".toml")
+
+
+@dataclass
+class Case:
+    config: Path
+    source: Path  # the file holding the expectations
+    expectations: dict  # metric -> Expectation
+    in_config: bool
+
+
+@dataclass
+class Row:
+    config: str
+    metric: str
+    expected: str
+    got: float | None
+    difference: str
+    passed: bool
+    why: str | None = None
+    error: str | None = None
+
+
+@dataclass
+class Outcome:
+    case: Case
+    summary: dict | None
+    rows: list[Row] = field(default_factory=list)
+    error: str | None = None
+
+
+def sidecar_of(config: Path) -> Path:
+    return config.with_name(config.name.rsplit(".", 1)[0] + ".expect.yaml")
+
+
+def _is_config(p: Path) -> bool:
+    return p.suffix in CONFIG_SUFFIXES and not p.name.endswith(".expect.yaml")
+
+
+def find_cases(paths: list[Path], pattern: str | None = None) -> tuple[list[Case], list[Path]]:
+    """Configs with expectations under ``paths`` (and those without, to mention them)."""
+    from rocketsim_cli.config.issues import validate
+    from rocketsim_cli.config.loader import RawDocument, load_document
+    from rocketsim_cli.config.models.expect import Expectation
+
+    files: list[Path] = []
+    for p in paths:
+        if p.is_dir():
+            files.extend(sorted(f for f in p.rglob("*") if f.is_file() and _is_config(f)))
+        elif p.exists():
+            files.append(p)
+        else:
+            raise ConfigError([ConfigIssue(str(p), None, None, "", "an existing file or folder", "nothing")])
+    if pattern:
+        files = [f for f in files if re.search(pattern, str(f))]
+    cases, skipped = [], []
+    for f in files:
+        doc = load_document(f)
+        side = sidecar_of(f)
+        if side.exists():
+            raw = load_document(side)
+            from pydantic import RootModel
+
+            class ExpectFile(RootModel[dict[str, Expectation]]):
+                pass
+
+            model = validate(RawDocument(raw.data, raw.source, side), ExpectFile)
+            cases.append(Case(f, side, dict(model.root), False))
+        elif doc.data.get("expect"):
+            cfg = validate(doc)
+            cases.append(Case(f, f, dict(cfg.expect), True))
+        else:
+            skipped.append(f)
+    return cases, skipped
+
+
+def run_config(path: str) -> dict:
+    """Fly one config (or its dispersion, later) and return its summary; errors come back as text."""
+    from rocketsim_cli.config.issues import load_config
+    from rocketsim_cli.flight.build import build_flight_model
+    from rocketsim_cli.flight.solve import solve
+
+    try:
+        cfg, _ = load_config(path)
+        result = solve(build_flight_model(cfg))
+        return {"summary": result.summary}
+    except RocketsimError as exc:
+        return {"error": f"{type(exc).__name__}: {exc}"}
+
+
+def compare(metric: str, exp, summary: dict, config: str) -> Row:
+    got = summary.get(metric)
+    if metric not in summary:
+        return Row(config, metric, _expected_text(exp), None, "-", False, exp.why,
+                   f"unknown metric {metric!r}; known: {', '.join(k for k in summary if k != 'events')}")
+    if got is None or (isinstance(got, float) and not math.isfinite(got)):
+        return Row(config, metric, _expected_text(exp), None, "-", False, exp.why, "no value (flight incomplete?)")
+    got = float(got)
+    ok = True
+    diff = "-"
+    if exp.range is not None:
+        lo, hi = exp.range
+        ok = lo <= got <= hi
+        diff = "in range" if ok else (f"{got - lo:+.4g}" if got < lo else f"{got - hi:+.4g}")
+    if exp.value is not None:
+        d = got - exp.value
+        tol = max(exp.abs or 0.0, (exp.rel or 0.0) * abs(exp.value))
+        ok = ok and abs(d) <= tol
+        diff = f"{d:+.4g}" + (f" ({d / exp.value * 100:+.2f} %)" if exp.value else "")
+    return Row(config, metric, _expected_text(exp), got, diff, ok, exp.why)
+
+
+def _expected_text(exp) -> str:
+    parts = []
+    if exp.value is not None:
+        tol = []
+        if exp.abs is not None:
+            tol.append(f"±{exp.abs:g}")
+        if exp.rel is not None:
+            tol.append(f"±{exp.rel * 100:g} %")
+        parts.append(f"{exp.value:.6g} {' or '.join(tol)}".strip())
+    if exp.range is not None:
+        parts.append(f"[{exp.range[0]:g}, {exp.range[1]:g}]")
+    return "; ".join(parts)
+
+
+def run_cases(cases: list[Case], workers: int | None = None) -> list[Outcome]:
+    paths = [str(c.config) for c in cases]
+    if workers == 1 or len(cases) <= 1:
+        results = [run_config(p) for p in paths]
+    else:
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            results = list(pool.map(run_config, paths))
+    outcomes = []
+    for case, res in zip(cases, results):
+        if "error" in res:
+            outcomes.append(Outcome(case, None, [Row(str(case.config), m, _expected_text(e), None, "-", False, e.why,
+                                                     res["error"]) for m, e in case.expectations.items()],
+                                    res["error"]))
+            continue
+        rows = [compare(m, e, res["summary"], str(case.config)) for m, e in case.expectations.items()]
+        outcomes.append(Outcome(case, res["summary"], rows))
+    return outcomes
+
+
+def junit_xml(outcomes: list[Outcome]) -> str:
+    import xml.etree.ElementTree as ET
+
+    rows = [r for o in outcomes for r in o.rows]
+    suite = ET.Element("testsuite", name="rocketsim check", tests=str(len(rows)),
+                       failures=str(sum(not r.passed and r.error is None for r in rows)),
+                       errors=str(sum(r.error is not None for r in rows)))
+    for r in rows:
+        tc = ET.SubElement(suite, "testcase", classname=r.config, name=r.metric)
+        if r.error is not None:
+            ET.SubElement(tc, "error", message=r.error)
+        elif not r.passed:
+            ET.SubElement(tc, "failure", message=f"expected {r.expected}, got {r.got:.6g} ({r.difference})")
+    return ET.tostring(ET.ElementTree(suite).getroot(), encoding="unicode", xml_declaration=True)
+
+
+def _value_marks(path: Path, in_config: bool):
+    """(metric -> (start index, end index) of its value scalar) in the text of ``path``."""
+    text = path.read_text(encoding="utf-8")
+    node = yaml.compose(text, Loader=yaml.SafeLoader)
+    marks = {}
+    if node is None:
+        return text, marks
+    if in_config:
+        node = next((v for k, v in node.value if k.value == "expect"), None)
+        if node is None:
+            return text, marks
+    for k, v in node.value:
+        if isinstance(v, yaml.MappingNode):
+            for kk, vv in v.value:
+                if kk.value == "value" and isinstance(vv, yaml.ScalarNode):
+                    marks[k.value] = (vv.start_mark.index, vv.end_mark.index)
+    return text, marks
+
+
+def update(outcome: Outcome) -> list[str]:
+    """Rewrite the expected values of a case from its summary; returns the metrics changed."""
+    if outcome.summary is None:
+        return []
+    case = outcome.case
+    if case.source.suffix == ".toml":
+        raise ConfigError([ConfigIssue(str(case.source), None, None, "expect", "a YAML file for --update",
+                                       "TOML (put the expectations in a sidecar NAME.expect.yaml)")])
+    text, marks = _value_marks(case.source, case.in_config)
+    changes = []
+    for metric, (start, end) in sorted(marks.items(), key=lambda kv: -kv[1][0]):
+        got = outcome.summary.get(metric)
+        if got is None:
+            continue
+        new = f"{float(got):.6g}"
+        if text[start:end] != new:
+            text = text[:start] + new + text[end:]
+            changes.append(metric)
+    if changes:
+        from rocketsim_cli.io.atomic import atomic_write_text
+
+        atomic_write_text(case.source, text)
+    return changes

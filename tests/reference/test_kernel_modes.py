@@ -1,0 +1,50 @@
+"""The kernel compiled and as plain Python give the same flight; gusts restart the angle of attack."""
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from rocketsim_cli.config.issues import load_config
+from rocketsim_cli.flight.build import build_flight_model
+from rocketsim_cli.flight.solve import solve
+from tests.conftest import CONFIGS, ROOT
+
+SCRIPT = """
+import json, sys
+from rocketsim_cli.config.issues import load_config
+from rocketsim_cli.flight.build import build_flight_model
+from rocketsim_cli.flight.solve import solve
+cfg, _ = load_config(sys.argv[1], ["simulation.output_rate=2", "simulation.max_time=12"])
+r = solve(build_flight_model(cfg))
+print(json.dumps({k: r.summary[k] for k in ("apogee_m", "apogee_time_s", "max_speed_mps")}))
+"""
+
+
+def test_numba_disabled_kernel_gives_the_same_flight():
+    path = str(CONFIGS / "examples" / "model-rocket.yaml")
+    out = {}
+    for flag in ("0", "1"):
+        env = dict(os.environ, NUMBA_DISABLE_JIT=flag)
+        r = subprocess.run([sys.executable, "-c", SCRIPT, path], capture_output=True, text=True, env=env, cwd=ROOT,
+                           timeout=600)
+        assert r.returncode == 0, r.stderr
+        out[flag] = json.loads(r.stdout)
+    for k in out["0"]:
+        assert out["1"][k] == pytest.approx(out["0"][k], rel=1e-9)
+
+
+def test_a_gust_restarts_the_angle_of_attack_oscillation_fig_5_14():
+    cfg, _ = load_config(CONFIGS / "thesis" / "model-rocket.yaml",
+                         ['environment.gusts=[{"time": 2.0, "speed": 25}]', "simulation.output_rate=200"])
+    r = solve(build_flight_model(cfg))
+    s = r.series
+    t, a = s["time"], np.abs(s["angle_of_attack"])
+    before = a[(t > 1.5) & (t < 1.999)].max()
+    after = a[(t >= 2.0) & (t < 2.3)].max()
+    assert before < 1.0 and after > 10.0  # Fig. 5.14: a 25 m/s gust at 2 s gives an oscillation of ~10 deg
+    assert a[(t > 3.5) & (t < 4.0)].max() < 0.2 * after  # and it damps out
+    assert any(e.name == "gust 1" for e in r.events)

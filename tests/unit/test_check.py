@@ -1,0 +1,62 @@
+"""`rocketsim check`: passing, failing and updating suites in temporary directories."""
+
+import json
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+from tests.conftest import CONFIGS, ROOT
+
+EXE = [sys.executable, "-m", "rocketsim_cli"]
+
+
+def _suite(tmp_path, expect_text):
+    cfg = tmp_path / "rocket.yaml"
+    cfg.write_text((CONFIGS / "examples" / "model-rocket.yaml").read_text())
+    (tmp_path / "rocket.expect.yaml").write_text(expect_text)
+    (tmp_path / "plain.yaml").write_text((CONFIGS / "examples" / "model-rocket.yaml").read_text())
+    return cfg
+
+
+def run(*args):
+    return subprocess.run(EXE + list(args), capture_output=True, text=True, cwd=ROOT, timeout=300)
+
+
+def test_passing_suite_exits_0_and_skips_configs_without_expectations(tmp_path):
+    _suite(tmp_path, "apogee_m: {range: [100, 600]}\nmax_mach: {value: 0.3, rel: 0.1}\n")
+    r = run("check", str(tmp_path))
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "2 passed, 0 failed" in r.stdout and "no expectations, skipped" in r.stdout
+
+
+def test_failing_suite_exits_1_and_junit_counts_the_cases(tmp_path):
+    _suite(tmp_path, "apogee_m: {value: 1000, rel: 0.01}\nmax_mach: {value: 0.3, rel: 0.1}\nbogus_metric: {value: 1, abs: 1}\n")
+    junit = tmp_path / "report.xml"
+    r = run("check", str(tmp_path), "--junit", str(junit), "--json")
+    assert r.returncode == 1
+    out = json.loads(r.stdout)
+    assert out["passed"] == 1 and out["failed"] == 2
+    suite = ET.parse(junit).getroot()
+    assert suite.get("tests") == "3" and suite.get("failures") == "1" and suite.get("errors") == "1"
+
+
+def test_update_rewrites_values_and_keeps_comments_and_tolerances(tmp_path):
+    text = ("# my expectations\napogee_m: {value: 1000, rel: 0.01, why: \"keep me\"}  # trailing comment\n"
+            "max_mach:\n  value: 0.1  # block style\n  abs: 0.05\n")
+    _suite(tmp_path, text)
+    r = run("check", str(tmp_path / "rocket.yaml"), "--update")
+    assert r.returncode == 0, r.stdout + r.stderr
+    new = (tmp_path / "rocket.expect.yaml").read_text()
+    assert "# my expectations" in new and "# trailing comment" in new and "# block style" in new
+    assert "rel: 0.01" in new and 'why: "keep me"' in new and "abs: 0.05" in new
+    assert "value: 1000" not in new
+    r = run("check", str(tmp_path / "rocket.yaml"))
+    assert r.returncode == 0 and "2 passed, 0 failed" in r.stdout
+
+
+def test_expect_block_in_the_config_itself_and_k_selection(tmp_path):
+    cfg = tmp_path / "inline.yaml"
+    cfg.write_text((CONFIGS / "examples" / "model-rocket.yaml").read_text()
+                   + "expect:\n  apogee_m: {range: [100, 600]}\n")
+    r = run("check", str(tmp_path), "-k", "inline")
+    assert r.returncode == 0 and "1 passed, 0 failed" in r.stdout
