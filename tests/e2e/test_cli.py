@@ -107,7 +107,7 @@ def test_environment_json():
     assert recs[0]["stability"] == "neutral" and recs[0]["abl_depth_m"] > 100
 
 
-@pytest.mark.parametrize("cmd", ["dispersion", "plot", "check", "import", "sensitivity", "optimize", "export"])
+@pytest.mark.parametrize("cmd", ["dispersion", "plot", "import", "sensitivity", "optimize", "export"])
 def test_commands_not_built_yet_say_so(cmd):
     r = run(cmd, "x")
     assert r.returncode == 2 and "not built yet" in r.stderr

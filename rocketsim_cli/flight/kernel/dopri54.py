@@ -5,7 +5,7 @@ import math
 import numpy as np
 
 from rocketsim_cli.flight.kernel.forces import NDIAG, derivatives
-from rocketsim_cli.flight.kernel.jit import njit
+from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import NSTATE
 
 C2, C3, C4, C5 = 0.2, 0.3, 0.8, 8.0 / 9.0
@@ -21,28 +21,29 @@ D5, D6, D7 = 701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0, 69997
 
 
 @njit
-def step(m, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm, rtol, atol):
+def step(P, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm,
+         rtol, atol):
     """One step from (t, y) with k[0] = f(t, y) already known. Fills ynew, k[6] = f(t+h, ynew) and the dense
     coefficients ``cont`` (5, NSTATE). Returns the scaled error norm."""
     n = NSTATE
     for i in range(n):
         ytmp[i] = y[i] + h * A21 * k[0, i]
-    derivatives(m, t + C2 * h, ytmp, phase, seg, cfg, cda, k[1], diag, prop, atm)
+    derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, t + C2 * h, ytmp, phase, seg, cfg, cda, k[1], diag, prop, atm)
     for i in range(n):
         ytmp[i] = y[i] + h * (A31 * k[0, i] + A32 * k[1, i])
-    derivatives(m, t + C3 * h, ytmp, phase, seg, cfg, cda, k[2], diag, prop, atm)
+    derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, t + C3 * h, ytmp, phase, seg, cfg, cda, k[2], diag, prop, atm)
     for i in range(n):
         ytmp[i] = y[i] + h * (A41 * k[0, i] + A42 * k[1, i] + A43 * k[2, i])
-    derivatives(m, t + C4 * h, ytmp, phase, seg, cfg, cda, k[3], diag, prop, atm)
+    derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, t + C4 * h, ytmp, phase, seg, cfg, cda, k[3], diag, prop, atm)
     for i in range(n):
         ytmp[i] = y[i] + h * (A51 * k[0, i] + A52 * k[1, i] + A53 * k[2, i] + A54 * k[3, i])
-    derivatives(m, t + C5 * h, ytmp, phase, seg, cfg, cda, k[4], diag, prop, atm)
+    derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, t + C5 * h, ytmp, phase, seg, cfg, cda, k[4], diag, prop, atm)
     for i in range(n):
         ytmp[i] = y[i] + h * (A61 * k[0, i] + A62 * k[1, i] + A63 * k[2, i] + A64 * k[3, i] + A65 * k[4, i])
-    derivatives(m, t + h, ytmp, phase, seg, cfg, cda, k[5], diag, prop, atm)
+    derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, t + h, ytmp, phase, seg, cfg, cda, k[5], diag, prop, atm)
     for i in range(n):
         ynew[i] = y[i] + h * (A71 * k[0, i] + A73 * k[2, i] + A74 * k[3, i] + A75 * k[4, i] + A76 * k[5, i])
-    derivatives(m, t + h, ynew, phase, seg, cfg, cda, k[6], diag, prop, atm)
+    derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, t + h, ynew, phase, seg, cfg, cda, k[6], diag, prop, atm)
     err = 0.0
     for i in range(n):
         e = h * (E1 * k[0, i] + E3 * k[2, i] + E4 * k[3, i] + E5 * k[4, i] + E6 * k[5, i] + E7 * k[6, i])

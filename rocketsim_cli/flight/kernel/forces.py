@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, segment_rows
-from rocketsim_cli.flight.kernel.jit import njit
+from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
     A_MU, A_RHO, A_SOUND, A_WE, A_WN, IA, IAD, IVX, IVY, IVZ, IX, IY, IZ, NATM, NPROP, P_AREF, P_CM, P_CNA, P_CP,
     P_DAMP, P_IDOT, P_INERTIA, P_MASS, P_MDOT, P_THRUST, P_XNOZ, PH_DESCENT, PH_RAIL, PR_ATTITUDE, PR_DMACH, PR_DRE,
@@ -27,21 +27,22 @@ NDIAG = 20
 
 
 @njit
-def gravity(m, z):
-    p = m.params
-    if p[PR_GCONST] > 0.5:
-        return 9.80665
-    r = p[PR_R0] + z
-    return p[PR_MU] / (r * r)  # eq. 3.34
+def derivatives_m(m, t, y, phase, seg, cfg, cda, dy, diag, prop, atm):
+    """derivatives() taking the whole KernelModel (for tests and one-off calls, not the hot path)."""
+    derivatives(m.params, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.k_ind,
+                t, y, phase, seg, cfg, cda, dy, diag, prop, atm)
 
 
-@njit
-def derivatives(m, t, y, phase, seg, cfg, cda, dy, diag, prop, atm):
-    """dy/dt of the state y in ``phase``; diagnostics into ``diag``. ``prop`` and ``atm`` are work arrays."""
-    p = m.params
-    segment_rows(m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, seg, t, prop)
+@njit_inline
+def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind,
+                t, y, phase, seg, cfg, cda, dy, diag, prop, atm):
+    """dy/dt of the state y in ``phase``; diagnostics into ``diag``. ``prop`` and ``atm`` are work arrays.
+
+    The model's arrays come one by one, taken out of the KernelModel once per flight: reading them from
+    the tuple inside the step loop costs a reference-count update per array and per call (~300 ns)."""
+    segment_rows(seg_off, seg_n, seg_dt, prop_t, props, seg, t, prop)
     z = y[IZ]
-    atmosphere_rows(m.atm, p[PR_H0], p[PR_DU], z, atm)
+    atmosphere_rows(atm_t, p[PR_H0], p[PR_DU], z, atm)
     rho = atm[A_RHO]
     mass = prop[P_MASS]
     vx, vy, vz = y[IVX], y[IVY], y[IVZ]
@@ -80,8 +81,8 @@ def derivatives(m, t, y, phase, seg, cfg, cda, dy, diag, prop, atm):
     mach = speed_for_cd / sound if sound > 0 else 0.0
     re_unit = rho * speed_for_cd / atm[A_MU] if atm[A_MU] > 0 else 0.0
     alpha = y[IA]
-    cd = (drag_table(m.cd, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
-          + m.k_ind[cfg] * alpha * alpha)  # eq. 4.55 as k alpha^2
+    cd = (drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
+          + k_ind[cfg] * alpha * alpha)  # eq. 4.55 as k alpha^2
     q = 0.5 * rho * vair * vair
     dy[IX] = vx
     dy[IY] = vy

@@ -13,12 +13,12 @@ import numpy as np
 
 from rocketsim_cli.flight.kernel.dopri54 import dense, step
 from rocketsim_cli.flight.kernel.forces import NDIAG, derivatives
-from rocketsim_cli.flight.kernel.interp import atmosphere
-from rocketsim_cli.flight.kernel.jit import njit
+from rocketsim_cli.flight.kernel.interp import atmosphere_rows
+from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
     A_RHO, A_WE, A_WN, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT,
     IA, IAD, IVX, IVY, IVZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_EL_X, PR_EL_Y,
-    PR_EL_Z, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
+    PR_EL_Z, PR_DU, PR_H0, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
     ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, TR_ALTITUDE, TR_APOGEE, TR_DYNQ, TR_MOTOR, TR_TIME,
 )
 
@@ -28,29 +28,28 @@ NSE_FIXED = 4
 INF = 1e300
 
 
-@njit
-def _dynamic_pressure(m, y, atm):
-    atmosphere(m, y[IZ], atm)
+@njit_inline
+def _dynamic_pressure(p, atm_t, y, atm):
+    atmosphere_rows(atm_t, p[PR_H0], p[PR_DU], y[IZ], atm)
     ux = y[IVX] - atm[A_WE]
     uy = y[IVY] - atm[A_WN]
     uz = y[IVZ]
     return 0.5 * atm[A_RHO] * (ux * ux + uy * uy + uz * uz)
 
 
-@njit
-def _event_values(m, y, phase, apogee_found, rail_exited, dev_armed, r0, g, atm):
+@njit_inline
+def _event_values(p, atm_t, dev_trigger, dev_value, y, r0, g, atm):
     """Values of every state-event function at state y (a crossing of zero, in the stated direction)."""
-    p = m.params
     ex, ey, ez = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
     g[SE_RAIL_EXIT] = (y[IX] - r0[0]) * ex + (y[IY] - r0[1]) * ey + (y[IZ] - r0[2]) * ez - p[PR_RAIL_LEN]
     g[SE_RAIL_STALL] = y[IVX] * ex + y[IVY] * ey + y[IVZ] * ez
     g[SE_APOGEE] = y[IVZ]
     g[SE_LANDING] = y[IZ]
-    for d in range(m.dev_trigger.shape[0]):
-        if m.dev_trigger[d] == TR_ALTITUDE:
-            g[NSE_FIXED + d] = y[IZ] - m.dev_value[d]
-        elif m.dev_trigger[d] == TR_DYNQ:
-            g[NSE_FIXED + d] = m.dev_value[d] - _dynamic_pressure(m, y, atm)
+    for d in range(dev_trigger.shape[0]):
+        if dev_trigger[d] == TR_ALTITUDE:
+            g[NSE_FIXED + d] = y[IZ] - dev_value[d]
+        elif dev_trigger[d] == TR_DYNQ:
+            g[NSE_FIXED + d] = dev_value[d] - _dynamic_pressure(p, atm_t, y, atm)
         else:
             g[NSE_FIXED + d] = 1.0
 
@@ -92,13 +91,18 @@ def _alpha_from(v, w_e, w_n):
 def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
     """Fly from the lift-off state y0 at params[PR_T0]. Returns (status, n_out, n_ev)."""
     p = m.params
+    SO, SN, SD, PT, PR, AT, CD, KI = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.k_ind
+    DT, DV = m.dev_trigger, m.dev_value
+    DD, DC = m.dev_delay, m.dev_cda
+    ST0, ST1, SC = m.seg_t0, m.seg_t1, m.seg_cfg
+    GT, GE, GN = m.gust_t, m.gust_e, m.gust_n
     t = p[PR_T0]
     tmax = p[PR_TMAX]
     rtol, atol = p[PR_RTOL], p[PR_ATOL]
     hmax = p[PR_HMAX]
     hfix = p[PR_HFIX]
     dt_out = p[PR_OUTDT]
-    ndev = m.dev_trigger.shape[0]
+    ndev = DT.shape[0]
     nse = NSE_FIXED + ndev
     cap = out_t.shape[0]
     cap_ev = ev_t.shape[0]
@@ -117,11 +121,11 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     gm = np.empty(nse)
     r0 = y0[:3].copy()
 
-    nseg = m.seg_t0.shape[0]
+    nseg = ST0.shape[0]
     seg = 0
-    while seg < nseg - 1 and m.seg_t1[seg] <= t:
+    while seg < nseg - 1 and ST1[seg] <= t:
         seg += 1
-    cfg = m.seg_cfg[seg]
+    cfg = SC[seg]
     phase = PH_RAIL if p[PR_RAIL_LEN] > 0.0 else PH_FREE
     cda = 0.0
     apogee_found = False
@@ -130,10 +134,10 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     dev_done = np.zeros(ndev, dtype=np.bool_)
     dev_armed = np.zeros(ndev, dtype=np.bool_)
     for d in range(ndev):
-        if m.dev_trigger[d] == TR_TIME or m.dev_trigger[d] == TR_MOTOR:
-            dev_sched[d] = m.dev_value[d] + m.dev_delay[d]
+        if DT[d] == TR_TIME or DT[d] == TR_MOTOR:
+            dev_sched[d] = DV[d] + DD[d]
     gi = 0
-    while gi < m.gust_t.shape[0] and m.gust_t[gi] <= t:
+    while gi < GT.shape[0] and GT[gi] <= t:
         gi += 1
 
     n_out = 0
@@ -152,7 +156,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     n_ev = 1
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
 
-    derivatives(m, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+    derivatives(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
     h = hfix if hfix > 0 else min(1e-3, hmax)
     err_old = 1e-4  # PI step control (Gustafsson; Hairer's DOPRI5 uses beta = 0.04)
     rejected = False
@@ -168,13 +172,13 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 n_ev += 1
             break
         t_evt = tmax
-        if m.seg_t1[seg] < t_evt:
-            t_evt = m.seg_t1[seg]
+        if ST1[seg] < t_evt:
+            t_evt = ST1[seg]
         for d in range(ndev):
             if not dev_done[d] and dev_sched[d] < t_evt:
                 t_evt = dev_sched[d]
-        if gi < m.gust_t.shape[0] and m.gust_t[gi] < t_evt:
-            t_evt = m.gust_t[gi]
+        if gi < GT.shape[0] and GT[gi] < t_evt:
+            t_evt = GT[gi]
         hit_time_event = False
         hstep = hfix if hfix > 0 else h
         if hstep > hmax:
@@ -185,7 +189,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         if hstep <= 0.0:
             hstep = 0.0
         if hstep > 0.0:
-            err = step(m, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm, rtol, atol)
+            err = step(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm, rtol, atol)
         else:
             err = 0.0
             for i in range(NSTATE):
@@ -212,8 +216,8 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             status = ST_NOT_FINITE
             break
         # state events inside the accepted step
-        _event_values(m, y, phase, apogee_found, rail_exited, dev_armed, r0, g0, atm)
-        _event_values(m, ynew, phase, apogee_found, rail_exited, dev_armed, r0, g1, atm)
+        _event_values(p, AT, DT, DV, y, r0, g0, atm)
+        _event_values(p, AT, DT, DV, ynew, r0, g1, atm)
         best = -1
         best_theta = 2.0
         for j in range(nse):
@@ -231,7 +235,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 if (b - a) * hstep < 1e-11:
                     break
                 dense(cont, theta, yev)
-                _event_values(m, yev, phase, apogee_found, rail_exited, dev_armed, r0, gm, atm)
+                _event_values(p, AT, DT, DV, yev, r0, gm, atm)
                 fm = gm[j]
                 if (fm > 0.0) == (fa > 0.0) and fm != 0.0:
                     a, fa = theta, fm
@@ -278,7 +282,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         if best == SE_RAIL_EXIT:
             phase = PH_FREE
             rail_exited = True
-            atmosphere(m, y[IZ], atm)
+            atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
             y[IA] = _alpha_from(y[IVX:IVZ + 1], atm[A_WE], atm[A_WN])  # eq. 2.2 at rail exit
             y[IAD] = 0.0
             ev_code = EV_RAIL_EXIT
@@ -289,9 +293,9 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             apogee_found = True
             ev_code = EV_APOGEE
             for d in range(ndev):
-                if m.dev_trigger[d] == TR_APOGEE and not dev_done[d]:
-                    dev_sched[d] = t + m.dev_delay[d]
-                elif m.dev_trigger[d] == TR_ALTITUDE or m.dev_trigger[d] == TR_DYNQ:
+                if DT[d] == TR_APOGEE and not dev_done[d]:
+                    dev_sched[d] = t + DD[d]
+                elif DT[d] == TR_ALTITUDE or DT[d] == TR_DYNQ:
                     dev_armed[d] = True
         elif best == SE_LANDING:
             ev_code = EV_LANDING
@@ -300,7 +304,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         elif best >= NSE_FIXED:
             d = best - NSE_FIXED
             dev_armed[d] = False
-            dev_sched[d] = t + m.dev_delay[d]
+            dev_sched[d] = t + DD[d]
         if ev_code >= 0:
             if n_ev < cap_ev:
                 ev_t[n_ev] = t
@@ -311,19 +315,19 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         # time events at t (after a state event too: a deployment scheduled with no delay)
         if hit_time_event and best < 0:
             restart = True
-            if seg < nseg - 1 and t >= m.seg_t1[seg] - 1e-12:
+            if seg < nseg - 1 and t >= ST1[seg] - 1e-12:
                 seg += 1
-                cfg = m.seg_cfg[seg]
+                cfg = SC[seg]
                 if n_ev < cap_ev:
                     ev_t[n_ev] = t
                     ev_kind[n_ev] = EV_SEGMENT
                     ev_info[n_ev] = seg
                     ev_y[n_ev, :] = y
                     n_ev += 1
-            while gi < m.gust_t.shape[0] and m.gust_t[gi] <= t + 1e-12:
+            while gi < GT.shape[0] and GT[gi] <= t + 1e-12:
                 if phase == PH_FREE:
-                    atmosphere(m, y[IZ], atm)
-                    y[IA] = _alpha_from(y[IVX:IVZ + 1], atm[A_WE] + m.gust_e[gi], atm[A_WN] + m.gust_n[gi])
+                    atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
+                    y[IA] = _alpha_from(y[IVX:IVZ + 1], atm[A_WE] + GE[gi], atm[A_WN] + GN[gi])
                     y[IAD] = 0.0
                 if n_ev < cap_ev:
                     ev_t[n_ev] = t
@@ -335,7 +339,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         for d in range(ndev):
             if not dev_done[d] and dev_sched[d] <= t + 1e-12:
                 dev_done[d] = True
-                cda += m.dev_cda[d]
+                cda += DC[d]
                 if phase != PH_RAIL:
                     phase = PH_DESCENT
                     y[IA] = 0.0
@@ -358,7 +362,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         if stop:
             break
         if restart:
-            derivatives(m, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+            derivatives(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
         else:
             for i in range(NSTATE):
                 k[0, i] = k[6, i]
@@ -382,7 +386,11 @@ def evaluate_outputs(m, out_t, out_y, out_phase, out_seg, out_cda, n, diag_out):
     diag = np.empty(NDIAG)
     prop = np.empty(NPROP)
     atm = np.empty(NATM)
+    p = m.params
+    SO, SN, SD, PT, PR, AT, CD, KI = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.k_ind
+    SC = m.seg_cfg
     for i in range(n):
         seg = out_seg[i]
-        derivatives(m, out_t[i], out_y[i], out_phase[i], seg, m.seg_cfg[seg], out_cda[i], dy, diag, prop, atm)
+        derivatives(p, SO, SN, SD, PT, PR, AT, CD, KI, out_t[i], out_y[i], out_phase[i], seg, SC[seg], out_cda[i],
+                    dy, diag, prop, atm)
         diag_out[i, :] = diag
