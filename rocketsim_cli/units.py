@@ -55,7 +55,12 @@ def to_si(value, dimension: str) -> float:
         return math.radians(v) if dimension == "angle" else v
     if not isinstance(value, str):
         raise UnitError(f"a {dimension} (number or string with units)")
-    text = value.strip()
+    return _parse_cached(value.strip(), dimension)
+
+
+@functools.lru_cache(maxsize=65536)
+def _parse_cached(text: str, dimension: str) -> float:
+    """Parsing with pint costs ~0.2 ms; configs and dispersion samples repeat the same strings."""
     try:
         return float(text) if dimension != "angle" else math.radians(float(text))
     except ValueError:

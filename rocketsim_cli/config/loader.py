@@ -194,6 +194,14 @@ def set_path(data: dict, key: PathKey, value) -> None:
     node[last] = value
 
 
+def _scalar(text: str):
+    """A --set value: a plain number directly (dispersion applies thousands), else YAML."""
+    try:
+        return float(text) if any(c in text for c in ".eE") else int(text)
+    except ValueError:
+        return yaml.safe_load(text) if text.strip() else ""
+
+
 def apply_overrides(doc: RawDocument, overrides: list[str]) -> RawDocument:
     """Apply ``path=value`` strings (values parsed as YAML scalars) before validation."""
     data = copy.deepcopy(doc.data)
@@ -205,7 +213,7 @@ def apply_overrides(doc: RawDocument, overrides: list[str]) -> RawDocument:
             continue
         try:
             key = parse_set_path(m[1])
-            value = yaml.safe_load(m[2]) if m[2].strip() else ""
+            value = _scalar(m[2])
             set_path(data, key, value)
         except (KeyError, ValueError, yaml.YAMLError) as exc:
             issues.append(ConfigIssue("--set", None, None, m[1], "an existing config path", str(exc)))

@@ -6,7 +6,7 @@ from typing import Literal
 
 from pydantic import model_validator
 
-from rocketsim_cli.config.models.base import Field, Model
+from rocketsim_cli.config.models.base import Field, Length, Model
 
 
 class Distribution(Model):
@@ -30,9 +30,26 @@ class Distribution(Model):
         return self
 
 
+class RecoveryArea(Model):
+    """Where the rocket may land: a circle about the pad or a polygon, for the probability of landing outside."""
+
+    radius: Length | None = Field(None, gt=0, description="radius about the launch site [m]")
+    polygon: list[tuple[float, float]] | None = Field(None, description="[[east m, north m], ...] around the site")
+    polygon_latlon: list[tuple[float, float]] | None = Field(None, description="[[latitude, longitude] deg, ...]")
+
+    @model_validator(mode="after")
+    def _one(self):
+        if sum(x is not None for x in (self.radius, self.polygon, self.polygon_latlon)) != 1:
+            raise ValueError("expected exactly one of radius, polygon or polygon_latlon")
+        return self
+
+
 class Dispersion(Model):
     runs: int = Field(1000, ge=1, le=10_000_000, description="number of Monte Carlo samples")
     seed: int = Field(0, ge=0, description="master seed; per-sample seeds derive from it and the sample index")
     mode: Literal["monte_carlo", "factorial"] = Field("monte_carlo", description="random draws, or every combination "
                                                                                  "of the given values (eq. 7.1)")
     parameters: dict[str, Distribution] = Field(default_factory=dict, description="config path -> distribution")
+    recovery_area: RecoveryArea | None = Field(None, description="the area the rocket must land in")
+    one_at_a_time_samples: int = Field(20, ge=2, le=100000, description="samples per parameter for "
+                                                                        "`rocketsim sensitivity` (Table 7.3: 20)")

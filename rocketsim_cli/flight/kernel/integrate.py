@@ -26,6 +26,7 @@ from rocketsim_cli.flight.kernel.layout import (
 SE_RAIL_EXIT, SE_RAIL_STALL, SE_APOGEE, SE_LANDING = 0, 1, 2, 3
 NSE_FIXED = 4
 INF = 1e300
+FAC_MAX = 5.0  # largest step growth
 
 
 @njit_inline
@@ -369,7 +370,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         if hfix <= 0.0 and hstep > 0.0:
             e = max(err, 1e-10)
             fac = 0.9 * e ** -0.17 * err_old ** 0.04  # PI controller: exponents 0.2 - 0.75 beta and beta
-            fac = min(1.0 if rejected else 5.0, max(0.2, fac))
+            fac = min(1.0 if rejected else FAC_MAX, max(0.2, fac))
             err_old = max(err, 1e-4)
             rejected = False
             if best >= 0 or (hit_time_event and hstep < h):

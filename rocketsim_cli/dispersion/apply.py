@@ -1,0 +1,93 @@
+"""A sample -> a flight model, rebuilding only what the sample changed.
+
+- wind and gust paths: only the wind columns of the altitude table (and the gust arrays) are recomputed;
+- atmosphere paths: the environment tables are rebuilt, the rocket is kept;
+- rail paths and `rocket.drag.scale`: kernel parameters and the drag tables' factor;
+- anything else (geometry, masses, motors): the whole model is rebuilt.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from rocketsim_cli.flight.kernel import layout as L
+
+
+def _kind(path: str) -> str:
+    if path.startswith(("environment.wind", "environment.gusts")):
+        return "wind"
+    if path.startswith(("environment.atmosphere", "environment.date", "environment.month")):
+        return "atmosphere"
+    if path.startswith("site.rail.") or path == "rocket.drag.scale":
+        return "scalar"
+    return "rebuild"
+
+
+class ModelFactory:
+    """Holds the base document and model; makes the model of each sample."""
+
+    def __init__(self, doc, library=None):
+        from rocketsim_cli.config.issues import validate
+        from rocketsim_cli.flight.build import build_flight_model
+
+        self.doc = doc
+        self.library = library
+        self.base_cfg = validate(doc)
+        self.base = build_flight_model(self.base_cfg, library)
+
+    def config_for(self, overrides: list[str]):
+        from rocketsim_cli.config.issues import validate
+        from rocketsim_cli.config.loader import apply_overrides
+
+        return validate(apply_overrides(self.doc, overrides))
+
+    def model_for(self, overrides: list[str], paths: list[str]):
+        from rocketsim_cli.flight.build import _gust_arrays, _liftoff_time, build_flight_model
+        from rocketsim_cli.flight.build_environment import build_environment, wind_model
+
+        cfg = self.config_for(overrides)
+        kinds = {_kind(p) for p in paths}
+        if "rebuild" in kinds:
+            return build_flight_model(cfg, self.library)
+        base = self.base
+        km = base.kernel
+        env = base.environment
+        if "atmosphere" in kinds:
+            env = build_environment(cfg)
+            atm = np.empty_like(km.atm)
+            for col, arr in ((L.A_T, env.temperature_k), (L.A_P, env.pressure_pa), (L.A_RHO, env.density_kgm3),
+                             (L.A_SOUND, env.sound_speed_mps), (L.A_MU, env.viscosity_pas),
+                             (L.A_WE, env.wind_east_mps), (L.A_WN, env.wind_north_mps)):
+                atm[:, col] = arr
+            km = km._replace(atm=atm)
+        elif "wind" in kinds:
+            wind, _ = wind_model(cfg)
+            atm = km.atm.copy()
+            if wind is None:
+                atm[:, L.A_WE] = 0.0
+                atm[:, L.A_WN] = 0.0
+            else:
+                e, n = wind.vector(env.height_m)
+                atm[:, L.A_WE] = e
+                atm[:, L.A_WN] = n
+            gt, ge, gn = _gust_arrays(cfg, env)
+            km = km._replace(atm=atm, gust_t=gt, gust_e=ge, gust_n=gn)
+        liftoff = base.liftoff_s
+        if "scalar" in kinds:
+            p = km.params.copy()
+            rail = cfg.site.rail
+            el, az = rail.elevation, rail.azimuth
+            p[L.PR_RAIL_LEN] = rail.length
+            p[L.PR_EL_X], p[L.PR_EL_Y], p[L.PR_EL_Z] = (math.cos(el) * math.sin(az), math.cos(el) * math.cos(az),
+                                                        math.sin(el))
+            p[L.PR_ELEV] = el
+            liftoff = _liftoff_time(base.assembly, math.sin(el))
+            p[L.PR_T0] = liftoff
+            cd = km.cd
+            if cfg.rocket.drag.scale != self.base_cfg.rocket.drag.scale:
+                cd = km.cd * (cfg.rocket.drag.scale / self.base_cfg.rocket.drag.scale)
+            km = km._replace(params=p, cd=cd)
+        return dataclasses.replace(base, kernel=km, liftoff_s=liftoff)

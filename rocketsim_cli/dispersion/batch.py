@@ -1,0 +1,171 @@
+"""Run a dispersion: chunks over an executor (serial, local processes, Dask), a checkpoint, statistics."""
+
+from __future__ import annotations
+
+import math
+import multiprocessing
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from rocketsim_cli.dispersion import stats
+from rocketsim_cli.dispersion.run import FIELDS, ChunkResult, run_chunk
+from rocketsim_cli.dispersion.sampling import factorial_values, parameters_of
+from rocketsim_cli.errors import ConfigError, ConfigIssue
+
+CHUNK = 40
+CHECKPOINT_EVERY_S = 5.0
+
+
+@dataclass
+class DispersionResult:
+    name: str
+    runs: int
+    seed: int
+    parameters: list  # Parameter
+    values: np.ndarray  # (runs, len(FIELDS))
+    drawn: np.ndarray  # (runs, n_params)
+    status: list[str]
+    elapsed_s: float
+    executor: str
+    statistics: dict = field(default_factory=dict)
+
+    @property
+    def failures(self) -> list[tuple[int, str]]:
+        return [(i, s) for i, s in enumerate(self.status) if s != "ok"]
+
+    def column(self, name: str) -> np.ndarray:
+        return self.values[:, FIELDS.index(name)]
+
+
+def _tasks(doc, spec, params, runs, table, chunk, motors, fail_index=None):
+    base = {"doc": doc.data, "path": str(doc.path) if doc.path else None, "params": params, "seed": spec.seed,
+            "table": table, "motors": list(motors), "fail_index": fail_index}
+    return [dict(base, indices=list(range(a, min(a + chunk, runs)))) for a in range(0, runs, chunk)]
+
+
+def _local_pool(workers):
+    ctx = multiprocessing.get_context("fork") if "fork" in multiprocessing.get_all_start_methods() else None
+    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+
+
+def _run_processes(tasks, workers):
+    pending = {i: t for i, t in enumerate(tasks)}
+    for attempt in range(3):
+        try:
+            with _local_pool(workers) as pool:
+                futs = {pool.submit(run_chunk, t): i for i, t in pending.items()}
+                for fut in as_completed(futs):
+                    i = futs[fut]
+                    res = fut.result()
+                    del pending[i]
+                    yield res
+            return
+        except BrokenProcessPool:
+            if attempt == 2:
+                raise
+            continue  # a worker died: its chunks (still pending) go to a new pool
+
+
+def _run_dask(tasks, scheduler, local, workers):
+    from rocketsim_cli.dispersion.dask_executor import dask_map
+
+    yield from dask_map(tasks, scheduler, local, workers)
+
+
+def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers=None, scheduler=None,
+                   checkpoint: Path | None = None, resume=False, progress=None, motors=(), fail_index=None,
+                   chunk=CHUNK) -> DispersionResult:
+    spec = cfg.dispersion
+    if spec is None:
+        raise ConfigError([ConfigIssue(str(doc.path), None, None, "dispersion", "a dispersion: section",
+                                       "none")])
+    if seed is not None:
+        spec = spec.model_copy(update={"seed": seed})
+    params = parameters_of(spec)
+    table = None
+    if spec.mode == "factorial":
+        table = factorial_values(params)
+        runs = len(table)
+    runs = runs or spec.runs
+    workers = workers or os.cpu_count() or 1
+    values = np.full((runs, len(FIELDS)), np.nan)
+    drawn = np.full((runs, len(params)), np.nan)
+    status = [""] * runs
+    done = np.zeros(runs, bool)
+    if resume and checkpoint is not None and checkpoint.exists():
+        values, drawn, status, done = _read_checkpoint(checkpoint, runs, len(params), spec.seed)
+    tasks = [t for t in _tasks(doc, spec, params, runs, table, chunk, motors, fail_index)
+             if not done[t["indices"]].all()]
+    t0 = time.perf_counter()
+    if executor == "serial":
+        stream = (run_chunk(t) for t in tasks)
+    elif executor == "dask":
+        stream = _run_dask(tasks, scheduler, scheduler is None, workers)
+    else:
+        stream = _run_processes(tasks, workers)
+    last_ck = time.perf_counter()
+    for res in stream:
+        _store(res, values, drawn, status, done)
+        if progress is not None:
+            progress(int(done.sum()), runs)
+        if checkpoint is not None and time.perf_counter() - last_ck > CHECKPOINT_EVERY_S:
+            _write_checkpoint(checkpoint, values, drawn, status, done, spec.seed)
+            last_ck = time.perf_counter()
+    elapsed = time.perf_counter() - t0
+    if checkpoint is not None:
+        _write_checkpoint(checkpoint, values, drawn, status, done, spec.seed)
+    result = DispersionResult(cfg.name or cfg.rocket.name, runs, spec.seed, params, values, drawn, status, elapsed,
+                              executor)
+    result.statistics = statistics_of(result, spec)
+    return result
+
+
+def _store(res: ChunkResult, values, drawn, status, done):
+    values[res.indices] = res.values
+    drawn[res.indices] = res.drawn
+    for i, s in zip(res.indices, res.status):
+        status[int(i)] = s
+    done[res.indices] = True
+
+
+def statistics_of(result: DispersionResult, spec) -> dict:
+    e, n = result.column("landing_east_m"), result.column("landing_north_m")
+    out = {"landing": stats.landing_statistics(e, n), "summary": stats.summary_stats(result.values, FIELDS),
+           "failures": len(result.failures)}
+    area = getattr(spec, "recovery_area", None)
+    if area is not None and np.isfinite(e).any():
+        ok = np.isfinite(e)
+        poly = area.polygon
+        out["outside_recovery_area"] = stats.outside_probability(e[ok], n[ok], area.radius, poly)
+    return out
+
+
+def _write_checkpoint(path: Path, values, drawn, status, done, seed):
+    import h5py
+
+    from rocketsim_cli.io.atomic import atomic_path
+
+    with atomic_path(path) as tmp:
+        with h5py.File(tmp, "w") as f:
+            f.attrs["seed"] = seed
+            f["values"] = values
+            f["drawn"] = drawn
+            f["status"] = np.array(status, dtype=h5py.string_dtype())
+            f["done"] = done
+
+
+def _read_checkpoint(path: Path, runs, nparams, seed):
+    import h5py
+
+    with h5py.File(path, "r") as f:
+        if f["values"].shape[0] != runs or f["drawn"].shape[1] != nparams or int(f.attrs["seed"]) != seed:
+            raise ConfigError([ConfigIssue(str(path), None, None, "--resume", "a checkpoint of the same runs, "
+                                           "parameters and seed", "a different dispersion")])
+        status = [s.decode() if isinstance(s, bytes) else s for s in f["status"][()]]
+        return f["values"][()], f["drawn"][()], status, f["done"][()].astype(bool)

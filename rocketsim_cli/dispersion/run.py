@@ -1,0 +1,126 @@
+"""Fly many samples: chunks, per-sample status and reason, executors, checkpoint and resume.
+
+Per sample only the summary is kept (memory stays flat in the number of runs): the kernel samples its
+output once a second plus at every event (burnouts, rail exit, apogee, deployments, landing), which is
+where the summary quantities are taken.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from rocketsim_cli.flight.kernel import layout as L
+
+FIELDS = ("apogee_m", "apogee_time_s", "landing_east_m", "landing_north_m", "landing_time_s", "landing_distance_m",
+          "descent_speed_mps", "rail_exit_speed_mps", "max_speed_mps")
+LEAN_OUTPUT_DT_S = 1.0
+STATUS_OK = "ok"
+
+
+@dataclass
+class ChunkResult:
+    indices: np.ndarray
+    values: np.ndarray  # (n, len(FIELDS)), nan where a sample failed
+    drawn: np.ndarray  # (n, n_params)
+    status: list[str]  # "ok" or the reason
+
+
+class _Buffers:
+    def __init__(self, cap: int, ncap: int = 256):
+        self.cap, self.ncap = cap, ncap
+        self.out_t = np.empty(cap)
+        self.out_y = np.empty((cap, L.NSTATE))
+        self.out_phase = np.empty(cap, np.int64)
+        self.out_seg = np.empty(cap, np.int64)
+        self.out_cda = np.empty(cap)
+        self.ev_t = np.empty(ncap)
+        self.ev_kind = np.empty(ncap, np.int64)
+        self.ev_info = np.empty(ncap, np.int64)
+        self.ev_y = np.empty((ncap, L.NSTATE))
+
+
+def lean_flight(model, buffers: _Buffers | None = None):
+    """(values per FIELDS, status) of one model with sparse outputs."""
+    from rocketsim_cli.flight.kernel.integrate import integrate
+
+    km = model.kernel
+    p = km.params.copy()
+    p[L.PR_OUTDT] = LEAN_OUTPUT_DT_S
+    km = km._replace(params=p)
+    cap = int(model.max_time_s / LEAN_OUTPUT_DT_S) + 64 + 4 * len(km.seg_t0) + 8 * (len(km.dev_trigger) + len(km.gust_t))
+    b = buffers if buffers is not None and buffers.cap >= cap else _Buffers(cap)
+    status, n, ne = integrate(km, model.y0, b.out_t, b.out_y, b.out_phase, b.out_seg, b.out_cda, b.ev_t, b.ev_kind,
+                              b.ev_info, b.ev_y)
+    kinds = b.ev_kind[:ne]
+    vals = np.full(len(FIELDS), np.nan)
+
+    def ev(kind):
+        idx = np.flatnonzero(kinds == kind)
+        return (b.ev_t[idx[0]], b.ev_y[idx[0]]) if len(idx) else (None, None)
+
+    t_apo, y_apo = ev(L.EV_APOGEE)
+    t_land, y_land = ev(L.EV_LANDING)
+    _, y_rail = ev(L.EV_RAIL_EXIT)
+    if y_apo is not None:
+        vals[0], vals[1] = y_apo[L.IZ], t_apo
+    if y_land is not None:
+        vals[2], vals[3], vals[4] = y_land[L.IX], y_land[L.IY], t_land
+        vals[5] = math.hypot(y_land[L.IX], y_land[L.IY])
+        vals[6] = abs(y_land[L.IVZ])
+    if y_rail is not None:
+        vals[7] = float(np.linalg.norm(y_rail[L.IVX:L.IVZ + 1]))
+    v = b.out_y[:n, L.IVX:L.IVZ + 1]
+    vals[8] = float(np.sqrt((v * v).sum(axis=1)).max()) if n else np.nan
+    return vals, (STATUS_OK if status == L.ST_LANDED else L.STATUS_TEXT[int(status)])
+
+
+# ------------------------------------------------------------------ workers
+
+_FACTORY_CACHE: dict = {}
+
+
+def _factory(doc_data: dict, doc_path: str | None, extra_motors: tuple):
+    import json
+
+    from rocketsim_cli.config.loader import RawDocument
+    from rocketsim_cli.dispersion.apply import ModelFactory
+    from rocketsim_cli.propulsion.library import MotorLibrary
+
+    key = (json.dumps(doc_data, sort_keys=True, default=str), extra_motors)
+    if key not in _FACTORY_CACHE:
+        _FACTORY_CACHE.clear()
+        cfg_motors = list(doc_data.get("motors", []))
+        _FACTORY_CACHE[key] = ModelFactory(RawDocument(doc_data, {}, doc_path),
+                                           MotorLibrary(cfg_motors + list(extra_motors)))
+    return _FACTORY_CACHE[key]
+
+
+def run_chunk(task: dict) -> ChunkResult:
+    """Fly the samples of one chunk. ``task``: doc, path, params, seed, mode, indices, factorial table."""
+    from rocketsim_cli.dispersion.sampling import overrides_for, sample_values
+    from rocketsim_cli.errors import RocketsimError
+
+    fac = _factory(task["doc"], task["path"], tuple(task.get("motors", ())))
+    params = task["params"]
+    paths = [p.path for p in params]
+    idx = np.asarray(task["indices"], np.int64)
+    values = np.full((len(idx), len(FIELDS)), np.nan)
+    drawn = np.empty((len(idx), len(params)))
+    status = []
+    buffers = _Buffers(20000)
+    for j, i in enumerate(idx):
+        x = task["table"][i] if task["table"] is not None else sample_values(params, task["seed"], int(i))
+        drawn[j] = x
+        try:
+            model = fac.model_for(overrides_for(params, x), paths)
+            vals, st = lean_flight(model, buffers)
+        except RocketsimError as exc:
+            vals, st = np.full(len(FIELDS), np.nan), f"{type(exc).__name__}: {str(exc).splitlines()[0]}"
+        if task.get("fail_index") is not None and int(i) == task["fail_index"]:
+            vals, st = np.full(len(FIELDS), np.nan), "forced failure (test)"
+        values[j] = vals
+        status.append(st)
+    return ChunkResult(idx, values, drawn, status)

@@ -1,0 +1,141 @@
+"""Draws per sample from (master seed, sample index): the same samples whatever the executor or worker count.
+
+Each sample has its own generator, ``SeedSequence(seed, spawn_key=(index,))``; parameters are drawn in
+sorted path order. A value keeps the unit of its distribution's parameters: N("4.3 m/s", "1 m/s") draws
+"5.02 m/s", which the config's validator converts like any value written in a file.
+"""
+
+from __future__ import annotations
+
+import functools
+import itertools
+import math
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from rocketsim_cli.errors import ConfigError, ConfigIssue
+
+_NUM_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*)$")
+
+
+def split_quantity(value) -> tuple[float, str]:
+    """'4.3 m/s' -> (4.3, 'm/s'); 4.3 -> (4.3, '')."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return float(value), ""
+    m = _NUM_UNIT.match(str(value))
+    if not m:
+        raise ValueError(f"not a number with a unit: {value!r}")
+    return float(m[1]), m[2].strip()
+
+
+def _common_unit(path: str, values: list) -> tuple[list[float], str]:
+    nums, units = zip(*(split_quantity(v) for v in values))
+    given = {u for u in units if u}
+    if len(given) > 1:
+        from rocketsim_cli.units import _registry
+
+        ureg = _registry()
+        base = next(u for u in units if u)
+        try:
+            nums = [n if not u else ureg.Quantity(n, u).to(base).magnitude for n, u in zip(nums, units)]
+        except Exception:
+            raise ConfigError([ConfigIssue("dispersion", None, None, f"dispersion.parameters.{path}",
+                                           "parameters in one unit or compatible units", ", ".join(given))]) from None
+        return [float(n) for n in nums], base
+    return list(nums), (given.pop() if given else "")
+
+
+@dataclass(frozen=True)
+class Parameter:
+    path: str
+    kind: str
+    args: tuple  # numbers in `unit`
+    unit: str
+
+    def draw(self, rng: np.random.Generator) -> float:
+        a = self.args
+        if self.kind == "normal":
+            return float(rng.normal(a[0], a[1]))
+        if self.kind == "truncnormal":
+            mean, std, lo, hi = a
+            for _ in range(10000):
+                x = rng.normal(mean, std)
+                if lo <= x <= hi:
+                    return float(x)
+            return float(np.clip(mean, lo, hi))
+        if self.kind == "uniform":
+            return float(rng.uniform(a[0], a[1]))
+        if self.kind == "triangular":
+            return float(rng.triangular(a[0], a[1], a[2]))
+        if self.kind in ("choice", "values"):
+            return float(a[int(rng.integers(len(a)))])
+        raise ValueError(self.kind)
+
+    @property
+    def mean(self) -> float:
+        a = self.args
+        return {"normal": a[0], "truncnormal": a[0], "uniform": 0.5 * (a[0] + a[1]) if len(a) > 1 else 0.0,
+                "triangular": (a[0] + a[1] + a[2]) / 3.0}.get(self.kind, float(np.mean(a)))
+
+    def format(self, x: float):
+        """The value for the config: a plain number in the config's convention (SI, angles in degrees)."""
+        if not self.unit:
+            return float(x)
+        a, b, angle = _affine(self.unit)
+        return a * x + b if not angle else math.degrees(a * x + b)
+
+
+@functools.lru_cache(maxsize=256)
+def _affine(unit: str) -> tuple[float, float, bool]:
+    """SI value = a x + b for a number x in ``unit`` (b for offset units such as degC); angles in radians."""
+    from rocketsim_cli.units import _registry
+
+    ureg = _registry()
+    q1 = ureg.Quantity(1.0, unit)
+    angle = q1.dimensionless and q1.to_base_units().magnitude != 1.0 or unit in ("deg", "degree", "degrees", "rad")
+    if angle:
+        return float(q1.to("radian").magnitude), 0.0, True
+    base0 = ureg.Quantity(0.0, unit).to_base_units().magnitude
+    base1 = q1.to_base_units().magnitude
+    return float(base1 - base0), float(base0), False
+
+
+def parameters_of(spec) -> list[Parameter]:
+    out = []
+    for path in sorted(spec.parameters):
+        d = spec.parameters[path]
+        if d.distribution == "normal":
+            raw = [d.mean, d.std]
+        elif d.distribution == "truncnormal":
+            raw = [d.mean, d.std, d.low, d.high]
+        elif d.distribution == "uniform":
+            raw = [d.low, d.high]
+        elif d.distribution == "triangular":
+            raw = [d.low, d.mode, d.high]
+        else:
+            raw = list(d.values)
+        nums, unit = _common_unit(path, raw)
+        out.append(Parameter(path, d.distribution, tuple(nums), unit))
+    return out
+
+
+def sample_values(params: list[Parameter], seed: int, index: int) -> list[float]:
+    rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(index,)))
+    return [p.draw(rng) for p in params]
+
+
+def factorial_values(params: list[Parameter]) -> list[list[float]]:
+    """Every combination of the parameters' value lists (thesis eq. 7.1: N = prod N_i)."""
+    for p in params:
+        if p.kind not in ("values", "choice"):
+            raise ConfigError([ConfigIssue("dispersion", None, None, f"dispersion.parameters.{p.path}",
+                                           "a list of values (distribution: values) in factorial mode", p.kind)])
+    return [list(c) for c in itertools.product(*(p.args for p in params))]
+
+
+def overrides_for(params: list[Parameter], values: list[float]) -> list[str]:
+    """`--set`-style overrides for one sample."""
+    out = []
+    return [f"{p.path}={p.format(x)!r}" for p, x in zip(params, values)]

@@ -1,0 +1,50 @@
+"""Dispersion results to HDF5 (/dispersion/samples, landing, apogee, statistics) and a per-sample CSV."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+from rocketsim_cli import __version__
+from rocketsim_cli.io.atomic import atomic_path
+
+
+def write_dispersion_hdf5(result, path, config_text: str = "") -> None:
+    import h5py
+
+    from rocketsim_cli.dispersion.run import FIELDS
+
+    with atomic_path(path) as tmp:
+        with h5py.File(tmp, "w") as f:
+            f.attrs.update({"program": "rocketsim", "version": __version__, "name": result.name,
+                            "runs": result.runs, "seed": result.seed, "executor": result.executor,
+                            "elapsed_s": result.elapsed_s, "config": config_text,
+                            "statistics_json": json.dumps(result.statistics)})
+            g = f.create_group("dispersion")
+            s = g.create_group("samples")
+            for j, p in enumerate(result.parameters):
+                ds = s.create_dataset(p.path, data=result.drawn[:, j])
+                ds.attrs["units"] = p.unit or "config units"
+                ds.attrs["distribution"] = f"{p.kind}{p.args}"
+            per = g.create_group("per_sample")
+            for j, name in enumerate(FIELDS):
+                per.create_dataset(name, data=result.values[:, j])
+            g.create_dataset("landing", data=np.column_stack([result.column("landing_east_m"),
+                                                             result.column("landing_north_m")])).attrs["units"] = "m"
+            g.create_dataset("apogee", data=result.column("apogee_m")).attrs["units"] = "m"
+            g.create_dataset("status", data=np.array(result.status, dtype=h5py.string_dtype()))
+            fails = result.failures
+            g.create_dataset("failures", data=np.array([f"{i}: {s}" for i, s in fails], dtype=h5py.string_dtype()))
+
+
+def write_dispersion_csv(result, path) -> None:
+    from rocketsim_cli.dispersion.run import FIELDS
+
+    header = ["sample"] + [p.path for p in result.parameters] + list(FIELDS) + ["status"]
+    with atomic_path(path) as tmp:
+        with open(tmp, "w", newline="") as fh:
+            fh.write(",".join(header) + "\n")
+            for i in range(result.runs):
+                row = [str(i)] + [f"{x:.10g}" for x in result.drawn[i]] + [f"{x:.10g}" for x in result.values[i]]
+                fh.write(",".join(row) + "," + json.dumps(result.status[i]) + "\n")
