@@ -112,11 +112,11 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
     last_ck = time.perf_counter()
     for res in stream:
         _store(res, values, drawn, status, done)
-        if progress is not None:
-            progress(int(done.sum()), runs)
         if checkpoint is not None and time.perf_counter() - last_ck > CHECKPOINT_EVERY_S:
             _write_checkpoint(checkpoint, values, drawn, status, done, spec.seed)
             last_ck = time.perf_counter()
+        if progress is not None:
+            progress(int(done.sum()), runs)
     elapsed = time.perf_counter() - t0
     if checkpoint is not None:
         _write_checkpoint(checkpoint, values, drawn, status, done, spec.seed)

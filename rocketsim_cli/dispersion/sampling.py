@@ -76,8 +76,13 @@ class Parameter:
     @property
     def mean(self) -> float:
         a = self.args
-        return {"normal": a[0], "truncnormal": a[0], "uniform": 0.5 * (a[0] + a[1]) if len(a) > 1 else 0.0,
-                "triangular": (a[0] + a[1] + a[2]) / 3.0}.get(self.kind, float(np.mean(a)))
+        if self.kind in ("normal", "truncnormal"):
+            return float(a[0])
+        if self.kind == "uniform":
+            return 0.5 * (a[0] + a[1])
+        if self.kind == "triangular":
+            return (a[0] + a[1] + a[2]) / 3.0
+        return float(np.mean(a))
 
     def format(self, x: float):
         """The value for the config: a plain number in the config's convention (SI, angles in degrees)."""

@@ -107,7 +107,21 @@ def test_environment_json():
     assert recs[0]["stability"] == "neutral" and recs[0]["abl_depth_m"] > 100
 
 
-@pytest.mark.parametrize("cmd", ["dispersion", "plot", "import", "sensitivity", "optimize", "export"])
+@pytest.mark.parametrize("cmd", ["plot", "import", "optimize", "export"])
 def test_commands_not_built_yet_say_so(cmd):
     r = run(cmd, "x")
     assert r.returncode == 2 and "not built yet" in r.stderr
+
+
+def test_dispersion_cli_json_and_files(tmp_path):
+    r = run("dispersion", str(ROOT / "tests" / "data" / "dispersion-small.yaml"), "--out", str(tmp_path), "--json",
+            "--runs", "12", "--workers", "2")
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s["runs"] == 12 and s["failures"] == 0 and len(s["ellipses"]) == 3
+    assert {"landing_mean_east_m", "landing_std_north_m", "apogee_mean_m", "elapsed_s", "flights_per_s",
+            "ellipse95_semi_major_m"} <= set(s)
+    with h5py.File(tmp_path / "dispersion-small.dispersion.h5") as f:
+        assert f["dispersion/landing"].shape == (12, 2)
+        assert "environment.wind.speed" in f["dispersion/samples"]
+    assert len((tmp_path / "dispersion-small.dispersion.csv").read_text().splitlines()) == 13

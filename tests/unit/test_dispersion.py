@@ -1,0 +1,145 @@
+"""Dispersion: reproducibility across executors, statistics, failure isolation, resume, Dask."""
+
+import math
+
+import numpy as np
+import pytest
+
+from rocketsim_cli.config.issues import load_config
+from rocketsim_cli.dispersion import batch, stats
+from rocketsim_cli.dispersion.sampling import factorial_values, parameters_of, sample_values
+from tests.conftest import ROOT
+
+SMALL = ROOT / "tests" / "data" / "dispersion-small.yaml"
+
+
+@pytest.fixture(scope="module")
+def small():
+    cfg, doc = load_config(SMALL)
+    return cfg, doc
+
+
+@pytest.fixture(scope="module")
+def serial_result(small):
+    cfg, doc = small
+    return batch.run_dispersion(doc, cfg, executor="serial", chunk=5)
+
+
+def test_samples_depend_only_on_seed_and_index(small):
+    cfg, _ = small
+    params = parameters_of(cfg.dispersion)
+    assert sample_values(params, 7, 3) == sample_values(params, 7, 3)
+    assert sample_values(params, 7, 3) != sample_values(params, 7, 4)
+    draws = np.array([sample_values(params, 7, i) for i in range(4000)])
+    speed = draws[:, [p.path for p in params].index("environment.wind.speed")]
+    assert speed.mean() == pytest.approx(3.0, abs=0.05) and speed.std() == pytest.approx(1.0, abs=0.05)
+
+
+def test_results_are_bitwise_equal_across_executors_and_worker_counts(small, serial_result):
+    cfg, doc = small
+    for workers, chunk in ((1, 7), (2, 5), (2, 24)):
+        r = batch.run_dispersion(doc, cfg, executor="processes", workers=workers, chunk=chunk)
+        assert np.array_equal(r.values, serial_result.values, equal_nan=True)
+        assert np.array_equal(r.drawn, serial_result.drawn)
+
+
+def test_dask_local_cluster_gives_the_same_results(small, serial_result):
+    pytest.importorskip("distributed")
+    cfg, doc = small
+    r = batch.run_dispersion(doc, cfg, executor="dask", workers=2, chunk=6)
+    assert np.array_equal(r.values, serial_result.values, equal_nan=True)
+
+
+def test_the_wind_moves_the_landing_and_statistics_are_complete(serial_result):
+    st = serial_result.statistics
+    land = st["landing"]
+    assert land["count"] == 24 and land["mean_east_m"] > 50  # a westerly carries it east
+    assert [e["level"] for e in land["ellipses"]] == [0.9, 0.95, 0.99]
+    assert 0.0 <= st["outside_recovery_area"] <= 1.0
+    assert st["summary"]["apogee_m"]["std"] > 0
+
+
+def test_a_failing_sample_is_recorded_and_does_not_stop_the_batch(small, serial_result):
+    cfg, doc = small
+    r = batch.run_dispersion(doc, cfg, executor="serial", chunk=5, fail_index=3)
+    assert r.failures == [(3, "forced failure (test)")]
+    ok = np.arange(24) != 3
+    assert np.array_equal(r.values[ok], serial_result.values[ok], equal_nan=True)
+    assert np.isnan(r.values[3]).all()
+
+
+def test_resume_after_an_interruption_gives_the_same_results(small, serial_result, tmp_path, monkeypatch):
+    cfg, doc = small
+    monkeypatch.setattr(batch, "CHECKPOINT_EVERY_S", 0.0)
+    ck = tmp_path / "ck.h5"
+
+    def interrupt(done, total):
+        if done >= 10:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        batch.run_dispersion(doc, cfg, executor="serial", chunk=5, checkpoint=ck, progress=interrupt)
+    assert ck.exists()
+    seen = []
+    r = batch.run_dispersion(doc, cfg, executor="serial", chunk=5, checkpoint=ck, resume=True,
+                             progress=lambda d, t: seen.append(d))
+    assert seen[0] >= 15  # the finished chunks were not flown again
+    assert np.array_equal(r.values, serial_result.values, equal_nan=True)
+
+
+def test_ellipse_maths_against_a_known_gaussian():
+    rng = np.random.default_rng(0)
+    cov = np.array([[4.0e6, 1.5e6], [1.5e6, 1.0e6]])
+    pts = rng.multivariate_normal([7000.0, 7000.0], cov, size=200_000)
+    st = stats.landing_statistics(pts[:, 0], pts[:, 1])
+    vals, vecs = np.linalg.eigh(cov)
+    for e in st["ellipses"]:
+        k = -2 * math.log(1 - e["level"])
+        assert e["semi_major_m"] == pytest.approx(math.sqrt(vals[1] * k), rel=0.01)
+        assert e["semi_minor_m"] == pytest.approx(math.sqrt(vals[0] * k), rel=0.01)
+        # coverage: the fraction inside the ellipse equals its level
+        d = pts - np.array([e["center_east_m"], e["center_north_m"]])
+        inside = np.einsum("ij,jk,ik->i", d, np.linalg.inv(cov), d) <= k
+        assert inside.mean() == pytest.approx(e["level"], abs=0.003)
+    az = math.degrees(math.atan2(vecs[0, 1], vecs[1, 1])) % 180
+    assert st["ellipses"][0]["azimuth_deg"] == pytest.approx(az, abs=0.5)
+    poly = stats.ellipse_polygon(st["ellipses"][1])
+    assert np.allclose(poly[0], poly[-1])  # closed
+
+
+def test_outside_probability_for_radius_and_polygon():
+    e = np.array([0.0, 100.0, 300.0, 500.0])
+    n = np.zeros(4)
+    assert stats.outside_probability(e, n, radius_m=250.0) == 0.5
+    square = [[-200, -200], [200, -200], [200, 200], [-200, 200]]
+    assert stats.outside_probability(e, n, polygon=square) == 0.5
+
+
+def test_factorial_mode_takes_every_combination(tmp_path):
+    cfg_text = SMALL.read_text().replace("runs: 24", "runs: 1\n  mode: factorial").replace(
+        "environment.wind.speed: {distribution: normal, mean: 3 m/s, std: 1 m/s}",
+        "environment.wind.speed: {distribution: values, values: [2 m/s, 4 m/s, 6 m/s]}").replace(
+        "    environment.wind.from_direction: {distribution: normal, mean: 270 deg, std: 10 deg}\n", "").replace(
+        "environment.wind.roughness: {distribution: choice, values: [0.5 cm, 2 cm]}",
+        "environment.wind.roughness: {distribution: values, values: [0.5 cm, 2 cm]}").replace(
+        "    rocket.drag.scale: {distribution: uniform, low: 0.9, high: 1.1}\n", "").replace(
+        "extends: ../../configs", f"extends: {ROOT}/configs")
+    p = tmp_path / "fact.yaml"
+    p.write_text(cfg_text)
+    cfg, doc = load_config(p)
+    table = factorial_values(parameters_of(cfg.dispersion))
+    assert len(table) == 6  # eq. 7.1: 3 x 2
+    r = batch.run_dispersion(doc, cfg, executor="serial")
+    assert r.runs == 6 and not r.failures
+
+
+def test_one_at_a_time_and_variance_shares_rank_the_wind_first(small):
+    from rocketsim_cli.dispersion.sensitivity import one_at_a_time, variance_shares
+
+    cfg, doc = small
+    rows = {r["parameter"]: r for r in one_at_a_time(doc, cfg, executor="serial")}
+    assert rows["environment.wind.speed"]["std_east_m"] > 5 * rows["rocket.drag.scale"]["std_east_m"]
+    full = batch.run_dispersion(doc, cfg, executor="serial")
+    shares = {r["parameter"]: r["share_landing_distance_m"] for r in variance_shares(full)}
+    assert max(shares, key=shares.get) == "environment.wind.speed"
+    assert sum(shares.values()) <= 1.05
