@@ -7,7 +7,6 @@ import typer
 from rocketsim_cli.errors import NotBuiltError
 
 PENDING = {
-    "optimize": "design optimization",
     "plot": "figures from stored results",
     "export": "KML export",
     "import": "OpenRocket .ork import",

@@ -115,6 +115,11 @@ def allowed_keys(model: type[BaseModel], key: tuple, data) -> list[str]:
             if not props:
                 continue
             score = len(set(props) & set(value)) if isinstance(value, dict) else 0
+            if isinstance(value, dict):
+                for disc in ("model", "type"):
+                    const = c.get("properties", {}).get(disc, {}).get("const")
+                    if disc in value and const is not None:
+                        score += 1000 if const == value[disc] else -1000
             if score > best_score:
                 best, best_score = props, score
     return best
@@ -137,6 +142,8 @@ def issues_from_validation(exc: ValidationError, doc: RawDocument, model: type[B
             expected = "one of the keys " + ", ".join(allowed) if allowed else "no such key"
             found = f"unknown key {key[-1]!r}" if key else "an unknown key"
             close = difflib.get_close_matches(str(key[-1]), allowed, n=1, cutoff=0.6) if key else []
+            if close and close[0] == key[-1]:
+                close = []
             if close:
                 suggestion = f"did you mean {close[0]!r}?"
             expected = "a known key" if not close and allowed else expected

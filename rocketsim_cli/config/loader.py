@@ -126,10 +126,18 @@ def _absolutize(data, base: Path, key=()):
             _absolutize(item, base, key)
 
 
+DISCRIMINATORS = ("model", "type")
+
+
+def _same_kind(a: dict, b: dict) -> bool:
+    """A child mapping that names another kind (wind model: none over model: abl) replaces, not merges."""
+    return all(k not in b or k not in a or a[k] == b[k] for k in DISCRIMINATORS)
+
+
 def deep_merge(base: dict, override: dict) -> dict:
     out = copy.deepcopy(base)
     for k, v in override.items():
-        if isinstance(v, dict) and isinstance(out.get(k), dict):
+        if isinstance(v, dict) and isinstance(out.get(k), dict) and _same_kind(out[k], v):
             out[k] = deep_merge(out[k], v)
         else:
             out[k] = copy.deepcopy(v)

@@ -143,3 +143,19 @@ def test_one_at_a_time_and_variance_shares_rank_the_wind_first(small):
     shares = {r["parameter"]: r["share_landing_distance_m"] for r in variance_shares(full)}
     assert max(shares, key=shares.get) == "environment.wind.speed"
     assert sum(shares.values()) <= 1.05
+
+
+def test_optimization_finds_the_smallest_tube_highest_fig_7_4():
+    from rocketsim_cli.dispersion.optimize import optimize_design
+
+    cfg, doc = load_config(ROOT / "configs" / "thesis" / "hpr-optimize.yaml",
+                           ["optimize.points_per_parameter=2"])
+    from rocketsim_cli.config.loader import apply_overrides, load_document
+
+    doc = apply_overrides(load_document(ROOT / "configs" / "thesis" / "hpr-optimize.yaml"),
+                          ["optimize.points_per_parameter=2"])
+    res = optimize_design(doc, cfg, keep_series=False)
+    assert len(res.evaluations) == 4
+    assert res.best.x == [1.0, 7.5]  # the shortest, thinnest tube flies highest (thesis Fig. 7.4)
+    ok = [e for e in res.evaluations if e.status == "ok"]
+    assert max(ok, key=lambda e: e.apogee_m) is res.best

@@ -53,3 +53,29 @@ class Dispersion(Model):
     recovery_area: RecoveryArea | None = Field(None, description="the area the rocket must land in")
     one_at_a_time_samples: int = Field(20, ge=2, le=100000, description="samples per parameter for "
                                                                         "`rocketsim sensitivity` (Table 7.3: 20)")
+
+
+class Bounds(Model):
+    low: float | str = Field(description="lower bound, in units (\"1 m\") or the path's plain convention")
+    high: float | str = Field(description="upper bound")
+
+
+class Optimize(Model):
+    """Design optimization (thesis section 7.3): vary config paths within bounds to meet an objective."""
+
+    parameters: dict[str, Bounds] = Field(description="config path -> bounds")
+    objective: Literal["maximize_apogee", "target_apogee", "minimize_landing_distance"] = Field(
+        "maximize_apogee", description="what to optimize")
+    target: float | str | None = Field(None, description="the apogee to hit for target_apogee [m]")
+    method: Literal["grid", "nelder-mead", "differential-evolution"] = Field(
+        "differential-evolution", description="grid: every combination of points_per_parameter values "
+                                              "(the thesis's nine configurations); or a scipy optimizer")
+    points_per_parameter: int = Field(3, ge=2, le=50, description="grid points along each parameter")
+    max_evaluations: int = Field(200, ge=1, le=100000, description="upper limit of flights for the optimizers")
+    seed: int = Field(0, ge=0, description="seed of differential evolution")
+
+    @model_validator(mode="after")
+    def _target(self):
+        if self.objective == "target_apogee" and self.target is None:
+            raise ValueError("expected target for target_apogee")
+        return self

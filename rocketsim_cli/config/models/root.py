@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from rocketsim_cli.config.models.base import Field, Model
-from rocketsim_cli.config.models.dispersion import Dispersion
+from rocketsim_cli.config.models.dispersion import Dispersion, Optimize
 from rocketsim_cli.config.models.environment import Environment
 from rocketsim_cli.config.models.expect import Expectation
 from rocketsim_cli.config.models.rocket import Rocket
@@ -22,5 +22,6 @@ class Config(Model):
     environment: Environment = Field(default_factory=Environment, description="atmosphere, wind and gusts")
     simulation: Simulation = Field(default_factory=Simulation, description="solver and output options")
     dispersion: Dispersion | None = Field(None, description="Monte Carlo dispersion (`rocketsim dispersion`)")
+    optimize: Optimize | None = Field(None, description="design optimization (`rocketsim optimize`)")
     expect: dict[str, Expectation] = Field(default_factory=dict, description="metric -> expectation for "
                                                                              "`rocketsim check`")
