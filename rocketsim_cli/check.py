@@ -213,7 +213,8 @@ def update(outcome: Outcome) -> list[str]:
     changes = []
     for metric, (start, end) in sorted(marks.items(), key=lambda kv: -kv[1][0]):
         got = outcome.summary.get(metric)
-        if got is None:
+        exp = case.expectations.get(metric)
+        if got is None or (exp is not None and exp.reference):
             continue
         new = f"{float(got):.6g}"
         if text[start:end] != new:

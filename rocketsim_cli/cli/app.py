@@ -8,6 +8,7 @@ from rocketsim_cli import __version__
 from rocketsim_cli.cli import check as check_cmd
 from rocketsim_cli.cli import dispersion as dispersion_cmd
 from rocketsim_cli.cli import optimize as optimize_cmd
+from rocketsim_cli.cli import plot as plot_cmd
 from rocketsim_cli.cli import sensitivity as sensitivity_cmd
 from rocketsim_cli.cli import environment as environment_cmd
 from rocketsim_cli.cli import fly as fly_cmd
@@ -48,6 +49,8 @@ app.command("check")(guarded(check_cmd.check_command))
 app.command("dispersion")(guarded(dispersion_cmd.dispersion_command))
 app.command("sensitivity")(guarded(sensitivity_cmd.sensitivity_command))
 app.command("optimize")(guarded(optimize_cmd.optimize_command))
+app.command("plot")(guarded(plot_cmd.plot_command))
+app.command("export")(guarded(plot_cmd.export_command))
 app.add_typer(motors_cmd.app, name="motors")
 for name, issue in pending.PENDING.items():
     app.command(name, context_settings={"allow_extra_args": True, "ignore_unknown_options": True},

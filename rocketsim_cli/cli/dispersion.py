@@ -25,7 +25,9 @@ def dispersion_command(file: Path = typer.Argument(..., help="config file with a
                        resume: bool = typer.Option(False, "--resume", help="continue from the checkpoint in --out"),
                        as_json: bool = typer.Option(False, "--json", help="print the results as one JSON object"),
                        set_: list[str] = typer.Option([], "--set", help="override a field: path=value"),
-                       motors: list[Path] = typer.Option([], "--motors", help="extra motor folder or file")):
+                       motors: list[Path] = typer.Option([], "--motors", help="extra motor folder or file"),
+                       plot: bool = typer.Option(False, "--plot", help="draw the dispersion figures into --out"),
+                       kml: bool = typer.Option(False, "--kml", help="write the ellipses as KML into --out")):
     """Fly the samples of FILE's dispersion: landing mean, ellipses, apogee statistics; HDF5 and CSV."""
     import yaml
 
@@ -54,7 +56,18 @@ def dispersion_command(file: Path = typer.Argument(..., help="config file with a
 
         result = run_dispersion(doc, cfg, runs, seed, executor, workers, scheduler, checkpoint, resume, report,
                                 [str(m) for m in motors])
-    write_dispersion_hdf5(result, out / f"{stem}.dispersion.h5", yaml.safe_dump(doc.data, sort_keys=False))
+    site = {"latitude_deg": cfg.site.latitude, "longitude_deg": cfg.site.longitude, "altitude_m": cfg.site.altitude}
+    write_dispersion_hdf5(result, out / f"{stem}.dispersion.h5", yaml.safe_dump(doc.data, sort_keys=False), site)
+    if plot:
+        from rocketsim_cli.plots.dispersion import plot_dispersion
+
+        plot_dispersion(result.column("landing_east_m"), result.column("landing_north_m"),
+                        result.column("apogee_m"), result.column("landing_distance_m"), result.statistics, out,
+                        result.name)
+    if kml:
+        from rocketsim_cli.io.kml import dispersion_kml, write_kml
+
+        write_kml(dispersion_kml(result.name, result.statistics, site), out / f"{stem}.dispersion.kml")
     write_dispersion_csv(result, out / f"{stem}.dispersion.csv")
     checkpoint.unlink(missing_ok=True)
     st = result.statistics

@@ -59,7 +59,9 @@ def fly_command(file: Path = typer.Argument(..., help="config file"),
                 csv: bool = typer.Option(None, "--csv/--no-csv", help="write RESULT.csv (default: config)"),
                 as_json: bool = typer.Option(False, "--json", help="print the summary as one JSON object"),
                 set_: list[str] = typer.Option([], "--set", help="override a field: path=value"),
-                motors: list[Path] = typer.Option([], "--motors", help="extra motor folder or file")):
+                motors: list[Path] = typer.Option([], "--motors", help="extra motor folder or file"),
+                plot: bool = typer.Option(False, "--plot", help="draw the flight figures into --out"),
+                kml: bool = typer.Option(False, "--kml", help="write NAME.kml for Google Earth into --out")):
     """Fly the rocket of FILE: summary table, HDF5 and CSV files; exit 3 if the flight cannot complete."""
     from rocketsim_cli.config.issues import load_config
     from rocketsim_cli.flight.build import build_flight_model
@@ -85,6 +87,15 @@ def fly_command(file: Path = typer.Argument(..., help="config file"),
 
         write_csv(result, out / f"{stem}.csv")
         written.append(out / f"{stem}.csv")
+    if plot:
+        from rocketsim_cli.plots.flight import plot_flight
+
+        written += plot_flight(result, out)
+    if kml:
+        from rocketsim_cli.io.kml import flight_kml, write_kml
+
+        write_kml(flight_kml(result), out / f"{stem}.kml")
+        written.append(out / f"{stem}.kml")
     if as_json:
         typer.echo(summary_json(result.summary))
     else:

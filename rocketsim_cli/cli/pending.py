@@ -7,8 +7,6 @@ import typer
 from rocketsim_cli.errors import NotBuiltError
 
 PENDING = {
-    "plot": "figures from stored results",
-    "export": "KML export",
     "import": "OpenRocket .ork import",
 }
 

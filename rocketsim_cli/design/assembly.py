@@ -446,15 +446,16 @@ def _configuration(ps, ms, start, re_tr, stages, body_bottoms) -> Configuration:
     lowest = max((p for p in ps if p.group in ("structure", "nose", "connector") and p.diameter > 0),
                  key=lambda p: p.x_bottom)
     base_d = lowest.aft_diameter
-    fins = [p for p in ps if any(c.kind == "fins" for c in p.drag)]
-    fin_cna = sum(p.cna_area for p in fins) / aref
-    fin_comp = fins[-1].drag[0] if fins else None
+    fin_sets = []
+    for p in ps:
+        for c in p.drag:
+            if c.kind == "fins":
+                panel = c.wetted_area / c.count
+                span = panel / c.length  # planform / mean chord
+                fin_sets.append((p.cna_area / aref, c.wetted_area, 2 * span**2 / panel))
     model = dragmod.DragModel(
         components=[c for p in ps for c in p.drag], reference_area=aref, reference_diameter=diam, base_diameter=base_d,
-        transition_reynolds=re_tr or 5e5, fin_cna=fin_cna,
-        fin_area=(fin_comp.wetted_area / fin_comp.count) if fin_comp else 0.0,
-        fin_aspect_ratio=(2 * (fin_comp.wetted_area / fin_comp.count / fin_comp.length) ** 2
-                          / (2 * fin_comp.wetted_area / fin_comp.count)) if fin_comp else 1.0)
+        transition_reynolds=re_tr or 5e5, fin_sets=fin_sets)
     return Configuration(name=start, start_event=start, pieces=ps, motors=ms,
                          reference_area=aref, reference_diameter=diam, length=length, cna=cna_area / aref, cp=cp,
                          drag_model=model, induced_factor=dragmod.induced_drag_factor(model))

@@ -44,9 +44,7 @@ class DragModel:
     reference_diameter: float = 1.0
     base_diameter: float = 1.0  # aft diameter of the flying body (boat tail aft end)
     transition_reynolds: float = 5e5
-    fin_cna: float = 0.0  # for the induced-drag factor
-    fin_area: float = 0.0  # one fin's planform area
-    fin_aspect_ratio: float = 1.0
+    fin_sets: list = field(default_factory=list)  # (CNa on the reference area, planform of the set, aspect ratio)
 
 
 def pressure_cd_cone(half_angle_deg):
@@ -164,7 +162,10 @@ def cd_table(model: DragModel):
 
 
 def induced_drag_factor(model: DragModel) -> float:
-    """eq. 4.55 with C_L = CNa_fins alpha: CD_ind = k alpha^2."""
-    if model.fin_area <= 0:
-        return 0.0
-    return model.fin_cna**2 * model.fin_area / (math.pi * model.fin_aspect_ratio * OSWALD_E * model.reference_area)
+    """eq. 4.55 summed over the fin sets: CD_ind = k alpha^2.
+
+    The fins' lift coefficient on their own planform S_f is C_L = CNa S alpha / S_f (CNa on the reference
+    area S, eq. 3.37), so CD_ind = C_L^2 S_f / (pi Lambda e S) = CNa^2 S / (S_f pi Lambda e) alpha^2, with the
+    aspect ratio of a fin against the body Lambda = 2 b^2 / S_panel."""
+    s = model.reference_area
+    return sum(cna**2 * s / (area * math.pi * aspect * OSWALD_E) for cna, area, aspect in model.fin_sets if area > 0)

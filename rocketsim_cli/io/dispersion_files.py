@@ -10,7 +10,7 @@ from rocketsim_cli import __version__
 from rocketsim_cli.io.atomic import atomic_path
 
 
-def write_dispersion_hdf5(result, path, config_text: str = "") -> None:
+def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None = None) -> None:
     import h5py
 
     from rocketsim_cli.dispersion.run import FIELDS
@@ -20,7 +20,7 @@ def write_dispersion_hdf5(result, path, config_text: str = "") -> None:
             f.attrs.update({"program": "rocketsim", "version": __version__, "name": result.name,
                             "runs": result.runs, "seed": result.seed, "executor": result.executor,
                             "elapsed_s": result.elapsed_s, "config": config_text,
-                            "statistics_json": json.dumps(result.statistics)})
+                            "statistics_json": json.dumps(result.statistics), "site_json": json.dumps(site or {})})
             g = f.create_group("dispersion")
             s = g.create_group("samples")
             for j, p in enumerate(result.parameters):
@@ -48,3 +48,19 @@ def write_dispersion_csv(result, path) -> None:
             for i in range(result.runs):
                 row = [str(i)] + [f"{x:.10g}" for x in result.drawn[i]] + [f"{x:.10g}" for x in result.values[i]]
                 fh.write(",".join(row) + "," + json.dumps(result.status[i]) + "\n")
+
+
+def read_dispersion_hdf5(path) -> dict:
+    import h5py
+
+    from rocketsim_cli.errors import OutputError
+
+    try:
+        with h5py.File(path, "r") as f:
+            g = f["dispersion"]
+            land = g["landing"][()]
+            return {"name": str(f.attrs["name"]), "east": land[:, 0], "north": land[:, 1],
+                    "apogee": g["apogee"][()], "distance": g["per_sample/landing_distance_m"][()],
+                    "statistics": json.loads(f.attrs["statistics_json"]), "site": json.loads(f.attrs["site_json"])}
+    except (OSError, KeyError) as exc:
+        raise OutputError(f"{path} is not a rocketsim dispersion file: {exc}") from None

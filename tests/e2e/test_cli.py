@@ -107,7 +107,7 @@ def test_environment_json():
     assert recs[0]["stability"] == "neutral" and recs[0]["abl_depth_m"] > 100
 
 
-@pytest.mark.parametrize("cmd", ["plot", "import", "optimize", "export"])
+@pytest.mark.parametrize("cmd", ["import"])
 def test_commands_not_built_yet_say_so(cmd):
     r = run(cmd, "x")
     assert r.returncode == 2 and "not built yet" in r.stderr
@@ -125,3 +125,14 @@ def test_dispersion_cli_json_and_files(tmp_path):
         assert f["dispersion/landing"].shape == (12, 2)
         assert "environment.wind.speed" in f["dispersion/samples"]
     assert len((tmp_path / "dispersion-small.dispersion.csv").read_text().splitlines()) == 13
+
+
+def test_plot_and_export_from_stored_results(tmp_path):
+    r = run("fly", str(CONFIGS / "examples" / "model-rocket.yaml"), "--out", str(tmp_path), "--no-csv")
+    assert r.returncode == 0
+    r = run("plot", str(tmp_path / "model-rocket.h5"), str(tmp_path / "model-rocket.h5"), "--out", str(tmp_path),
+            "--only", "profile,compare", "--format", "svg")
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "compare.svg").exists() and (tmp_path / "example_model_rocket-profile.svg").exists()
+    r = run("export", str(tmp_path / "model-rocket.h5"), "--kml", str(tmp_path / "f.kml"))
+    assert r.returncode == 0 and (tmp_path / "f.kml").read_text().startswith("<?xml")

@@ -42,7 +42,8 @@ def test_failing_suite_exits_1_and_junit_counts_the_cases(tmp_path):
 
 def test_update_rewrites_values_and_keeps_comments_and_tolerances(tmp_path):
     text = ("# my expectations\napogee_m: {value: 1000, rel: 0.01, why: \"keep me\"}  # trailing comment\n"
-            "max_mach:\n  value: 0.1  # block style\n  abs: 0.05\n")
+            "max_mach:\n  value: 0.1  # block style\n  abs: 0.05\n"
+            "descent_speed_mps: {value: 3.7, rel: 0.05, reference: true}\n")
     _suite(tmp_path, text)
     r = run("check", str(tmp_path / "rocket.yaml"), "--update")
     assert r.returncode == 0, r.stdout + r.stderr
@@ -50,8 +51,9 @@ def test_update_rewrites_values_and_keeps_comments_and_tolerances(tmp_path):
     assert "# my expectations" in new and "# trailing comment" in new and "# block style" in new
     assert "rel: 0.01" in new and 'why: "keep me"' in new and "abs: 0.05" in new
     assert "value: 1000" not in new
+    assert "descent_speed_mps: {value: 3.7, rel: 0.05, reference: true}" in new  # references stay
     r = run("check", str(tmp_path / "rocket.yaml"))
-    assert r.returncode == 0 and "2 passed, 0 failed" in r.stdout
+    assert r.returncode == 0 and "3 passed, 0 failed" in r.stdout
 
 
 def test_expect_block_in_the_config_itself_and_k_selection(tmp_path):

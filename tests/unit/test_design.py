@@ -154,3 +154,11 @@ def test_impossible_designs_are_named(tmp_path):
     aft.write_text(base.replace("thickness: 2 mm", "thickness: 2 mm\n        position: 38 cm"))
     with pytest.raises(DesignError, match="extends past the aft end"):
         build_assembly(load_config(aft)[0])
+
+
+def test_induced_drag_factor_by_hand():
+    # thesis booster fins: CNa 4.433 on S = 12.566 cm^2, three 8 x 3 cm panels (72 cm^2), Lambda = 2*3^2/24 = 0.75:
+    # k = 4.433^2 * 12.566 / (72 * pi * 0.75 * 0.9) = 0.3602 ... per fin set, summed
+    model = dragmod.DragModel(reference_area=12.566e-4, fin_sets=[(4.433, 72e-4, 0.75)])
+    assert dragmod.induced_drag_factor(model) == pytest.approx(4.433**2 * 12.566 / (72 * math.pi * 0.75 * 0.9),
+                                                               rel=1e-9)

@@ -13,6 +13,8 @@ class Expectation(Model):
     rel: float | None = Field(None, ge=0, description="relative tolerance (0.15 = 15 %)")
     range: tuple[float, float] | None = Field(None, description="accepted [low, high]")
     why: str | None = Field(None, description="where the value comes from")
+    reference: bool = Field(False, description="a value from a reference (thesis, analytic solution): "
+                                               "`rocketsim check --update` leaves it as it is")
 
     @model_validator(mode="after")
     def _tolerance(self):
