@@ -128,7 +128,7 @@ def figure_properties(result):
     s = result.series
     t = s["time"]
     burn = t <= (result.summary.get("apogee_time_s") or t[-1])
-    fig, axes = new_figure(3, 2, figsize=(11, 9), sharex=True)
+    fig, axes = new_figure(3, 2, figsize=(11, 9))
     axes[0, 0].plot(t[burn], s["thrust"][burn])
     axes[0, 0].set_ylabel("thrust [N]")
     axes[0, 1].plot(t[burn], s["mass"][burn] * 1000)
@@ -146,7 +146,6 @@ def figure_properties(result):
     for ax in axes.flat:
         _mark_events(ax, result)
         ax.grid(alpha=0.3)
-    for ax in axes[-1]:
         ax.set_xlabel("time [s]")
     fig.suptitle(f"rocket properties: {result.name}")
     return fig
@@ -157,7 +156,7 @@ def figure_environment(result):
     s = result.series
     order = np.argsort(s["altitude"])
     z = s["altitude"][order]
-    fig, axes = new_figure(1, 3, figsize=(11, 4.5), sharey=True)
+    fig, axes = new_figure(1, 3, figsize=(11, 4.5))
     axes[0].semilogx(s["air_density"][order], z)
     axes[0].set_xlabel("air density [kg/m³]")
     speed = np.hypot(s["wind_east"], s["wind_north"])[order]
@@ -167,8 +166,8 @@ def figure_environment(result):
     axes[2].plot(np.where(speed > 1e-6, frm, np.nan), z, ".", ms=2)
     axes[2].set_xlabel("wind from [deg]")
     axes[2].set_xlim(0, 360)
-    axes[0].set_ylabel("altitude [m]")
     for ax in axes:
+        ax.set_ylabel("altitude [m]")
         ax.grid(alpha=0.3)
     fig.suptitle(f"environment along the flight: {result.name}")
     return fig
