@@ -26,6 +26,19 @@ def _kind(path: str) -> str:
     return "rebuild"
 
 
+_ADAPTER = []
+
+
+def _wind_adapter():
+    if not _ADAPTER:
+        from pydantic import TypeAdapter
+
+        from rocketsim_cli.config.models.environment import Wind
+
+        _ADAPTER.append(TypeAdapter(Wind))
+    return _ADAPTER[0]
+
+
 class ModelFactory:
     """Holds the base document and model; makes the model of each sample."""
 
@@ -38,17 +51,30 @@ class ModelFactory:
         self.base_cfg = validate(doc)
         self.base = build_flight_model(self.base_cfg, library)
 
-    def config_for(self, overrides: list[str]):
+    def config_for(self, overrides: list[str], paths: list[str] | None = None):
         from rocketsim_cli.config.issues import validate
         from rocketsim_cli.config.loader import apply_overrides
 
-        return validate(apply_overrides(self.doc, overrides))
+        doc = apply_overrides(self.doc, overrides)
+        if paths and all(p.startswith("environment.wind") for p in paths):
+            # only the wind changed: validate that part and keep the rest of the validated base config
+            from pydantic import TypeAdapter, ValidationError
+
+            from rocketsim_cli.config.models.environment import Wind
+
+            try:
+                wind = _wind_adapter().validate_python(doc.data["environment"]["wind"])
+            except ValidationError:
+                return validate(doc)  # the full validation names the problem with its path
+            env = self.base_cfg.environment.model_copy(update={"wind": wind})
+            return self.base_cfg.model_copy(update={"environment": env})
+        return validate(doc)
 
     def model_for(self, overrides: list[str], paths: list[str]):
         from rocketsim_cli.flight.build import _gust_arrays, _liftoff_time, build_flight_model
         from rocketsim_cli.flight.build_environment import build_environment, wind_model
 
-        cfg = self.config_for(overrides)
+        cfg = self.config_for(overrides, paths)
         kinds = {_kind(p) for p in paths}
         if "rebuild" in kinds:
             return build_flight_model(cfg, self.library)
