@@ -18,6 +18,7 @@ def sensitivity_command(file: Path = typer.Argument(..., help="config file with 
                         workers: int = typer.Option(None, "--workers", help="local processes"),
                         serial: bool = typer.Option(False, "--serial", help="run in this process"),
                         as_json: bool = typer.Option(False, "--json", help="print JSON"),
+                        plot: Path = typer.Option(None, "--plot", help="write the variance-share bar chart here"),
                         set_: list[str] = typer.Option([], "--set", help="override a field: path=value")):
     """Landing mean and spread per parameter, each varied alone, and each one's share of the full variance."""
     from rocketsim_cli.config.issues import load_config
@@ -32,6 +33,11 @@ def sensitivity_command(file: Path = typer.Argument(..., help="config file with 
     oat = one_at_a_time(doc, cfg, executor, workers)
     full = run_dispersion(doc, cfg, runs, executor=executor, workers=workers)
     shares = variance_shares(full)
+    if plot is not None:
+        from rocketsim_cli.plots.dispersion import figure_sensitivity
+        from rocketsim_cli.plots.style import finish
+
+        finish(figure_sensitivity(shares), plot, cfg.name or "")
     if as_json:
         typer.echo(json.dumps({"one_at_a_time": oat, "variance_shares": shares, "runs": full.runs}, indent=2))
         return

@@ -43,8 +43,8 @@ def landing_density(east, north, n: int = 80):
     kde = gaussian_kde(pts)
     pad_e = 0.15 * (np.ptp(east) or 1.0)
     pad_n = 0.15 * (np.ptp(north) or 1.0)
-    ge = np.linspace(east.min() - pad_e, east.max() + pad_e, n)
-    gn = np.linspace(north.min() - pad_n, north.max() + pad_n, n)
+    ge = np.linspace(min(east.min() - pad_e, -pad_e), max(east.max() + pad_e, pad_e), n)  # the pad included
+    gn = np.linspace(min(north.min() - pad_n, -pad_n), max(north.max() + pad_n, pad_n), n)
     ee, nn = np.meshgrid(ge, gn)
     return ge, gn, kde(np.vstack([ee.ravel(), nn.ravel()])).reshape(ee.shape)
 

@@ -38,7 +38,7 @@ def figure_density(east, north, name=""):
     fig, ax = new_figure(figsize=(7, 6))
     cs = ax.contourf(ge, gn, dens * 1e6, levels=14, cmap="viridis")
     fig.colorbar(cs, ax=ax, label="probability density [1/km²]")
-    ax.plot([0], [0], "w^", ms=8, label="launch site")
+    ax.plot([0], [0], "^", color="w", mec="k", ms=9, label="launch site")
     ax.set_xlabel("east [m]")
     ax.set_ylabel("north [m]")
     ax.set_aspect("equal", adjustable="datalim")

@@ -35,4 +35,18 @@ def resolve_motor(ref, library: MotorLibrary):
         label = f"{entry.manufacturer} {ref.name.split()[-1]}"
         if delay is None and query is not None and query.delay_s is not None:
             delay = query.delay_s
+    if ref.mass_table is not None or ref.cm_table is not None:
+        import dataclasses
+
+        import numpy as np
+
+        curves = {}
+        if ref.mass_table is not None:
+            t, m = (np.array(c, float) for c in zip(*sorted(ref.mass_table)))
+            casing = data.total_mass_kg - data.propellant_mass_kg
+            curves["propellant_mass_curve_kg"] = np.clip(np.interp(data.time_s, t, m) - casing, 0.0, None)
+        if ref.cm_table is not None:
+            t, x = (np.array(c, float) for c in zip(*sorted(ref.cm_table)))
+            curves["cg_curve_m"] = np.interp(data.time_s, t, x)
+        data = dataclasses.replace(data, **curves)
     return label, data, motor_tables(data, delay, ref.grain, ref.thrust_scale)

@@ -144,3 +144,17 @@ def test_ejection_charge_from_the_ideal_gas_eq_4_8():
     # 150 N to pop the nose of a 30 cm interior: 34.75e-3 * 150 * 0.3 / (8.314 * 2600) = 7.23e-5 kg
     assert ejection_charge_mass(150.0, 0.3) == pytest.approx(34.75e-3 * 150 * 0.3 / (8.314462618 * 2600), rel=1e-12)
     assert 0.05e-3 < ejection_charge_mass(150.0, 0.3) < 0.5e-3  # the 0.3-0.5 g range of section 4.1 or below
+
+
+def test_measured_mass_and_cm_tables_replace_the_model():
+    from types import SimpleNamespace
+
+    from rocketsim_cli.propulsion.resolve import resolve_motor
+
+    ref = SimpleNamespace(name="Estes D12-0", manufacturer=None, delay=None, file=None, thrust=None,
+                          thrust_curve=None, grain="end", thrust_scale=1.0,
+                          mass_table=[[0.0, 0.0426], [1.65, 0.0215]], cm_table=[[0.0, 0.030], [1.65, 0.040]])
+    _, data, mt = resolve_motor(ref, LIB)
+    i = np.searchsorted(mt.time_s, 0.825)
+    assert mt.mass_kg[i] == pytest.approx(0.0426 - (0.0426 - 0.0215) * mt.time_s[i] / 1.65, rel=1e-3)
+    assert mt.cm_m[i] == pytest.approx(0.030 + 0.010 * mt.time_s[i] / 1.65, rel=1e-6)

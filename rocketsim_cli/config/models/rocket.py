@@ -121,6 +121,10 @@ class MotorRef(Model):
     total_mass: Mass | None = Field(None, gt=0, description="custom motor: loaded mass [kg]")
     diameter: Length | None = Field(None, gt=0, description="custom motor: diameter [m]")
     length: Length | None = Field(None, gt=0, description="custom motor: length [m]")
+    mass_table: list[tuple[float, float]] | None = Field(
+        None, description="measured motor mass against time [[t s, kg], ...] (replaces the model of eq. 4.2)")
+    cm_table: list[tuple[float, float]] | None = Field(
+        None, description="measured motor CM from its top against time [[t s, m], ...] (replaces eq. 4.21)")
     grain: Literal["end", "core"] = Field("end", description="grain burning: end (black powder) or core (composite); "
                                                              "sets the propellant CM motion (eq. 4.22-4.29)")
     position: Length | None = Field(None, description="distance from the top of the body tube to the top of the "
