@@ -89,6 +89,18 @@ def _alpha_from(v, w_e, w_n):
 
 
 @njit
+def _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, kind, info, y):
+    """Append an event to the log (silently full: the caller sizes it); returns the new count."""
+    if n_ev < ev_t.shape[0]:
+        ev_t[n_ev] = t
+        ev_kind[n_ev] = kind
+        ev_info[n_ev] = info
+        ev_y[n_ev, :] = y
+        return n_ev + 1
+    return n_ev
+
+
+@njit
 def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
     """Fly from the lift-off state y0 at params[PR_T0]. Returns (status, n_out, n_ev)."""
     p = m.params
@@ -106,7 +118,6 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     ndev = DT.shape[0]
     nse = NSE_FIXED + ndev
     cap = out_t.shape[0]
-    cap_ev = ev_t.shape[0]
 
     y = y0.copy()
     ynew = np.empty(NSTATE)
@@ -142,7 +153,6 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         gi += 1
 
     n_out = 0
-    n_ev = 0
     # first sample and the lift-off event
     out_t[0] = t
     out_y[0, :] = y
@@ -150,11 +160,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     out_seg[0] = seg
     out_cda[0] = 0.0
     n_out = 1
-    ev_t[0] = t
-    ev_kind[0] = EV_LIFTOFF
-    ev_info[0] = seg
-    ev_y[0, :] = y
-    n_ev = 1
+    n_ev = _log(ev_t, ev_kind, ev_info, ev_y, 0, t, EV_LIFTOFF, seg, y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
 
     derivatives(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
@@ -165,12 +171,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     while True:
         if t >= tmax - 1e-12:
             status = ST_MAX_TIME
-            if n_ev < cap_ev:
-                ev_t[n_ev] = t
-                ev_kind[n_ev] = EV_MAXTIME
-                ev_info[n_ev] = 0
-                ev_y[n_ev, :] = y
-                n_ev += 1
+            n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, EV_MAXTIME, 0, y)
             break
         t_evt = tmax
         if ST1[seg] < t_evt:
@@ -307,35 +308,20 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             dev_armed[d] = False
             dev_sched[d] = t + DD[d]
         if ev_code >= 0:
-            if n_ev < cap_ev:
-                ev_t[n_ev] = t
-                ev_kind[n_ev] = ev_code
-                ev_info[n_ev] = ev_extra
-                ev_y[n_ev, :] = y
-                n_ev += 1
+            n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, ev_code, ev_extra, y)
         # time events at t (after a state event too: a deployment scheduled with no delay)
         if hit_time_event and best < 0:
             restart = True
             if seg < nseg - 1 and t >= ST1[seg] - 1e-12:
                 seg += 1
                 cfg = SC[seg]
-                if n_ev < cap_ev:
-                    ev_t[n_ev] = t
-                    ev_kind[n_ev] = EV_SEGMENT
-                    ev_info[n_ev] = seg
-                    ev_y[n_ev, :] = y
-                    n_ev += 1
+                n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, EV_SEGMENT, seg, y)
             while gi < GT.shape[0] and GT[gi] <= t + 1e-12:
                 if phase == PH_FREE:
                     atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
                     y[IA] = _alpha_from(y[IVX:IVZ + 1], atm[A_WE] + GE[gi], atm[A_WN] + GN[gi])
                     y[IAD] = 0.0
-                if n_ev < cap_ev:
-                    ev_t[n_ev] = t
-                    ev_kind[n_ev] = EV_GUST
-                    ev_info[n_ev] = gi
-                    ev_y[n_ev, :] = y
-                    n_ev += 1
+                n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, EV_GUST, gi, y)
                 gi += 1
         for d in range(ndev):
             if not dev_done[d] and dev_sched[d] <= t + 1e-12:
@@ -346,12 +332,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                     y[IA] = 0.0
                     y[IAD] = 0.0
                 restart = True
-                if n_ev < cap_ev:
-                    ev_t[n_ev] = t
-                    ev_kind[n_ev] = EV_DEPLOY
-                    ev_info[n_ev] = d
-                    ev_y[n_ev, :] = y
-                    n_ev += 1
+                n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, EV_DEPLOY, d, y)
         if restart or stop:
             if n_out < cap:
                 out_t[n_out] = t
