@@ -17,7 +17,7 @@ import numpy as np
 
 from rocketsim_cli.environment.atmosphere import properties
 from rocketsim_cli.environment.atmosphere.local_correction import blend
-from rocketsim_cli.environment.atmosphere.us1976 import us1976
+from rocketsim_cli.environment.atmosphere.us1976 import us1976_full
 from rocketsim_cli.environment.wind import abl as ablmod
 from rocketsim_cli.environment.wind.profiles import Veer, WindProfile, constant_speed, table_vector
 from rocketsim_cli.errors import EnvironmentModelError
@@ -51,25 +51,28 @@ def _date(env):
 
 
 def atmosphere_function(cfg):
-    """callable(z above the ellipsoid [m]) -> (T [K], p [Pa]), with the local correction applied."""
+    """callable(z above the ellipsoid [m]) -> (T [K], p [Pa], rho [kg/m^3]), with the local correction applied.
+
+    Density comes from the model where it knows the gas (US 1976 above 86 km, NRLMSIS: the mixture's mean
+    molecular weight falls with height), else from the ideal gas with R = 287 (eq. 3.3)."""
     env, site = cfg.environment, cfg.site
     atm = env.atmosphere
     date = _date(env)
     cira = None
     if atm.model == "us1976":
-        base = us1976
+        base = us1976_full
     elif atm.model == "nrlmsis":
-        from rocketsim_cli.environment.atmosphere.nrlmsis import nrlmsis
+        from rocketsim_cli.environment.atmosphere.nrlmsis import nrlmsis_full
 
         def base(z):
-            return nrlmsis(z, date.isoformat(), site.latitude, site.longitude, atm.f107, atm.f107a, atm.ap)
+            return nrlmsis_full(z, date.isoformat(), site.latitude, site.longitude, atm.f107, atm.f107a, atm.ap)
     elif atm.model == "cira86":
         cira = load_cira(atm)
         from rocketsim_cli.environment.atmosphere.cira86 import cira86_profile
 
         def base(z):
             t, p, _ = cira86_profile(cira, z, site.latitude, date.month, date.day)
-            return t, p
+            return t, p, properties.density(p, t)
     elif atm.model == "table":
         from rocketsim_cli.environment.atmosphere.sounding import parse_sounding
 
@@ -77,30 +80,34 @@ def atmosphere_function(cfg):
 
         def base(z):
             z = np.asarray(z, float)
-            return (np.interp(z, snd.altitude_m, snd.temperature_k),
-                    np.exp(np.interp(z, snd.altitude_m, np.log(snd.pressure_pa))))
+            t = np.interp(z, snd.altitude_m, snd.temperature_k)
+            p = np.exp(np.interp(z, snd.altitude_m, np.log(snd.pressure_pa)))
+            return t, p, properties.density(p, t)
     elif atm.model == "constant":
         def base(z):
             z = np.asarray(z, float)
-            return np.full_like(z, atm.temperature), np.full_like(z, atm.pressure)
+            t, p = np.full_like(z, atm.temperature), np.full_like(z, atm.pressure)
+            return t, p, properties.density(p, t)
     else:  # vacuum
         def base(z):
             z = np.asarray(z, float)
-            return np.full_like(z, 288.15), np.zeros_like(z)
+            return np.full_like(z, 288.15), np.zeros_like(z), np.zeros_like(z)
 
     loc = atm.local
     if loc is None or (loc.temperature is None and loc.pressure is None) or atm.model == "vacuum":
         return base
     zl = loc.altitude if loc.altitude is not None else site.altitude
-    tl_model, pl_model = (float(v[0]) for v in base(np.array([zl])))
+    tl_model, pl_model, _ = (float(v[0]) for v in base(np.array([zl])))
 
     def corrected(z):
-        t, p = base(z)
+        t_m, p_m, rho_m = base(z)
+        t, p = t_m, p_m
         if loc.temperature is not None:
-            t = blend(t, z, zl, loc.temperature, tl_model, loc.temperature_rate)  # eq. 5.1
+            t = blend(t_m, z, zl, loc.temperature, tl_model, loc.temperature_rate)  # eq. 5.1
         if loc.pressure is not None:
-            p = blend(p, z, zl, loc.pressure, pl_model, loc.pressure_rate)  # eq. 5.1 for pressure
-        return t, p
+            p = blend(p_m, z, zl, loc.pressure, pl_model, loc.pressure_rate)  # eq. 5.1 for pressure
+        rho = rho_m * (p / np.where(p_m > 0, p_m, 1.0)) * (t_m / t)  # the same gas, new p and T (eq. 3.3)
+        return t, p, rho
 
     return corrected
 
@@ -185,8 +192,7 @@ def _read_wind_csv(path):
 def profiles_at(cfg, heights_m):
     """Exact (untabulated) profiles at heights above the site: dict of arrays."""
     h = np.asarray(heights_m, float)
-    t, p = atmosphere_function(cfg)(h + cfg.site.altitude)
-    rho = properties.density(p, t)
+    t, p, rho = atmosphere_function(cfg)(h + cfg.site.altitude)
     wind, _ = wind_model(cfg)
     if wind is None:
         e = n = np.zeros_like(h)

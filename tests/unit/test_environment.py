@@ -23,18 +23,21 @@ def _check_rows():
     return [dict(zip(rows[0], r)) for r in rows[1:]]
 
 
-def test_us1976_against_the_report_up_to_86_km():
+def test_us1976_against_the_report_from_0_to_1000_km():
+    from rocketsim_cli.environment.atmosphere.us1976 import us1976_full
+
     n = 0
     for r in _check_rows():
         z = float(r["z_km"]) * 1000
-        if z > 86000:
-            continue
-        t, p = us1976(z)
-        assert float(t[0]) == pytest.approx(float(r["T_K"]), rel=1e-3)
-        assert float(p[0]) == pytest.approx(float(r["p_Pa"]), rel=1e-3)  # 0.1 %
-        assert float(p[0] / (287.05287 * t[0])) == pytest.approx(float(r["rho_kg_m3"]), rel=1e-3)
+        t, p, rho = (float(v[0]) for v in us1976_full(z))
+        # 0.1 % to 230 km; above, 2.5 %: the helium flux constants of the report could not be confirmed
+        # (tools/generate_us1976_upper.py)
+        tol = 1e-3 if z <= 230e3 else 0.025
+        assert t == pytest.approx(float(r["T_K"]), rel=1e-3), z
+        assert p == pytest.approx(float(r["p_Pa"]), rel=tol), z
+        assert rho == pytest.approx(float(r["rho_kg_m3"]), rel=tol), z
         n += 1
-    assert n >= 25
+    assert n >= 35
 
 
 def test_us1976_is_continuous_at_layer_boundaries():

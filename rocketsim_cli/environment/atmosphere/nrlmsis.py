@@ -12,6 +12,12 @@ BOLTZMANN = 1.380649e-23
 
 def nrlmsis(z_m, date, latitude_deg, longitude_deg, f107=150.0, f107a=150.0, ap=4.0):
     """Temperature [K] and pressure [Pa] at geometric altitudes z [m] above the ellipsoid."""
+    t, p, _ = nrlmsis_full(z_m, date, latitude_deg, longitude_deg, f107, f107a, ap)
+    return t, p
+
+
+def nrlmsis_full(z_m, date, latitude_deg, longitude_deg, f107=150.0, f107a=150.0, ap=4.0):
+    """Temperature [K], pressure [Pa] (p = n k T) and the model's mass density [kg/m^3]."""
     from pymsis import msis
 
     z = np.atleast_1d(np.asarray(z_m, float))
@@ -24,4 +30,4 @@ def nrlmsis(z_m, date, latitude_deg, longitude_deg, f107=150.0, f107a=150.0, ap=
                msis.Variable.AR, msis.Variable.N, msis.Variable.ANOMALOUS_O, msis.Variable.NO]
     n = np.nansum(out[:, [int(s) for s in species]], axis=1)
     t = out[:, int(msis.Variable.TEMPERATURE)]
-    return t, n * BOLTZMANN * t
+    return t, n * BOLTZMANN * t, out[:, int(msis.Variable.MASS_DENSITY)]

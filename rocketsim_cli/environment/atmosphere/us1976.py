@@ -1,14 +1,16 @@
 """U.S. Standard Atmosphere 1976 (NOAA-S/T 76-1562).
 
 Below 86 km: the exact defining equations (seven geopotential layers, M0 = 28.9644 g/mol).
-Above 86 km the report's temperature definition is used (isothermal 86-91 km, elliptical 91-110 km,
-linear 110-120 km, exponential above), and pressure follows from hydrostatic integration with the
-sea-level molecular weight. That ignores the diffusive separation of the thermosphere: it is within
-about 1 % of the report at 90 km and drifts to a factor of a few by 200 km, far above every rocket
-this tool flies through drag; the full species model is future work.
+Above 86 km: the report's temperature definition (isothermal 86-91 km, elliptical 91-110 km, linear
+110-120 km, exponential above) and pressure and density from the species number densities of its
+diffusion equations, tabulated by tools/generate_us1976_upper.py into atmospheres/us1976-upper.csv
+(within 0.05 % of the report up to 230 km, 2 % at 1000 km).
 """
 
 from __future__ import annotations
+
+import functools
+from pathlib import Path
 
 import numpy as np
 
@@ -65,22 +67,32 @@ def _upper_temperature(z_m):
 
 
 _Z86 = 86000.0
-_T86, _P86 = (float(v[0]) for v in _lower(np.array([_Z86])))
-_ZU = np.linspace(_Z86, 1000e3, 9141)
-_TU = _upper_temperature(_ZU)
-_GU = G0 * (R0_M / (R0_M + _ZU)) ** 2
-_INTEG = np.concatenate([[0.0], np.cumsum(0.5 * np.diff(_ZU) * ((_GU / _TU)[1:] + (_GU / _TU)[:-1]))])
-_LNPU = np.log(_P86) - M0 / R_STAR * _INTEG
+UPPER_TABLE = Path(__file__).resolve().parents[3] / "atmospheres" / "us1976-upper.csv"
+R_AIR_1976 = R_STAR / M0  # 287.053 J/(kg K)
+
+
+@functools.lru_cache(maxsize=1)
+def _upper_table():
+    data = np.loadtxt(UPPER_TABLE, delimiter=",", comments="#", skiprows=2)
+    return data[:, 0] * 1000.0, np.log(data[:, 2]), np.log(data[:, 3])
+
+
+def us1976_full(z_m):
+    """Temperature [K], pressure [Pa] and density [kg/m^3] at geometric altitudes z [m] (0-1000 km)."""
+    z = np.atleast_1d(np.asarray(z_m, float))
+    t, p = _lower(np.minimum(z, _Z86))
+    rho = p / (R_AIR_1976 * t)
+    up = z > _Z86
+    if up.any():
+        zt, lnp, lnrho = _upper_table()
+        t, p, rho = t.copy(), p.copy(), rho.copy()
+        t[up] = _upper_temperature(z[up])
+        p[up] = np.exp(np.interp(z[up], zt, lnp))
+        rho[up] = np.exp(np.interp(z[up], zt, lnrho))
+    return t, p, rho
 
 
 def us1976(z_m):
     """Temperature [K] and pressure [Pa] at geometric altitudes z [m] (0-1000 km)."""
-    z = np.atleast_1d(np.asarray(z_m, float))
-    t, p = _lower(np.minimum(z, _Z86))
-    up = z > _Z86
-    if up.any():
-        t = t.copy()
-        p = p.copy()
-        t[up] = _upper_temperature(z[up])
-        p[up] = np.exp(np.interp(z[up], _ZU, _LNPU))
+    t, p, _ = us1976_full(z_m)
     return t, p
