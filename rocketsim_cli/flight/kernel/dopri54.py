@@ -6,7 +6,11 @@ import numpy as np
 
 from rocketsim_cli.flight.kernel.forces import NDIAG, derivatives
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
-from rocketsim_cli.flight.kernel.layout import NSTATE
+from rocketsim_cli.flight.kernel.layout import IA, NSTATE
+
+# The angle of attack only enters as cos(alpha) on the thrust (eq. 3.32) and alpha^2 in the induced drag:
+# an absolute error of 1e-4 rad there changes them by 5e-9, so its tolerance is looser than the positions'.
+ALPHA_ATOL_FACTOR = 100.0
 
 C2, C3, C4, C5 = 0.2, 0.3, 0.8, 8.0 / 9.0
 A21 = 0.2
@@ -47,7 +51,7 @@ def step(P, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, k, yt
     err = 0.0
     for i in range(n):
         e = h * (E1 * k[0, i] + E3 * k[2, i] + E4 * k[3, i] + E5 * k[4, i] + E6 * k[5, i] + E7 * k[6, i])
-        sc = atol + rtol * max(abs(y[i]), abs(ynew[i]))
+        sc = (atol if i < IA else atol * ALPHA_ATOL_FACTOR) + rtol * max(abs(y[i]), abs(ynew[i]))
         err += (e / sc) ** 2
         ydiff = ynew[i] - y[i]
         bspl = h * k[0, i] - ydiff
@@ -65,3 +69,65 @@ def dense(cont, theta, out):
     th1 = 1.0 - theta
     for i in range(cont.shape[1]):
         out[i] = cont[0, i] + theta * (cont[1, i] + th1 * (cont[2, i] + theta * (cont[3, i] + th1 * cont[4, i])))
+
+
+GAMMA_ROS2 = 1.0 + 1.0 / math.sqrt(2.0)
+
+
+@njit
+def step_ros2(P, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm,
+              rtol, atol, kdrag, ux, uy, uz):
+    """One step of the L-stable two-stage Rosenbrock-W method ROS2 (Verwer et al. 1999) for the descent under
+    canopies, where the drag relaxation (time constant Vt / 2g) holds an explicit step near 0.9 s.
+
+    W = I - gamma h J with J the drag's velocity Jacobian -k (|u| I + u u^T / |u|) at the step's start
+    (k = rho CdA / 2m, u the air speed); positions follow explicitly. k[0] = f(t, y) is given; fills ynew,
+    k[6] = f(t + h, ynew) and the cubic Hermite dense coefficients. Returns the scaled error norm of the
+    embedded first-order solution."""
+    n = NSTATE
+    g = GAMMA_ROS2
+    un = math.sqrt(ux * ux + uy * uy + uz * uz)
+    c = 1.0 + g * h * kdrag * un
+    d = g * h * kdrag / un if un > 1e-12 else 0.0
+    # k1 = W^-1 f(y_n)
+    _w_solve(k[0], k[1], g * h, c, d, ux, uy, uz)
+    for i in range(n):
+        ytmp[i] = y[i] + h * k[1, i]
+    derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, t + h, ytmp, phase, seg, cfg, cda, k[2], diag, prop, atm)
+    for i in range(n):
+        k[3, i] = k[2, i] - 2.0 * k[1, i]
+    _w_solve(k[3], k[4], g * h, c, d, ux, uy, uz)
+    for i in range(n):
+        ynew[i] = y[i] + h * (1.5 * k[1, i] + 0.5 * k[4, i])
+    derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, t + h, ynew, phase, seg, cfg, cda, k[6], diag, prop, atm)
+    err = 0.0
+    for i in range(n):
+        e = 0.5 * h * (k[1, i] + k[4, i])
+        sc = atol + rtol * max(abs(y[i]), abs(ynew[i]))
+        err += (e / sc) ** 2
+        ydiff = ynew[i] - y[i]
+        bspl = h * k[0, i] - ydiff
+        cont[0, i] = y[i]
+        cont[1, i] = ydiff
+        cont[2, i] = bspl
+        cont[3, i] = ydiff - h * k[6, i] - bspl
+        cont[4, i] = 0.0
+    return math.sqrt(err / n)
+
+
+@njit
+def _w_solve(f, out, gh, c, d, ux, uy, uz):
+    """out = (I - gamma h J)^-1 f for J = [[0, I], [0, Jv]] on (position, velocity); other components: f."""
+    for i in range(NSTATE):
+        out[i] = f[i]
+    # velocity block: M = c I + d u u^T (Sherman-Morrison)
+    fu = f[3] * ux + f[4] * uy + f[5] * uz
+    u2 = ux * ux + uy * uy + uz * uz
+    s = d * fu / (c + d * u2)
+    out[3] = (f[3] - s * ux) / c
+    out[4] = (f[4] - s * uy) / c
+    out[5] = (f[5] - s * uz) / c
+    # positions: k_r = f_r + gamma h k_v
+    out[0] = f[0] + gh * out[3]
+    out[1] = f[1] + gh * out[4]
+    out[2] = f[2] + gh * out[5]

@@ -11,12 +11,12 @@ import math
 
 import numpy as np
 
-from rocketsim_cli.flight.kernel.dopri54 import dense, step
+from rocketsim_cli.flight.kernel.dopri54 import dense, step, step_ros2
 from rocketsim_cli.flight.kernel.forces import NDIAG, derivatives
-from rocketsim_cli.flight.kernel.interp import atmosphere_rows
+from rocketsim_cli.flight.kernel.interp import atmosphere_rows, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
-    A_RHO, A_WE, A_WN, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT,
+    A_RHO, A_WE, A_WN, P_MASS, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT,
     IA, IAD, IVX, IVY, IVZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_EL_X, PR_EL_Y,
     PR_EL_Z, PR_DU, PR_H0, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
     ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, TR_ALTITUDE, TR_APOGEE, TR_DYNQ, TR_MOTOR, TR_TIME,
@@ -27,6 +27,8 @@ SE_RAIL_EXIT, SE_RAIL_STALL, SE_APOGEE, SE_LANDING = 0, 1, 2, 3
 NSE_FIXED = 4
 INF = 1e300
 FAC_MAX = 5.0  # largest step growth
+STIFF_DESCENT = True  # ROS2 under canopies (dopri54.step_ros2) instead of the explicit method
+DESCENT_TOL_FACTOR = 1000.0  # its tolerances relative to rtol/atol (order 2 needs them looser; see the tests)
 
 
 @njit_inline
@@ -166,6 +168,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     derivatives(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
     h = hfix if hfix > 0 else min(1e-3, hmax)
     err_old = 1e-4  # PI step control (Gustafsson; Hairer's DOPRI5 uses beta = 0.04)
+    order = 5.0
     rejected = False
     status = ST_MAX_TIME
     while True:
@@ -190,8 +193,18 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             hit_time_event = True
         if hstep <= 0.0:
             hstep = 0.0
-        if hstep > 0.0:
-            err = step(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm, rtol, atol)
+        if hstep > 0.0 and phase == PH_DESCENT and hfix <= 0.0 and STIFF_DESCENT:
+            atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
+            segment_rows(SO, SN, SD, PT, PR, seg, t, prop)
+            kdrag = 0.5 * atm[A_RHO] * cda / prop[P_MASS]
+            err = step_ros2(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont,
+                            diag, prop, atm, rtol * DESCENT_TOL_FACTOR, atol * DESCENT_TOL_FACTOR, kdrag,
+                            y[IVX] - atm[A_WE], y[IVY] - atm[A_WN], y[IVZ])
+            order = 2.0
+        elif hstep > 0.0:
+            err = step(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont,
+                       diag, prop, atm, rtol, atol)
+            order = 5.0
         else:
             err = 0.0
             for i in range(NSTATE):
@@ -207,7 +220,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             if not math.isfinite(ynew[i]):
                 finite = False
         if hfix <= 0.0 and (err > 1.0 or not finite):
-            fac = 0.2 if not finite else max(0.2, 0.9 * err ** -0.2)
+            fac = 0.2 if not finite else max(0.2, 0.9 * err ** (-1.0 / order))
             rejected = True
             h = hstep * fac
             if h < 1e-12:
@@ -350,7 +363,10 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 k[0, i] = k[6, i]
         if hfix <= 0.0 and hstep > 0.0:
             e = max(err, 1e-10)
-            fac = 0.9 * e ** -0.17 * err_old ** 0.04  # PI controller: exponents 0.2 - 0.75 beta and beta
+            if order > 4.0:
+                fac = 0.9 * e ** -0.17 * err_old ** 0.04  # PI controller: exponents 0.2 - 0.75 beta and beta
+            else:
+                fac = 0.9 * e ** -0.5  # ROS2 (order 2 with an order-1 estimate)
             fac = min(1.0 if rejected else FAC_MAX, max(0.2, fac))
             err_old = max(err, 1e-4)
             rejected = False
