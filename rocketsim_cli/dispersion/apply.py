@@ -55,20 +55,25 @@ class ModelFactory:
         from rocketsim_cli.config.issues import validate
         from rocketsim_cli.config.loader import apply_overrides
 
-        doc = apply_overrides(self.doc, overrides)
-        if paths and all(p.startswith("environment.wind") for p in paths):
-            # only the wind changed: validate that part and keep the rest of the validated base config
-            from pydantic import TypeAdapter, ValidationError
+        if paths and all(p.startswith("environment.wind.") for p in paths):
+            # only the wind changed: set and validate that part, keep the rest of the validated base config
+            import copy
 
-            from rocketsim_cli.config.models.environment import Wind
+            from pydantic import ValidationError
 
+            from rocketsim_cli.config.loader import _scalar, parse_set_path, set_path
+
+            wind_data = copy.deepcopy(self.doc.data["environment"]["wind"])
+            for text in overrides:
+                path, value = text.split("=", 1)
+                set_path(wind_data, parse_set_path(path)[2:], _scalar(value))
             try:
-                wind = _wind_adapter().validate_python(doc.data["environment"]["wind"])
+                wind = _wind_adapter().validate_python(wind_data)
             except ValidationError:
-                return validate(doc)  # the full validation names the problem with its path
+                return validate(apply_overrides(self.doc, overrides))  # names the problem with its path
             env = self.base_cfg.environment.model_copy(update={"wind": wind})
             return self.base_cfg.model_copy(update={"environment": env})
-        return validate(doc)
+        return validate(apply_overrides(self.doc, overrides))
 
     def model_for(self, overrides: list[str], paths: list[str]):
         from rocketsim_cli.flight.build import _gust_arrays, _liftoff_time, build_flight_model

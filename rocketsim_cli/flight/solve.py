@@ -113,6 +113,7 @@ def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
     t_dep, _ = _event_state(ev_t, ev_kind, ev_y, L.EV_DEPLOY)
     ascent = t <= (t_apo if t_apo is not None else t[-1])
     boost = t < (t_dep if t_dep is not None else np.inf)
+    free = (s["phase"] == L.PH_FREE) | (s["phase"] == L.PH_ALIGNED)
     site = model.site
     out = {
         "name": model.name,
@@ -135,8 +136,8 @@ def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
         "landing_distance_m": float(math.hypot(y_land[L.IX], y_land[L.IY])) if y_land is not None else None,
         "landing_latitude_deg": None, "landing_longitude_deg": None,
         "descent_speed_mps": float(abs(y_land[L.IVZ])) if y_land is not None else None,
-        "min_static_margin_cal": float(np.min(s["static_margin"][ascent & (s["phase"] == L.PH_FREE)]))
-        if np.any(ascent & (s["phase"] == L.PH_FREE)) else float(np.min(s["static_margin"][:1])),
+        "min_static_margin_cal": float(np.min(s["static_margin"][ascent & free]))
+        if np.any(ascent & free) else float(np.min(s["static_margin"][:1])),
         "static_margin_rail_exit_cal": float(np.interp(t_rail, t, s["static_margin"])) if t_rail else None,
         "burnout_time_s": model.assembly.last_burnout_s,
         "optimum_delay_s": (t_apo - model.assembly.last_burnout_s) if t_apo is not None else None,

@@ -43,8 +43,10 @@ class WindProfile:
     def vector(self, z_m):
         z = np.atleast_1d(np.asarray(z_m, float))
         speed = np.asarray(self.speed_fn(np.minimum(z, self.top_m)), float)
-        direction = self.veer.direction(z, self.to_direction_rad) if self.veer else np.full_like(z, self.to_direction_rad)
-        e, n = components(speed, direction)
+        if self.veer is not None:
+            e, n = components(speed, self.veer.direction(z, self.to_direction_rad))
+        else:
+            e, n = speed * np.sin(self.to_direction_rad), speed * np.cos(self.to_direction_rad)
         if self.upper_fn is not None and np.isfinite(self.constant_to_m):
             w = np.exp(-np.clip(z - self.constant_to_m, 0.0, None) / self.blend_height_m)
             ue, un = self.upper_fn(z)

@@ -15,7 +15,7 @@ from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, segm
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
     A_MU, A_RHO, A_SOUND, A_WE, A_WN, IA, IAD, IVX, IVY, IVZ, IX, IY, IZ, NATM, NPROP, P_AREF, P_CM, P_CNA, P_CP,
-    P_DAMP, P_IDOT, P_INERTIA, P_MASS, P_MDOT, P_THRUST, P_XNOZ, PH_DESCENT, PH_RAIL, PR_ATTITUDE, PR_DMACH, PR_DRE,
+    P_DAMP, P_IDOT, P_INERTIA, P_MASS, P_MDOT, P_THRUST, P_XNOZ, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATTITUDE, PR_DMACH, PR_DRE,
     PR_DU, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_FRAME_Z, PR_GCONST, PR_H0, PR_MACH0, PR_MU, PR_OMX, PR_OMY, PR_OMZ, PR_R0,
     PR_RE0, PR_ROTATION,
 )
@@ -117,7 +117,7 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind,
         dy[IVY] = (tx - dfac) * ay_ / mass + cy
         dy[IVZ] = (tx - dfac) * az_ / mass - g + cz
         drag = dfac * vair
-        if p[PR_ATTITUDE] > 0.5:
+        if p[PR_ATTITUDE] > 0.5 and phase == PH_FREE:
             inertia = prop[P_INERTIA]
             xcm = prop[P_CM]
             arm = prop[P_XNOZ] - xcm

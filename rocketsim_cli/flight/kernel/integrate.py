@@ -17,7 +17,7 @@ from rocketsim_cli.flight.kernel.interp import atmosphere_rows, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
     A_RHO, A_WE, A_WN, P_MASS, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT,
-    IA, IAD, IVX, IVY, IVZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_EL_X, PR_EL_Y,
+    IA, IAD, IVX, IVY, IVZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_EL_X, PR_EL_Y,
     PR_EL_Z, PR_DU, PR_H0, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
     ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, TR_ALTITUDE, TR_APOGEE, TR_DYNQ, TR_MOTOR, TR_TIME,
 )
@@ -27,6 +27,7 @@ SE_RAIL_EXIT, SE_RAIL_STALL, SE_APOGEE, SE_LANDING = 0, 1, 2, 3
 NSE_FIXED = 4
 INF = 1e300
 FAC_MAX = 5.0  # largest step growth
+ALPHA_SETTLED_RAD = 1e-3  # cos(alpha) then differs from 1 by 5e-7, the induced drag by 2e-6
 STIFF_DESCENT = True  # ROS2 under canopies (dopri54.step_ros2) instead of the explicit method
 DESCENT_TOL_FACTOR = 1000.0  # its tolerances relative to rtol/atol (order 2 needs them looser; see the tests)
 
@@ -330,7 +331,8 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 cfg = SC[seg]
                 n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, EV_SEGMENT, seg, y)
             while gi < GT.shape[0] and GT[gi] <= t + 1e-12:
-                if phase == PH_FREE:
+                if phase == PH_FREE or phase == PH_ALIGNED:
+                    phase = PH_FREE
                     atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
                     y[IA] = _alpha_from(y[IVX:IVZ + 1], atm[A_WE] + GE[gi], atm[A_WN] + GN[gi])
                     y[IAD] = 0.0
@@ -346,6 +348,14 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                     y[IAD] = 0.0
                 restart = True
                 n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, EV_DEPLOY, d, y)
+        # once the angle-of-attack oscillation has died out it stays at zero (eq. 3.47 is homogeneous):
+        # stop integrating it, so that its frequency no longer bounds the step; a gust restarts it
+        if (phase == PH_FREE and abs(y[IA]) < ALPHA_SETTLED_RAD and abs(y[IAD]) < 10.0 * ALPHA_SETTLED_RAD
+                and not stop):
+            y[IA] = 0.0
+            y[IAD] = 0.0
+            phase = PH_ALIGNED
+            restart = True
         if restart or stop:
             if n_out < cap:
                 out_t[n_out] = t
