@@ -27,7 +27,10 @@ def dispersion_command(file: Path = typer.Argument(..., help="config file with a
                        set_: list[str] = typer.Option([], "--set", help="override a field: path=value"),
                        motors: list[Path] = typer.Option([], "--motors", help="extra motor folder or file"),
                        plot: bool = typer.Option(False, "--plot", help="draw the dispersion figures into --out"),
-                       kml: bool = typer.Option(False, "--kml", help="write the ellipses as KML into --out")):
+                       kml: bool = typer.Option(False, "--kml", help="write the ellipses as KML into --out"),
+                       keep_trajectories: int = typer.Option(0, "--keep-trajectories",
+                                                             help="store the full trajectories of the first N "
+                                                                  "samples in the HDF5 file")):
     """Fly the samples of FILE's dispersion: landing mean, ellipses, apogee statistics; HDF5 and CSV."""
     import yaml
 
@@ -57,7 +60,13 @@ def dispersion_command(file: Path = typer.Argument(..., help="config file with a
         result = run_dispersion(doc, cfg, runs, seed, executor, workers, scheduler, checkpoint, resume, report,
                                 [str(m) for m in motors])
     site = {"latitude_deg": cfg.site.latitude, "longitude_deg": cfg.site.longitude, "altitude_m": cfg.site.altitude}
-    write_dispersion_hdf5(result, out / f"{stem}.dispersion.h5", yaml.safe_dump(doc.data, sort_keys=False), site)
+    trajectories = []
+    if keep_trajectories > 0:
+        from rocketsim_cli.dispersion.batch import sample_trajectories
+
+        trajectories = sample_trajectories(doc, cfg, result, keep_trajectories, [str(m) for m in motors])
+    write_dispersion_hdf5(result, out / f"{stem}.dispersion.h5", yaml.safe_dump(doc.data, sort_keys=False), site,
+                          trajectories)
     if plot:
         from rocketsim_cli.plots.dispersion import plot_dispersion
 

@@ -122,7 +122,8 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
         _write_checkpoint(checkpoint, values, drawn, status, done, spec.seed)
     result = DispersionResult(cfg.name or cfg.rocket.name, runs, spec.seed, params, values, drawn, status, elapsed,
                               executor)
-    result.statistics = statistics_of(result, spec)
+    site = {"latitude_deg": cfg.site.latitude, "longitude_deg": cfg.site.longitude, "altitude_m": cfg.site.altitude}
+    result.statistics = statistics_of(result, spec, site)
     return result
 
 
@@ -134,7 +135,7 @@ def _store(res: ChunkResult, values, drawn, status, done):
     done[res.indices] = True
 
 
-def statistics_of(result: DispersionResult, spec) -> dict:
+def statistics_of(result: DispersionResult, spec, site: dict | None = None) -> dict:
     e, n = result.column("landing_east_m"), result.column("landing_north_m")
     out = {"landing": stats.landing_statistics(e, n), "summary": stats.summary_stats(result.values, FIELDS),
            "failures": len(result.failures)}
@@ -142,6 +143,13 @@ def statistics_of(result: DispersionResult, spec) -> dict:
     if area is not None and np.isfinite(e).any():
         ok = np.isfinite(e)
         poly = area.polygon
+        if area.polygon_latlon is not None and site is not None:
+            from rocketsim_cli.environment.earth import geodetic_to_enu
+
+            lat, lon = (np.array(c, float) for c in zip(*area.polygon_latlon))
+            pe, pn, _ = geodetic_to_enu(lat, lon, np.full(len(lat), site["altitude_m"]), site["latitude_deg"],
+                                        site["longitude_deg"], site["altitude_m"])
+            poly = np.column_stack([pe, pn])
         out["outside_recovery_area"] = stats.outside_probability(e[ok], n[ok], area.radius, poly)
     return out
 
@@ -169,3 +177,20 @@ def _read_checkpoint(path: Path, runs, nparams, seed):
                                            "parameters and seed", "a different dispersion")])
         status = [s.decode() if isinstance(s, bytes) else s for s in f["status"][()]]
         return f["values"][()], f["drawn"][()], status, f["done"][()].astype(bool)
+
+
+def sample_trajectories(doc, cfg, result: DispersionResult, count: int, motors=()):
+    """Full flights of the first ``count`` samples (flown again with the same draws: deterministic)."""
+    from rocketsim_cli.dispersion.run import _factory
+    from rocketsim_cli.dispersion.sampling import overrides_for
+    from rocketsim_cli.flight.solve import solve
+
+    fac = _factory(doc.data, str(doc.path) if doc.path else None, tuple(motors))
+    paths = [p.path for p in result.parameters]
+    out = []
+    for i in range(min(count, result.runs)):
+        if result.status[i] != "ok":
+            continue
+        model = fac.model_for(overrides_for(result.parameters, list(result.drawn[i])), paths)
+        out.append((i, solve(model)))
+    return out

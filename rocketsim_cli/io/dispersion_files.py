@@ -10,7 +10,7 @@ from rocketsim_cli import __version__
 from rocketsim_cli.io.atomic import atomic_path
 
 
-def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None = None) -> None:
+def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None = None, trajectories=()) -> None:
     import h5py
 
     from rocketsim_cli.dispersion.run import FIELDS
@@ -34,6 +34,15 @@ def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None
                                                              result.column("landing_north_m")])).attrs["units"] = "m"
             g.create_dataset("apogee", data=result.column("apogee_m")).attrs["units"] = "m"
             g.create_dataset("status", data=np.array(result.status, dtype=h5py.string_dtype()))
+            if trajectories:
+                from rocketsim_cli.flight.result import SERIES_UNITS
+
+                tg = g.create_group("trajectories")
+                for i, flight in trajectories:
+                    sg = tg.create_group(str(i))
+                    for name in ("time", "east", "north", "altitude", "speed", "mach"):
+                        ds = sg.create_dataset(name, data=flight.series[name], compression="gzip")
+                        ds.attrs["units"] = SERIES_UNITS[name]
             fails = result.failures
             g.create_dataset("failures", data=np.array([f"{i}: {s}" for i, s in fails], dtype=h5py.string_dtype()))
 

@@ -115,7 +115,7 @@ def test_commands_not_built_yet_say_so(cmd):
 
 def test_dispersion_cli_json_and_files(tmp_path):
     r = run("dispersion", str(ROOT / "tests" / "data" / "dispersion-small.yaml"), "--out", str(tmp_path), "--json",
-            "--runs", "12", "--workers", "2")
+            "--runs", "12", "--workers", "2", "--keep-trajectories", "3")
     assert r.returncode == 0, r.stderr
     s = json.loads(r.stdout)
     assert s["runs"] == 12 and s["failures"] == 0 and len(s["ellipses"]) == 3
@@ -124,6 +124,11 @@ def test_dispersion_cli_json_and_files(tmp_path):
     with h5py.File(tmp_path / "dispersion-small.dispersion.h5") as f:
         assert f["dispersion/landing"].shape == (12, 2)
         assert "environment.wind.speed" in f["dispersion/samples"]
+        assert len(f["dispersion/trajectories"]) == 3
+        last = f["dispersion/trajectories/0/altitude"][()]
+        assert last[-1] == pytest.approx(0.0, abs=1e-6)  # flown to the ground
+        land0 = f["dispersion/landing"][0]
+        assert f["dispersion/trajectories/0/east"][-1] == pytest.approx(land0[0], abs=0.5)
     assert len((tmp_path / "dispersion-small.dispersion.csv").read_text().splitlines()) == 13
 
 

@@ -115,6 +115,21 @@ def test_outside_probability_for_radius_and_polygon():
     assert stats.outside_probability(e, n, polygon=square) == 0.5
 
 
+def test_recovery_area_as_a_latitude_longitude_polygon(small):
+    from rocketsim_cli.environment.earth import enu_to_geodetic
+
+    cfg, doc = small
+    corners = [(-400, -400), (400, -400), (400, 400), (-400, 400)]
+    lat, lon, _ = enu_to_geodetic(np.array([c[0] for c in corners], float), np.array([c[1] for c in corners], float),
+                                  np.zeros(4), cfg.site.latitude, cfg.site.longitude, cfg.site.altitude)
+    spec = cfg.dispersion.model_copy(update={"recovery_area": cfg.dispersion.recovery_area.model_validate(
+        {"polygon_latlon": [[a, b] for a, b in zip(lat, lon)]})})
+    r = batch.run_dispersion(doc, cfg.model_copy(update={"dispersion": spec}), executor="serial")
+    e, n = r.column("landing_east_m"), r.column("landing_north_m")
+    expected = np.mean((np.abs(e) > 400) | (np.abs(n) > 400))
+    assert r.statistics["outside_recovery_area"] == pytest.approx(expected)
+
+
 def test_factorial_mode_takes_every_combination(tmp_path):
     cfg_text = SMALL.read_text().replace("runs: 24", "runs: 1\n  mode: factorial").replace(
         "environment.wind.speed: {distribution: normal, mean: 3 m/s, std: 1 m/s}",
