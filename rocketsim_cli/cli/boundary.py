@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import functools
 import os
-import sys
 
 import typer
 from rich.console import Console
@@ -61,7 +60,3 @@ def guarded(func):
 def fail(message: str, status: ExitStatus = ExitStatus.BAD_INPUT):
     err_console.print(f"[red]error:[/red] {message}")
     raise typer.Exit(int(status))
-
-
-def stdout_is_tty() -> bool:
-    return sys.stdout.isatty()

@@ -20,7 +20,7 @@ from rocketsim_cli.design import drag as dragmod
 from rocketsim_cli.design import fins as finmod
 from rocketsim_cli.design import nose as nosemod
 from rocketsim_cli.design import transition as trmod
-from rocketsim_cli.design.parts import MassPart, combine, ring_inertia
+from rocketsim_cli.design.parts import combine, ring_inertia
 from rocketsim_cli.errors import DesignError
 
 DEFAULT_NOSE_DENSITY = 1050.0

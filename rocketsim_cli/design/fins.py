@@ -44,13 +44,6 @@ def centroid_x(g: FinGeometry) -> float:
     return (a1 * x1 + a2 * x2) / (a1 + a2)  # eq. 4.17
 
 
-def centroid_y(g: FinGeometry) -> float:
-    """Spanwise centroid from the root."""
-    a1 = g.root_chord * g.span / 2
-    a2 = g.tip_chord * g.span / 2
-    return (a1 * g.span / 3 + a2 * 2 * g.span / 3) / (a1 + a2)
-
-
 def area_inertia_about_root_le(g: FinGeometry) -> float:
     """eq. 4.37-4.39: integral of x^2 dA about the root leading edge."""
     cr, ct, s, b = g.root_chord, g.tip_chord, g.sweep, g.span

@@ -22,17 +22,6 @@ def parachute_cd(shape: str) -> float:
     return 0.5 * (lo + hi)
 
 
-def projected_ratio(shape: str) -> float:
-    lo, hi = PARACHUTE_SHAPES[shape][0]
-    return 0.5 * (lo + hi)
-
-
-def parachute_drag_area(cd: float, diameter: float | None = None, area: float | None = None) -> float:
-    """CD x reference (canopy) area [m^2]."""
-    ref = area if area is not None else math.pi * diameter**2 / 4
-    return cd * ref
-
-
 def streamer_cd(surface_density_g_m2: float, length_m: float) -> float:
     """eq. 4.70 (OpenRocket's fit): 0.034 (rho_s + 25)/105 (l_s + 1)/l_s, on length x width."""
     return 0.034 * (surface_density_g_m2 + 25) / 105 * (length_m + 1) / length_m

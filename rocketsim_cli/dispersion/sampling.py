@@ -142,5 +142,4 @@ def factorial_values(params: list[Parameter]) -> list[list[float]]:
 
 def overrides_for(params: list[Parameter], values: list[float]) -> list[str]:
     """`--set`-style overrides for one sample."""
-    out = []
     return [f"{p.path}={float(p.format(float(x)))!r}" for p, x in zip(params, values)]

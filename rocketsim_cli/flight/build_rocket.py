@@ -4,7 +4,6 @@ both config and physics."""
 from __future__ import annotations
 
 import csv
-from pathlib import Path
 
 import numpy as np
 

@@ -125,8 +125,3 @@ class MotorLibrary:
         if not t:
             return list(self.entries)
         return [e for e in self.entries if t in e.label.lower().replace(" ", "") or t in e.base.lower()]
-
-
-@functools.lru_cache(maxsize=8)
-def default_library(extra: tuple[str, ...] = ()) -> MotorLibrary:
-    return MotorLibrary(list(extra))

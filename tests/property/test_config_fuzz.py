@@ -1,7 +1,6 @@
 """Hypothesis: random corruptions of valid configs give a ConfigError with a field path, never another exception."""
 
 import copy
-import random
 
 import yaml
 from hypothesis import HealthCheck, given, settings, strategies as st

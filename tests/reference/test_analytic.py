@@ -38,8 +38,10 @@ def test_terminal_velocity_matches_eq_5_4_before_and_after_the_mass_loss():
     s = r.series
     t, v = s["time"], s["velocity_up"]
     rho, cd, area = 1.225, 0.6, math.pi * 0.025**2 / 4
-    vt1 = math.sqrt(2 * 0.0597 * G0 / (rho * area * cd))  # eq. 5.4
-    vt2 = math.sqrt(2 * 0.0297 * G0 / (rho * area * cd))
+    from rocketsim_cli.design.recovery import terminal_velocity
+
+    vt1 = terminal_velocity(0.0597, area * cd, rho)  # eq. 5.4
+    vt2 = terminal_velocity(0.0297, area * cd, rho)
     assert vt1 == pytest.approx(57.0, abs=0.05) and vt2 == pytest.approx(40.2, abs=0.05)  # thesis values
     t_apo = r.summary["apogee_time_s"]
     fall = (t > t_apo) & (t < 25.0)

@@ -1,6 +1,5 @@
 """The thesis's worked flights (chapter 6) as sanity bands; observed figures in the names."""
 
-import math
 
 import pytest
 

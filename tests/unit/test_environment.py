@@ -187,3 +187,8 @@ def test_geodesy_round_trip_within_a_millimetre():
     e2, n2, u2 = geodetic_to_enu(lat, lon, h, 38.72, -9.14, 53.0)
     assert np.allclose(e2, e, atol=1e-3) and np.allclose(n2, n, atol=1e-3) and np.allclose(u2, u, atol=1e-3)
     assert lat[1] == pytest.approx(38.72 + 7100 / 111_000, abs=2e-3)
+
+
+def test_potential_temperature_difference_eq_3_24():
+    # T = 289.34 K at 300 m, 291.3 K at z0 = 7 cm: 289.34 - 291.3 + 0.0098 (300 - 0.07) = 0.9793 K
+    assert abl.potential_temperature_difference(289.34, 291.3, 300.0, 0.07) == pytest.approx(0.979314, rel=1e-6)

@@ -108,7 +108,6 @@ _MONTH_START = np.cumsum([0, 31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30])
 def _month_weights(month: int, day: int):
     """Linear interpolation in time between mid-month values (the tables are monthly means), continuous
     across month ends: position in months from the middle of January, by day of year."""
-    month_days = 365.0 / 12.0
     doy = _MONTH_START[month - 1] + day - 0.5
     mids = _MONTH_START + np.array([31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31]) / 2.0
     k = int(np.searchsorted(mids, doy) - 1)

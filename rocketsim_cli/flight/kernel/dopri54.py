@@ -2,10 +2,8 @@
 
 import math
 
-import numpy as np
-
-from rocketsim_cli.flight.kernel.forces import NDIAG, derivatives
-from rocketsim_cli.flight.kernel.jit import njit, njit_inline
+from rocketsim_cli.flight.kernel.forces import derivatives
+from rocketsim_cli.flight.kernel.jit import njit
 from rocketsim_cli.flight.kernel.layout import IA, NSTATE
 
 # The angle of attack only enters as cos(alpha) on the thrust (eq. 3.32) and alpha^2 in the induced drag:

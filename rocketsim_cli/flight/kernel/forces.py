@@ -9,12 +9,10 @@ centrifugal term is balanced by; keeping it would push every rocket ~1.7 cm/s^2 
 
 import math
 
-import numpy as np
-
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, segment_rows
-from rocketsim_cli.flight.kernel.jit import njit, njit_inline
+from rocketsim_cli.flight.kernel.jit import njit_inline
 from rocketsim_cli.flight.kernel.layout import (
-    A_MU, A_RHO, A_SOUND, A_WE, A_WN, IA, IAD, IVX, IVY, IVZ, IX, IY, IZ, NATM, NPROP, P_AREF, P_CM, P_CNA, P_CP,
+    A_MU, A_RHO, A_SOUND, A_WE, A_WN, IA, IAD, IVX, IVY, IVZ, IX, IY, IZ, P_AREF, P_CM, P_CNA, P_CP,
     P_DAMP, P_IDOT, P_INERTIA, P_MASS, P_MDOT, P_THRUST, P_XNOZ, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATTITUDE, PR_DMACH, PR_DRE,
     PR_DU, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_FRAME_Z, PR_GCONST, PR_H0, PR_MACH0, PR_MU, PR_OMX, PR_OMY, PR_OMZ, PR_R0,
     PR_RE0, PR_ROTATION,
@@ -24,13 +22,6 @@ from rocketsim_cli.flight.kernel.layout import (
 (D_MACH, D_Q, D_CD, D_THRUST, D_DRAG, D_RHO, D_WE, D_WN, D_AX, D_AY, D_AZ, D_ALONG, D_MASS, D_CM, D_CP, D_VAIR,
  D_G, D_REUNIT, D_AREF, D_INERTIA) = range(20)
 NDIAG = 20
-
-
-@njit
-def derivatives_m(m, t, y, phase, seg, cfg, cda, dy, diag, prop, atm):
-    """derivatives() taking the whole KernelModel (for tests and one-off calls, not the hot path)."""
-    derivatives(m.params, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.k_ind,
-                t, y, phase, seg, cfg, cda, dy, diag, prop, atm)
 
 
 @njit_inline

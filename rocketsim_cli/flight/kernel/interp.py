@@ -2,16 +2,8 @@
 
 import math
 
-import numpy as np
-
 from rocketsim_cli.flight.kernel.jit import njit
-from rocketsim_cli.flight.kernel.layout import NATM, NPROP, PR_DMACH, PR_DRE, PR_DU, PR_H0, PR_MACH0, PR_RE0
-
-
-@njit
-def segment_props(m, seg, t, out):
-    """Linear interpolation of the rocket properties of segment ``seg`` at time t into ``out`` (NPROP,)."""
-    segment_rows(m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, seg, t, out)
+from rocketsim_cli.flight.kernel.layout import NATM, NPROP
 
 
 @njit
@@ -38,12 +30,6 @@ def segment_rows(seg_off, seg_n, seg_dt, prop_t, props, seg, t, out):
 
 
 @njit
-def atmosphere(m, h, out):
-    """Atmosphere and wind at height h above the site into ``out`` (NATM,)."""
-    atmosphere_rows(m.atm, m.params[PR_H0], m.params[PR_DU], h, out)
-
-
-@njit
 def atmosphere_rows(atm, h0, du, h, out):
     hh = h if h > 0.0 else 0.0
     u = math.log1p(hh / h0) / du
@@ -57,13 +43,6 @@ def atmosphere_rows(atm, h0, du, h, out):
     for j in range(NATM):
         a = atm[i, j]
         out[j] = a + w * (atm[i + 1, j] - a)
-
-
-@njit
-def drag_coefficient(m, cfg, mach, re_unit):
-    """Bilinear CD(Mach, log10 Re per metre) of configuration cfg."""
-    p = m.params
-    return drag_table(m.cd, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
 
 
 @njit
