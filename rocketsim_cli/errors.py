@@ -84,7 +84,3 @@ class IntegrationError(RocketsimError):
 
 class OutputError(RocketsimError):
     """A result file could not be written or read."""
-
-
-class NotBuiltError(RocketsimError):
-    """A subcommand that exists in the design but is not built yet."""

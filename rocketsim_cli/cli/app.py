@@ -12,9 +12,9 @@ from rocketsim_cli.cli import plot as plot_cmd
 from rocketsim_cli.cli import sensitivity as sensitivity_cmd
 from rocketsim_cli.cli import environment as environment_cmd
 from rocketsim_cli.cli import fly as fly_cmd
+from rocketsim_cli.cli import importer as import_cmd
 from rocketsim_cli.cli import inspect as inspect_cmd
 from rocketsim_cli.cli import motors as motors_cmd
-from rocketsim_cli.cli import pending
 from rocketsim_cli.cli.boundary import guarded
 from rocketsim_cli.cli.schema import schema_command
 from rocketsim_cli.cli.validate import validate_command
@@ -51,10 +51,8 @@ app.command("sensitivity")(guarded(sensitivity_cmd.sensitivity_command))
 app.command("optimize")(guarded(optimize_cmd.optimize_command))
 app.command("plot")(guarded(plot_cmd.plot_command))
 app.command("export")(guarded(plot_cmd.export_command))
+app.command("import")(guarded(import_cmd.import_command))
 app.add_typer(motors_cmd.app, name="motors")
-for name, issue in pending.PENDING.items():
-    app.command(name, context_settings={"allow_extra_args": True, "ignore_unknown_options": True},
-                help=f"(not built yet: {issue})")(guarded(pending.make(name, issue)))
 
 
 def main():

@@ -21,9 +21,6 @@ def report(exc: BaseException) -> ExitStatus:
             err_console.print(f"[red]error:[/red] {issue.format()}", markup=True, highlight=False)
         err_console.print(f"{n} problem{'s' if n != 1 else ''} found.")
         return ExitStatus.BAD_INPUT
-    if isinstance(exc, errors.NotBuiltError):
-        err_console.print(f"[yellow]not built yet:[/yellow] {exc}")
-        return ExitStatus.BAD_INPUT
     if isinstance(exc, (errors.DesignError, errors.MotorFileError, errors.MotorNotFoundError,
                         errors.EnvironmentModelError, errors.OutputError)):
         kind = {errors.DesignError: "design", errors.MotorFileError: "motor file",

@@ -107,12 +107,6 @@ def test_environment_json():
     assert recs[0]["stability"] == "neutral" and recs[0]["abl_depth_m"] > 100
 
 
-@pytest.mark.parametrize("cmd", ["import"])
-def test_commands_not_built_yet_say_so(cmd):
-    r = run(cmd, "x")
-    assert r.returncode == 2 and "not built yet" in r.stderr
-
-
 def test_dispersion_cli_json_and_files(tmp_path):
     r = run("dispersion", str(ROOT / "tests" / "data" / "dispersion-small.yaml"), "--out", str(tmp_path), "--json",
             "--runs", "12", "--workers", "2", "--keep-trajectories", "3")

@@ -1,0 +1,62 @@
+"""`rocketsim import design.ork [-o rocket.yaml] [--simulation N] [--all -o DIR]`"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from rocketsim_cli.cli.render import make_console
+
+console = make_console()
+
+
+def _rounded(node):
+    if isinstance(node, float):
+        return float(f"{node:.9g}")
+    if isinstance(node, dict):
+        return {k: _rounded(v) for k, v in node.items()}
+    if isinstance(node, list):
+        return [_rounded(v) for v in node]
+    return node
+
+
+def _yaml_text(imp, source: Path, index) -> str:
+    import yaml
+
+    head = [f"# Imported from {source.name} (OpenRocket) by rocketsim import"
+            + (f", simulation {index}: {imp.simulations[index]['name']}" if index is not None and imp.simulations
+               else ""),
+            "# Approximations (check them before trusting the results):"]
+    head += [f"#   - {w}" for w in imp.warnings] or ["#   - none"]
+    head.append("# The expect: block holds OpenRocket's stored results, for `rocketsim check`.")
+    return "\n".join(head) + "\n" + yaml.safe_dump(_rounded(imp.config), sort_keys=False, allow_unicode=True)
+
+
+def import_command(design: Path = typer.Argument(..., help="an OpenRocket .ork file"),
+                   output: Path = typer.Option(None, "-o", "--output", help="the YAML to write (with --all: a folder)"),
+                   simulation: int = typer.Option(None, "--simulation", help="which stored simulation (from 0)"),
+                   all_: bool = typer.Option(False, "--all", help="one config per stored simulation")):
+    """Bring an OpenRocket design: a rocketsim config, OpenRocket's stored results as expectations."""
+    from rocketsim_cli.io.atomic import atomic_write_text
+    from rocketsim_cli.io.openrocket import import_ork
+
+    first = import_ork(design, simulation)
+    if all_:
+        folder = output or Path(".")
+        for i in range(max(len(first.simulations), 1)):
+            imp = import_ork(design, i) if first.simulations else first
+            target = folder / f"{design.stem}-sim{i}.yaml"
+            atomic_write_text(target, _yaml_text(imp, design, i if first.simulations else None))
+            console.print(f"wrote {target}")
+        for w in first.warnings:
+            console.print(f"[yellow]approximated:[/yellow] {w}")
+        return
+    text = _yaml_text(first, design, (simulation or 0) if first.simulations else None)
+    if output is None:
+        typer.echo(text, nl=False)
+        return
+    atomic_write_text(output, text)
+    console.print(f"wrote {output}")
+    for w in first.warnings:
+        console.print(f"[yellow]approximated:[/yellow] {w}")

@@ -1,0 +1,520 @@
+"""OpenRocket .ork (zip, gzip or plain XML; formats 1.4-1.11) -> a rocketsim config dict, with warnings.
+
+What maps directly: nose cones, body tubes, transitions at stage joints or the tail, trapezoidal fin sets,
+launch lugs and rail buttons, motor mounts (with clusters) and their motors, parachutes and streamers, and
+each stored simulation's launch conditions and results. What is approximated, always with a warning:
+several body tubes of one stage become one tube; elliptical and free-form fins become trapezoids of the same
+span and area; internal parts (inner tubes, rings, bulkheads, couplers, blocks, shock cords, mass components)
+become point masses of their computed mass at their centre; tube fins, pods and parallel boosters are not
+represented. Positions follow OpenRocket's axial methods (after, top, middle, bottom, absolute).
+"""
+
+from __future__ import annotations
+
+import gzip
+import io
+import math
+import xml.etree.ElementTree as ET
+import zipfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from rocketsim_cli.errors import ConfigError, ConfigIssue
+
+SHAPES = {"conical": "conical", "ogive": "ogive", "ellipsoid": "elliptical", "parabolic": "parabolic",
+          "power": "parabolic", "haack": "haack"}
+EXTERNAL = ("nosecone", "bodytube", "transition")
+INTERNAL_MASS = ("innertube", "centeringring", "bulkhead", "tubecoupler", "engineblock", "masscomponent",
+                 "shockcord")
+# OpenRocket finishes -> roughness height [m] (its ExternalComponent.Finish, research notes 4.8)
+FINISH = {"rough": 500e-6, "unfinished": 150e-6, "normal": 60e-6, "smooth": 20e-6, "finishpolished": 2e-6,
+          "polished": 2e-6, "mirror": 0.0}
+
+
+@dataclass
+class Imported:
+    config: dict
+    warnings: list[str] = field(default_factory=list)
+    simulations: list[dict] = field(default_factory=list)
+    name: str = ""
+
+
+def read_ork_xml(path: Path) -> ET.Element:
+    data = Path(path).read_bytes()
+    try:
+        if data[:2] == b"PK":
+            with zipfile.ZipFile(io.BytesIO(data)) as z:
+                name = next(n for n in z.namelist() if n.endswith(".ork") or n == "rocket.ork")
+                data = z.read(name)
+        elif data[:2] == b"\x1f\x8b":
+            data = gzip.decompress(data)
+        return ET.fromstring(data)
+    except (StopIteration, zipfile.BadZipFile, OSError, ET.ParseError) as exc:
+        raise ConfigError([ConfigIssue(str(path), None, None, "", "an OpenRocket .ork file (zip, gzip or XML)",
+                                       str(exc))]) from None
+
+
+def _f(el, tag, default=None):
+    if el is None:
+        return default
+    node = el.find(tag)
+    if node is None or node.text is None:
+        return default
+    text = node.text.strip()
+    if text.startswith("auto"):
+        parts = text.split()
+        return float(parts[1]) if len(parts) > 1 else default
+    try:
+        return float(text)
+    except ValueError:
+        return default
+
+
+def _density(el, default=680.0):
+    m = el.find("material")
+    return float(m.get("density")) if m is not None and m.get("density") else default
+
+
+def _place(el, parent_len, own_len, prev_end):
+    """Front of a component from its parent's front (OpenRocket's axial methods)."""
+    ax = el.find("axialoffset")
+    if ax is None:
+        ax = el.find("position")
+        method = ax.get("type") if ax is not None else "after"
+    else:
+        method = ax.get("method", "after")
+    off = float(ax.text) if ax is not None and ax.text else 0.0
+    if method == "top":
+        return off
+    if method == "middle":
+        return off + (parent_len - own_len) / 2
+    if method == "bottom":
+        return off + (parent_len - own_len)
+    if method == "absolute":
+        return None, off  # resolved by the caller against the rocket
+    return prev_end
+
+
+class _Walker:
+    def __init__(self, root: ET.Element, source: str):
+        self.root = root
+        self.source = source
+        self.warnings: list[str] = []
+
+    def warn(self, text):
+        if text not in self.warnings:
+            self.warnings.append(text)
+
+
+def _ext_length(el):
+    return _f(el, "length", 0.0)
+
+
+def _radius_of(el, fallback):
+    r = _f(el, "radius")
+    if r is None:
+        r = _f(el, "aftradius")
+    return r if r is not None else fallback
+
+
+def import_ork(path: str | Path, simulation: int | None = None) -> Imported:
+    path = Path(path)
+    root = read_ork_xml(path)
+    rocket = root.find("rocket")
+    if rocket is None:
+        raise ConfigError([ConfigIssue(str(path), None, None, "", "an <openrocket><rocket> document", "no rocket")])
+    w = _Walker(root, str(path))
+    name = (rocket.findtext("name") or path.stem).strip()
+    sims = _simulations(root)
+    default_cfg = next((m.get("configid") for m in rocket.findall("motorconfiguration") if m.get("default") == "true"),
+                       None)
+    chosen = None
+    if sims:
+        idx = 0 if simulation is None else simulation
+        if not 0 <= idx < len(sims):
+            raise ConfigError([ConfigIssue(str(path), None, None, "--simulation", f"0 to {len(sims) - 1}",
+                                           str(simulation))])
+        chosen = sims[idx]
+    configid = chosen["configid"] if chosen else default_cfg
+
+    or_stages = rocket.find("subcomponents").findall("stage")  # top (sustainer) first
+    stages_out = []
+    recovery = []
+    x_rocket = 0.0
+    upper_diameter = None
+    for k, st in enumerate(or_stages):
+        stage = _stage(st, k, len(or_stages), configid, w, recovery, upper_diameter)
+        upper_diameter = stage.pop("_aft_diameter")
+        stages_out.append(stage)
+        x_rocket += stage.pop("_length")
+    for tag in ("podset", "parallelstage", "boosterset"):
+        if rocket.find(f".//{tag}") is not None:
+            w.warn(f"{tag} elements are not represented: their mass, drag, lift and motors are left out")
+    stages_out.reverse()  # rocketsim lists stages in firing order
+    cfg = {"name": name, "rocket": {"name": name, "stages": stages_out, "recovery": recovery}}
+    if chosen:
+        cfg.update(_conditions(chosen["conditions"]))
+        cfg["expect"] = _expect(chosen)
+        cfg["name"] = f"{name}: {chosen['name']}"
+    else:
+        cfg["site"] = {"latitude": 45.0, "longitude": 0.0}
+    return Imported(cfg, w.warnings, sims, name)
+
+
+def _stage(st, k, n, configid, w, recovery, upper_diameter):
+    comps = st.find("subcomponents")
+    ext = [c for c in (comps if comps is not None else []) if c.tag in EXTERNAL + ("tubefinset",)]
+    stage_name = (st.findtext("name") or f"stage {k + 1}").strip()
+    out: dict = {"name": stage_name}
+    bodies = [c for c in ext if c.tag == "bodytube"]
+    if not bodies:
+        raise ConfigError([ConfigIssue(w.source, None, None, f"stage {stage_name}", "at least one body tube",
+                                       "none")])
+    # stack the external parts (they are 'after' one another)
+    x = 0.0
+    placed = []
+    for c in ext:
+        if c.tag == "tubefinset":
+            w.warn(f"{stage_name}: tube fins are not represented (no lift or drag from them)")
+            continue
+        length = _ext_length(c)
+        placed.append((c, x, length))
+        x += length
+    nose = [p for p in placed if p[0].tag == "nosecone"]
+    body_radius = max(_radius_of(b, 0.0) for b in bodies) or 0.0125
+    tube_parts = [p for p in placed if p[0].tag == "bodytube"]
+    first_tube, last_tube = tube_parts[0], tube_parts[-1]
+    body_top = first_tube[1]
+    body_len = last_tube[1] + last_tube[2] - body_top
+    transitions = [p for p in placed if p[0].tag == "transition"]
+    if len(tube_parts) > 1 or any(body_top < t[1] < body_top + body_len for t in transitions):
+        w.warn(f"{stage_name}: {len(tube_parts)} body tubes and the transitions between them become one "
+               f"{body_len * 100:.1f} cm tube of {2 * body_radius * 100:.2f} cm")
+    # masses of the tubes
+    tube_mass = 0.0
+    for c, _, length in tube_parts:
+        ro = _radius_of(c, body_radius)
+        t = _f(c, "thickness", 0.001)
+        tube_mass += _density(c) * math.pi * (ro**2 - max(ro - t, 0) ** 2) * length
+    for c, x0, length in transitions:
+        if body_top < x0 < body_top + body_len:
+            rf, ra = _f(c, "foreradius", body_radius), _f(c, "aftradius", body_radius)
+            tube_mass += _density(c) * _f(c, "thickness", 0.001) * math.pi * (rf + ra) * math.hypot(length, ra - rf)
+    finish = bodies[0].findtext("finish") or "normal"
+    out["body"] = {"length": body_len, "outer_diameter": 2 * body_radius,
+                   "inner_diameter": 2 * max(body_radius - _f(bodies[0], "thickness", 0.001), 0.5 * body_radius),
+                   "mass": round(tube_mass, 9), "roughness": FINISH.get(finish, 60e-6)}
+    if nose:
+        c = nose[0][0]
+        shape = (c.findtext("shape") or "ogive").strip()
+        mapped = SHAPES.get(shape, "ogive")
+        param = _f(c, "shapeparameter", 0.0)
+        if shape == "haack" and param < 0.1:
+            mapped = "von_karman"
+        if shape in ("power",) or (shape == "ogive" and param < 0.99):
+            w.warn(f"nose cone: {shape} with parameter {param:g} is flown as {mapped}")
+        nose_len = _ext_length(c)
+        r = _f(c, "aftradius", body_radius)
+        mass = _nose_mass(c, nose_len, r)
+        out["nose"] = {"shape": mapped, "length": nose_len, "diameter": 2 * body_radius, "mass": round(mass, 9),
+                       "roughness": FINISH.get(c.findtext("finish") or "normal", 60e-6)}
+        if abs(r - body_radius) > 0.05 * body_radius:
+            w.warn(f"nose cone base radius {r * 1000:.1f} mm is flown at the body's {body_radius * 1000:.1f} mm")
+    for c, x0, length in transitions:
+        rf, ra = _f(c, "foreradius", body_radius), _f(c, "aftradius", body_radius)
+        mass = _density(c) * _f(c, "thickness", 0.001) * math.pi * (rf + ra) * math.hypot(length, ra - rf)
+        part = {"length": length, "fore_diameter": 2 * rf, "aft_diameter": 2 * ra, "mass": round(max(mass, 1e-6), 9)}
+        if x0 < body_top and k > 0:
+            part["fore_diameter"] = upper_diameter or 2 * rf
+            part["aft_diameter"] = 2 * body_radius
+            out["connector"] = part
+        elif x0 >= body_top + body_len - 1e-9:
+            if ra < rf:
+                part["fore_diameter"] = 2 * body_radius
+                out["boattail"] = part
+            else:
+                w.warn(f"{stage_name}: an expanding tail transition is not represented")
+    if k > 0 and "connector" not in out and upper_diameter and abs(upper_diameter - 2 * body_radius) > 1e-4:
+        w.warn(f"{stage_name}: no transition to the stage above: a 1 mm step connector is added")
+        out["connector"] = {"length": 1e-3, "fore_diameter": upper_diameter, "aft_diameter": 2 * body_radius,
+                            "mass": 1e-6}
+    # subcomponents of every body tube (positions relative to the merged tube's top)
+    point_masses, fins, lugs, motor = [], None, [], None
+    for c, x0, length in tube_parts:
+        sub = c.find("subcomponents")
+        if sub is None:
+            continue
+        prev = 0.0
+        for s in sub:
+            own = _f(s, "length", 0.0) or _f(s, "packedlength", 0.0) or _f(s, "rootchord", 0.0) or 0.0
+            front = _place(s, length, own, prev)
+            if isinstance(front, tuple):
+                front = front[1] - (x0 - 0.0)  # absolute: from the nose tip; approximately from this stage's top
+            prev = front + own
+            rel = x0 - body_top + front  # from the merged tube's top
+            if s.tag in ("trapezoidfinset", "ellipticalfinset", "freeformfinset"):
+                if fins is not None:
+                    w.warn(f"{stage_name}: a second fin set ({s.findtext('name')}) is not represented")
+                    continue
+                fins = _fins(s, rel, w, stage_name)
+            elif s.tag in ("launchlug", "railbutton"):
+                lugs.append(_lug(s, rel, body_radius))
+            elif s.tag in ("parachute", "streamer"):
+                recovery.append(_recovery(s, configid, w))
+            elif s.tag in INTERNAL_MASS:
+                m = _internal_mass(s, body_radius)
+                if m > 0:
+                    point_masses.append({"name": (s.findtext("name") or s.tag).strip(), "mass": round(m, 9),
+                                         "position": max(rel + own / 2, 0.0)})
+                mm = s.find("motormount")
+                if mm is not None and motor is None:
+                    motor = _motor(s, mm, configid, rel, own, w, out, stage_name)
+                for inner in (s.find("subcomponents") or []):
+                    mi = _internal_mass(inner, body_radius)
+                    if mi > 0:
+                        point_masses.append({"name": (inner.findtext("name") or inner.tag).strip(),
+                                             "mass": round(mi, 9), "position": max(rel + own / 2, 0.0)})
+            elif s.tag in ("podset", "parallelstage", "boosterset", "tubefinset"):
+                continue
+        mm = c.find("motormount")
+        if mm is not None and motor is None:
+            motor = _motor(c, mm, configid, x0 - body_top, length, w, out, stage_name)
+    if fins is not None:
+        if fins["position"] + fins["root_chord"] > body_len:
+            fins["position"] = max(body_len - fins["root_chord"], 0.0)
+            w.warn(f"{stage_name}: the fins reach past the tube's end and are moved up to it")
+        out["fins"] = fins
+    if lugs:
+        out["launch_lugs"] = lugs
+    if point_masses:
+        for pm in point_masses:
+            pm["position"] = min(pm["position"], body_len)
+        out["point_masses"] = point_masses
+    if motor is not None:
+        out["motor"] = motor
+    elif k == n - 1:
+        raise ConfigError([ConfigIssue(w.source, None, None, f"stage {stage_name}",
+                                       "a motor in the bottom stage for the chosen configuration", "none")])
+    sep = st.find("separationdelay")
+    if sep is not None and sep.text:
+        out["delays"] = {"body": float(sep.text)}
+    out["_length"] = x
+    out["_aft_diameter"] = 2 * body_radius
+    ov = st.find("overridemass")
+    if ov is not None and ov.text and (st.findtext("overridesubcomponentsmass") or "").strip() == "true":
+        out["override"] = {"mass": float(ov.text)}
+        w.warn(f"{stage_name}: its mass override {float(ov.text) * 1000:.1f} g replaces the stage structure")
+    return out
+
+
+def _nose_mass(c, length, r):
+    from rocketsim_cli.design.nose import shell_properties, solid_properties
+
+    ov = c.find("overridemass")
+    if ov is not None and ov.text:
+        return float(ov.text)
+    rho = _density(c, 1050.0)
+    shape = SHAPES.get((c.findtext("shape") or "ogive").strip(), "ogive")
+    if (c.findtext("filled") or "").strip() == "true":
+        _, _, vol = solid_properties(shape, length, r, 1.0)
+        mass = rho * vol
+    else:
+        mass, _, _ = shell_properties(shape, length, r, _f(c, "thickness", 0.002), None, rho)
+    sl = _f(c, "aftshoulderlength", 0.0)
+    if sl:
+        sr, st = _f(c, "aftshoulderradius", r), _f(c, "aftshoulderthickness", 0.002)
+        mass += rho * math.pi * (sr**2 - max(sr - st, 0) ** 2) * sl
+        if (c.findtext("aftshouldercapped") or "").strip() == "true":
+            mass += rho * math.pi * max(sr - st, 0) ** 2 * st
+    return mass
+
+
+def _internal_mass(s, body_radius):
+    if s.tag == "masscomponent":
+        return _f(s, "mass", 0.0)
+    if s.tag == "shockcord":
+        m = s.find("material")
+        return (float(m.get("density")) if m is not None else 0.0) * _f(s, "cordlength", 0.0)
+    ov = s.find("overridemass")
+    if ov is not None and ov.text:
+        return float(ov.text)
+    length = _f(s, "length", 0.0)
+    ro = _f(s, "outerradius", body_radius)
+    if ro is None:
+        ro = body_radius
+    if s.tag in ("bulkhead",):
+        return _density(s) * math.pi * ro**2 * length
+    if s.tag in ("innertube", "tubecoupler"):
+        t = _f(s, "thickness", 0.0005)
+        count = _cluster_count(s)
+        return count * _density(s) * math.pi * (ro**2 - max(ro - t, 0) ** 2) * length
+    ri = _f(s, "innerradius", 0.0) or 0.0
+    return _density(s) * math.pi * max(ro**2 - ri**2, 0.0) * length
+
+
+def _cluster_count(s):
+    cfg = (s.findtext("clusterconfiguration") or "single").strip()
+    if cfg == "single":
+        return 1
+    digits = "".join(ch for ch in cfg.split("-")[0] if ch.isdigit())
+    return int(digits) if digits else 1
+
+
+def _fins(s, rel, w, stage_name):
+    count = int(_f(s, "fincount", None) or _f(s, "instancecount", 3) or 3)
+    thickness = _f(s, "thickness", 0.002)
+    density = _density(s)
+    if s.tag == "trapezoidfinset":
+        cr, ct, span, sweep = (_f(s, "rootchord", 0.05), _f(s, "tipchord", 0.0), _f(s, "height", 0.03),
+                               _f(s, "sweeplength", 0.0))
+    elif s.tag == "ellipticalfinset":
+        cr, span = _f(s, "rootchord", 0.05), _f(s, "height", 0.03)
+        ct = (math.pi / 2 - 1) * cr  # same area and span: (cr + ct)/2 b = pi/4 cr b
+        sweep = (cr - ct) / 2
+        w.warn(f"{stage_name}: elliptical fins are flown as trapezoids of the same span and area")
+    else:
+        pts = [(float(p.get("x")), float(p.get("y"))) for p in s.iter("point")]
+        xs, ys = [p[0] for p in pts], [p[1] for p in pts]
+        span = max(ys)
+        cr = max(x for x, y in pts if abs(y) < 1e-9) - min(x for x, y in pts if abs(y) < 1e-9)
+        area = abs(sum(x1 * y2 - x2 * y1 for (x1, y1), (x2, y2) in zip(pts, pts[1:] + pts[:1]))) / 2
+        ct = max(2 * area / span - cr, 0.0) if span > 0 else 0.0
+        top = [x for x, y in pts if abs(y - span) < 1e-6]
+        sweep = (min(top) if top else 0.0) - min(xs)
+        w.warn(f"{stage_name}: free-form fins are flown as trapezoids of the same span, root and area")
+    if count not in (3, 4, 6):
+        new = min((3, 4, 6), key=lambda c: abs(c - count))
+        w.warn(f"{stage_name}: {count} fins are flown as {new} (Barrowman's method admits 3, 4 or 6)")
+        count = new
+    own = cr
+    return {"count": count, "root_chord": cr, "tip_chord": ct, "span": span, "sweep_length": sweep,
+            "thickness": thickness, "density": density, "position": max(rel, 0.0) if own else rel,
+            "roughness": FINISH.get(s.findtext("finish") or "normal", 60e-6)}
+
+
+def _lug(s, rel, body_radius):
+    if s.tag == "railbutton":
+        ro = _f(s, "outerdiameter", 0.01) / 2
+        ri = _f(s, "innerdiameter", 0.006) / 2
+        length = _f(s, "height", 0.008) or 0.008
+        mass = _f(s, "overridemass", None) or 0.002
+    else:
+        ro = _f(s, "radius", 0.0035)
+        ri = ro - _f(s, "thickness", 0.0005)
+        length = _f(s, "length", 0.03)
+        mass = _density(s) * math.pi * (ro**2 - ri**2) * length
+    return {"length": length, "outer_diameter": 2 * ro, "inner_diameter": 2 * max(ri, 0.1 * ro),
+            "count": int(_f(s, "instancecount", 1) or 1), "position": max(rel, 0.0), "mass": max(mass, 1e-5)}
+
+
+def _recovery(s, configid, w):
+    name = (s.findtext("name") or s.tag).strip()
+    event = (s.findtext("deployevent") or "ejection").strip()
+    alt = _f(s, "deployaltitude", 200.0)
+    delay = _f(s, "deploydelay", 0.0)
+    for dc in s.findall("deploymentconfiguration"):
+        if dc.get("configid") == configid:
+            event = (dc.findtext("deployevent") or event).strip()
+            alt = _f(dc, "deployaltitude", alt)
+            delay = _f(dc, "deploydelay", delay)
+    deploy = {"at": {"ejection": "motor_delay", "apogee": "apogee", "altitude": "altitude"}.get(event, "apogee"),
+              "delay": delay or 0.0}
+    if deploy["at"] == "altitude":
+        deploy["value"] = alt
+    if event not in ("ejection", "apogee", "altitude"):
+        w.warn(f"{name}: deployment event {event!r} is flown at apogee")
+    mass = _f(s, "overridemass", None)
+    if s.tag == "parachute":
+        d = _f(s, "diameter", 0.3)
+        cd = _f(s, "cd", None) or 0.8  # OpenRocket's automatic parachute CD
+        if mass is None:
+            m = s.find("material")
+            surf = float(m.get("density")) if m is not None else 0.05
+            lm = s.find("linematerial")
+            line = (float(lm.get("density")) if lm is not None else 0.0) * _f(s, "linecount", 0) * _f(s, "linelength", 0)
+            mass = surf * math.pi * d * d / 4 + line
+        return {"type": "parachute", "name": name, "diameter": d, "cd": cd, "mass": round(mass, 9), "deploy": deploy}
+    length, width = _f(s, "striplength", 1.0), _f(s, "stripwidth", 0.05)
+    m = s.find("material")
+    surf = float(m.get("density")) if m is not None else 0.021
+    rec = {"type": "streamer", "name": name, "length": length, "width": width, "material_density": surf,
+           "mass": round(mass if mass is not None else surf * length * width, 9), "deploy": deploy}
+    cd = _f(s, "cd", None)
+    if cd:
+        rec["cd"] = cd
+    return rec
+
+
+def _motor(tube, mm, configid, rel, tube_len, w, stage_out, stage_name):
+    motors = mm.findall("motor")
+    m = next((x for x in motors if x.get("configid") == configid), None)
+    if m is None:
+        return None
+    designation = (m.findtext("designation") or "").strip()
+    manufacturer = (m.findtext("manufacturer") or "").strip()
+    delay_text = (m.findtext("delay") or "none").strip().lower()
+    length = _f(m, "length", 0.07)
+    overhang = _f(mm, "overhang", 0.0)
+    ref = {"name": f"{manufacturer} {designation}".strip(), "position": round(rel + tube_len + overhang - length, 9)}
+    if delay_text not in ("none", "nan"):
+        try:
+            ref["delay"] = float(delay_text)
+        except ValueError:
+            pass
+    count = _cluster_count(tube)
+    if count > 1:
+        r = _f(tube, "outerradius", 0.01) or 0.01
+        scale = _f(tube, "clusterscale", 1.0) or 1.0
+        stage_out["cluster"] = {"count": count - 1, "radial_distance": 2 * r * scale}
+        w.warn(f"{stage_name}: the {count}-motor cluster is flown as a core motor and {count - 1} around it")
+    return ref
+
+
+def _simulations(root):
+    out = []
+    for i, sim in enumerate(root.iter("simulation")):
+        cond = sim.find("conditions")
+        fd = sim.find("flightdata")
+        out.append({"index": i, "name": (sim.findtext("name") or f"Simulation {i + 1}").strip(),
+                    "configid": cond.findtext("configid") if cond is not None else None, "conditions": cond,
+                    "flightdata": dict(fd.attrib) if fd is not None else {}})
+    return out
+
+
+def _conditions(cond):
+    rod_angle = _f(cond, "launchrodangle", 0.0)
+    site = {"latitude": _f(cond, "launchlatitude", 45.0), "longitude": _f(cond, "launchlongitude", 0.0),
+            "altitude": _f(cond, "launchaltitude", 0.0),
+            "rail": {"length": _f(cond, "launchrodlength", 1.0), "elevation": 90.0 - rod_angle,
+                     "azimuth": _f(cond, "launchroddirection", 0.0)}}
+    speed = _f(cond, "windaverage", 0.0)
+    direction = math.degrees(_f(cond, "winddirection", 0.0))  # OpenRocket writes radians; from where it blows
+    env = {"atmosphere": {"model": "us1976"}}
+    atm = cond.find("atmosphere")
+    if atm is not None and atm.get("model") != "isa":
+        env["atmosphere"]["local"] = {"temperature": _f(atm, "basetemperature", 288.15),
+                                      "pressure": _f(atm, "basepressure", 101325.0)}
+    env["wind"] = {"model": "constant", "speed": speed, "from_direction": direction % 360} if speed > 0 else \
+        {"model": "none"}
+    if (cond.findtext("launchintowind") or "").strip() == "true" and speed > 0 and rod_angle > 0:
+        site["rail"]["azimuth"] = direction % 360
+    return {"site": site, "environment": env,
+            "simulation": {"max_time": _f(cond, "maxtime", 1200.0), "output_rate": 20.0}}
+
+
+def _expect(sim):
+    fd = sim["flightdata"]
+    why = f"OpenRocket's stored result of '{sim['name']}' (one turbulence draw, about ±0.3 %)"
+    pairs = {"apogee_m": "maxaltitude", "max_speed_mps": "maxvelocity", "max_mach": "maxmach",
+             "apogee_time_s": "timetoapogee", "landing_time_s": "flighttime", "descent_speed_mps": "groundhitvelocity",
+             "rail_exit_speed_mps": "launchrodvelocity"}
+    out = {}
+    for ours, theirs in pairs.items():
+        if theirs in fd:
+            try:
+                v = float(fd[theirs])
+            except ValueError:
+                continue
+            if math.isfinite(v):
+                out[ours] = {"value": v, "rel": 0.15, "why": why, "reference": True}
+    return out

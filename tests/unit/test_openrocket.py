@@ -1,0 +1,70 @@
+"""OpenRocket import: every example design imports and validates; the simple design flies."""
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from rocketsim_cli.config.issues import validate
+from rocketsim_cli.config.loader import RawDocument
+from rocketsim_cli.errors import MotorNotFoundError
+from rocketsim_cli.io.openrocket import import_ork
+from tests.conftest import ROOT
+
+DATA = ROOT / "tests" / "data" / "openrocket"
+FILES = sorted(DATA.glob("*.ork"))
+
+
+@pytest.mark.parametrize("path", FILES, ids=lambda p: p.stem)
+def test_every_example_design_imports_and_validates(path):
+    imp = import_ork(path, 0)
+    assert imp.simulations, "the examples store their simulations"
+    cfg = validate(RawDocument(imp.config, {}, path))
+    assert cfg.expect["apogee_m"].reference
+    for i in range(len(imp.simulations)):
+        validate(RawDocument(import_ork(path, i).config, {}, path))
+
+
+def test_simple_design_maps_components_conditions_and_results():
+    imp = import_ork(DATA / "simple-model-rocket.ork", 3)
+    st = imp.config["rocket"]["stages"][0]
+    assert st["nose"]["shape"] == "ogive" and st["nose"]["length"] == pytest.approx(0.1)
+    assert st["body"]["length"] == pytest.approx(0.3) and st["body"]["outer_diameter"] == pytest.approx(0.025)
+    fins = st["fins"]
+    assert (fins["count"], fins["root_chord"], fins["span"]) == (3, 0.0508, 0.03)
+    assert fins["position"] == pytest.approx(0.3 - 0.0508)  # method bottom, offset 0
+    assert st["motor"]["name"] == "Estes C6" and st["motor"]["delay"] == 5.0
+    assert imp.config["site"]["rail"]["length"] == 1.0
+    wind = imp.config["environment"]["wind"]
+    assert wind["speed"] == 2.0 and wind["from_direction"] == pytest.approx(90.0)  # radians in the file
+    assert imp.config["expect"]["apogee_m"]["value"] == pytest.approx(316.583)
+
+
+def test_a_motor_not_in_the_library_is_named(tmp_path):
+    text = (DATA / "simple-model-rocket.ork").read_bytes()
+    import io
+    import zipfile
+
+    with zipfile.ZipFile(io.BytesIO(text)) as z:
+        xml = z.read("rocket.ork").decode().replace("<designation>C6</designation>", "<designation>C99</designation>")
+    bad = tmp_path / "bad.ork"
+    bad.write_text(xml)  # plain XML is accepted too
+    imp = import_ork(bad, 3)
+    from rocketsim_cli.flight.build import build_flight_model
+
+    with pytest.raises(MotorNotFoundError, match="C99"):
+        build_flight_model(validate(RawDocument(imp.config, {}, bad)))
+
+
+def test_import_cli_writes_yaml_per_simulation(tmp_path):
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "rocketsim_cli", "import", str(DATA / "simple-model-rocket.ork"), "--all",
+                        "-o", str(tmp_path)], capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert r.returncode == 0, r.stderr
+    files = sorted(tmp_path.glob("simple-model-rocket-sim*.yaml"))
+    assert len(files) == 5
+    text = files[0].read_text()
+    assert text.startswith("# Imported from simple-model-rocket.ork")
+    assert yaml.safe_load(text)["expect"]["apogee_m"]["reference"] is True
