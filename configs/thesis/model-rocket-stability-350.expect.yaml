@@ -1,4 +1,4 @@
 # Thesis section 6.4.3, L = 350 m (stable): regression baselines; the ordering of the landing distances is
 # asserted in tests/reference/test_thesis_cases.py.
-apogee_m: {value: 456.487, rel: 0.01, why: "regression baseline"}
-landing_distance_m: {value: 207.574, rel: 0.02, why: "regression baseline"}
+apogee_m: {value: 544.016, rel: 0.01, why: "regression baseline"}
+landing_distance_m: {value: 232.305, rel: 0.02, why: "regression baseline"}

@@ -19,19 +19,23 @@ def model_rocket():
     return _fly("model-rocket.yaml")
 
 
-def test_model_rocket_without_wind_reaches_the_thesis_apogee_560m_at_9_5s():
-    # The thesis's windy flight peaks at ~560 m at ~9.5 s; our no-wind flight gives 551 m at 9.77 s.
-    s = _fly("model-rocket.yaml", ['environment.wind={"model": "none"}']).summary
+def test_model_rocket_with_the_neutral_abl_560m_at_9_5s_lands_after_120s_540m_away(model_rocket):
+    # Figs. 6.3-6.4: apogee about 560 m at about 9.5 s, lands about 120 s after lift-off, 380 m north and
+    # 382 m east; bands of the flights issue: +-15 % on apogee, +-30 % on the landing distance
+    s = model_rocket.summary
     assert s["apogee_m"] == pytest.approx(560.0, rel=0.15)
     assert s["apogee_time_s"] == pytest.approx(9.5, rel=0.15)
     assert s["landing_time_s"] == pytest.approx(120.0, rel=0.15)
+    assert s["landing_distance_m"] == pytest.approx((380.0**2 + 382.0**2) ** 0.5, rel=0.30)
+    assert s["max_mach"] == pytest.approx(0.4, rel=0.15)
 
 
 def test_model_rocket_with_the_neutral_abl_weathercocks_upwind_and_lands_northeast(model_rocket):
     s = model_rocket.summary
     # weathercocking: the apogee lies up-wind (south-west) and lower than without wind
     assert s["apogee_east_m"] < 0 and s["apogee_north_m"] < 0
-    assert s["apogee_m"] < 551.0
+    calm = _fly("model-rocket.yaml", ['environment.wind={"model": "none"}']).summary
+    assert s["apogee_m"] < calm["apogee_m"]
     # it lands down-wind (north-east), the two components equal as the wind is from 225 deg throughout
     assert s["landing_east_m"] > 0 and s["landing_north_m"] > 0
     assert s["landing_east_m"] == pytest.approx(s["landing_north_m"], rel=0.01)

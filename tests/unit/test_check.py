@@ -23,14 +23,14 @@ def run(*args):
 
 
 def test_passing_suite_exits_0_and_skips_configs_without_expectations(tmp_path):
-    _suite(tmp_path, "apogee_m: {range: [100, 600]}\nmax_mach: {value: 0.3, rel: 0.1}\n")
+    _suite(tmp_path, "apogee_m: {range: [100, 600]}\nmax_mach: {range: [0.2, 0.5]}\n")
     r = run("check", str(tmp_path))
     assert r.returncode == 0, r.stdout + r.stderr
     assert "2 passed, 0 failed" in r.stdout and "no expectations, skipped" in r.stdout
 
 
 def test_failing_suite_exits_1_and_junit_counts_the_cases(tmp_path):
-    _suite(tmp_path, "apogee_m: {value: 1000, rel: 0.01}\nmax_mach: {value: 0.3, rel: 0.1}\nbogus_metric: {value: 1, abs: 1}\n")
+    _suite(tmp_path, "apogee_m: {value: 1000, rel: 0.01}\nmax_mach: {range: [0.2, 0.5]}\nbogus_metric: {value: 1, abs: 1}\n")
     junit = tmp_path / "report.xml"
     r = run("check", str(tmp_path), "--junit", str(junit), "--json")
     assert r.returncode == 1

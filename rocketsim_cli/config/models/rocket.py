@@ -11,6 +11,9 @@ from rocketsim_cli.config.models.base import (
     Angle, Area, Density, Field, Force, Inertia, Length, Mass, Model, Time,
 )
 
+ROUGHNESS_DOC = ("surface roughness height [m]; 0 (default) is the thesis's friction of a smooth plate (eq. 4.61); "
+                 "a height adds OpenRocket's roughness-limited floor 0.032 (k/L)^0.2 (60e-6 = its 'regular paint')")
+
 NoseShape = Literal["conical", "ogive", "parabolic", "elliptical", "haack", "von_karman"]
 
 
@@ -31,7 +34,7 @@ class NoseCone(Model):
     mass: Mass | None = Field(None, gt=0, description="mass [kg]; default: density x volume")
     density: Density | None = Field(None, gt=0, description="material density [kg/m^3]; default 1050 (polystyrene)")
     override: MassOverride | None = Field(None, description="measured CM (from the tip) and inertia")
-    roughness: Length = Field(20e-6, ge=0, description="surface roughness height [m] (OpenRocket 'regular paint')")
+    roughness: Length = Field(0.0, ge=0, description=ROUGHNESS_DOC)
 
 
 class BodyTube(Model):
@@ -41,7 +44,7 @@ class BodyTube(Model):
     mass: Mass | None = Field(None, gt=0, description="mass of the tube and everything not listed elsewhere [kg]")
     density: Density | None = Field(None, gt=0, description="material density [kg/m^3]; default 680 (cardboard)")
     override: MassOverride | None = Field(None, description="measured CM (from the tube top) and inertia")
-    roughness: Length = Field(20e-6, ge=0, description="surface roughness height [m]")
+    roughness: Length = Field(0.0, ge=0, description=ROUGHNESS_DOC)
 
     @model_validator(mode="after")
     def _inner_smaller(self):
@@ -60,7 +63,7 @@ class Transition(Model):
     mass: Mass | None = Field(None, gt=0, description="mass [kg]; default: density x shell volume")
     density: Density | None = Field(None, gt=0, description="material density [kg/m^3]; default 1050")
     override: MassOverride | None = Field(None, description="measured CM (from the fore end) and inertia")
-    roughness: Length = Field(20e-6, ge=0, description="surface roughness height [m]")
+    roughness: Length = Field(0.0, ge=0, description=ROUGHNESS_DOC)
 
 
 class FinSet(Model):
@@ -80,7 +83,7 @@ class FinSet(Model):
                                                              "plywood 630, G10 1850)")
     override: MassOverride | None = Field(None, description="measured CM (from the root leading edge) and "
                                                             "inertia of the fin set")
-    roughness: Length = Field(20e-6, ge=0, description="surface roughness height [m]")
+    roughness: Length = Field(0.0, ge=0, description=ROUGHNESS_DOC)
 
     @model_validator(mode="after")
     def _one_sweep(self):
