@@ -151,6 +151,8 @@ def import_ork(path: str | Path, simulation: int | None = None) -> Imported:
         if rocket.find(f".//{tag}") is not None:
             w.warn(f"{tag} elements are not represented: their mass, drag, lift and motors are left out")
     stages_out.reverse()  # rocketsim lists stages in firing order
+    if chosen is not None:
+        _motors_from_stored_data(stages_out, root, chosen, w)
     cfg = {"name": name, "rocket": {"name": name, "stages": stages_out, "recovery": recovery}}
     if chosen:
         cfg.update(_conditions(chosen["conditions"]))
@@ -158,6 +160,10 @@ def import_ork(path: str | Path, simulation: int | None = None) -> Imported:
         cfg["name"] = f"{name}: {chosen['name']}"
     else:
         cfg["site"] = {"latitude": 45.0, "longitude": 0.0}
+    for st in stages_out:
+        if st.get("motor"):
+            st["motor"].pop("_diameter", None)
+            st["motor"].pop("_length", None)
     return Imported(cfg, w.warnings, sims, name)
 
 
@@ -455,7 +461,8 @@ def _motor(tube, mm, configid, rel, tube_len, w, stage_out, stage_name):
     delay_text = (m.findtext("delay") or "none").strip().lower()
     length = _f(m, "length", 0.07)
     overhang = _f(mm, "overhang", 0.0)
-    ref = {"name": f"{manufacturer} {designation}".strip(), "position": round(rel + tube_len + overhang - length, 9)}
+    ref = {"name": f"{manufacturer} {designation}".strip(), "position": round(rel + tube_len + overhang - length, 9),
+           "_diameter": _f(m, "diameter", 0.029), "_length": length}
     if delay_text not in ("none", "nan"):
         try:
             ref["delay"] = float(delay_text)
@@ -468,6 +475,64 @@ def _motor(tube, mm, configid, rel, tube_len, w, stage_out, stage_name):
         stage_out["cluster"] = {"count": count - 1, "radial_distance": 2 * r * scale}
         w.warn(f"{stage_name}: the {count}-motor cluster is flown as a core motor and {count - 1} around it")
     return ref
+
+
+def _stored_series(root, sim_index):
+    """The first data branch of a stored simulation: column name -> list of floats."""
+    sims = list(root.iter("simulation"))
+    fd = sims[sim_index].find("flightdata")
+    br = fd.find("databranch") if fd is not None else None
+    if br is None:
+        return None
+    names = br.get("types", "").split(",")
+    cols = {n: [] for n in names}
+    for dp in br.findall("datapoint"):
+        vals = (dp.text or "").split(",")
+        for n, v in zip(names, vals):
+            try:
+                cols[n].append(float(v))
+            except ValueError:
+                cols[n].append(math.nan)
+    return cols
+
+
+def _motors_from_stored_data(stages, root, sim, w):
+    """A motor the library lacks: its curve and masses from OpenRocket's stored Thrust and Motor mass series
+    (single-stage designs, where the series is that motor's alone)."""
+    from rocketsim_cli.errors import MotorNotFoundError
+    from rocketsim_cli.propulsion.library import MotorLibrary
+
+    lib = MotorLibrary()
+    for st in stages:
+        ref = st.get("motor")
+        if not ref:
+            continue
+        try:
+            lib.find(ref["name"])
+            continue
+        except MotorNotFoundError:
+            pass
+        if len(stages) > 1 or "cluster" in st:
+            w.warn(f"motor {ref['name']} is not in the motor library (add its .eng with --motors)")
+            continue
+        cols = _stored_series(root, sim["index"])
+        if not cols or "Thrust" not in cols or "Motor mass" not in cols:
+            w.warn(f"motor {ref['name']} is not in the motor library and the file stores no thrust series")
+            continue
+        t, f, mm = cols["Time"], cols["Thrust"], cols["Motor mass"]
+        on = [i for i, v in enumerate(f) if v > 1e-6]
+        if not on:
+            continue
+        t0 = t[0]
+        pts = [[round(t[i] - t0, 6), round(f[i], 6)] for i in range(on[0], on[-1] + 1) if t[i] > t0 + 1e-9]
+        end = min(on[-1] + 1, len(t) - 1)
+        pts.append([round(t[end] - t0, 6), 0.0])
+        total, final = mm[0], mm[end]
+        ref.update({"name": ref["name"] + " (from OpenRocket's stored run)", "thrust_curve": pts,
+                    "propellant_mass": round(total - final, 9), "total_mass": round(total, 9),
+                    "diameter": ref.get("_diameter", 0.029), "length": ref.get("_length", 0.1)})
+        w.warn(f"motor {ref['name']} is not in the motor library: its thrust curve and masses are taken from "
+               "OpenRocket's stored simulation")
 
 
 def _simulations(root):
