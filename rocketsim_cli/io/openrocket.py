@@ -528,10 +528,11 @@ def _motors_from_stored_data(stages, root, sim, w):
         end = min(on[-1] + 1, len(t) - 1)
         pts.append([round(t[end] - t0, 6), 0.0])
         total, final = mm[0], mm[end]
-        ref.update({"name": ref["name"] + " (from OpenRocket's stored run)", "thrust_curve": pts,
+        original = ref["name"]
+        ref.update({"name": original + " (from OpenRocket's stored run)", "thrust_curve": pts,
                     "propellant_mass": round(total - final, 9), "total_mass": round(total, 9),
                     "diameter": ref.get("_diameter", 0.029), "length": ref.get("_length", 0.1)})
-        w.warn(f"motor {ref['name']} is not in the motor library: its thrust curve and masses are taken from "
+        w.warn(f"motor {original} is not in the motor library: its thrust curve and masses are taken from "
                "OpenRocket's stored simulation")
 
 

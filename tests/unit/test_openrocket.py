@@ -7,7 +7,6 @@ import yaml
 
 from rocketsim_cli.config.issues import validate
 from rocketsim_cli.config.loader import RawDocument
-from rocketsim_cli.errors import MotorNotFoundError
 from rocketsim_cli.io.openrocket import import_ork
 from tests.conftest import ROOT
 
@@ -40,20 +39,23 @@ def test_simple_design_maps_components_conditions_and_results():
     assert imp.config["expect"]["apogee_m"]["value"] == pytest.approx(316.583)
 
 
-def test_a_motor_not_in_the_library_is_named(tmp_path):
-    text = (DATA / "simple-model-rocket.ork").read_bytes()
+def test_a_motor_not_in_the_library_takes_the_stored_thrust_curve(tmp_path):
     import io
     import zipfile
 
-    with zipfile.ZipFile(io.BytesIO(text)) as z:
+    import numpy as np
+
+    with zipfile.ZipFile(io.BytesIO((DATA / "simple-model-rocket.ork").read_bytes())) as z:
         xml = z.read("rocket.ork").decode().replace("<designation>C6</designation>", "<designation>C99</designation>")
     bad = tmp_path / "bad.ork"
     bad.write_text(xml)  # plain XML is accepted too
-    imp = import_ork(bad, 3)
-    from rocketsim_cli.flight.build import build_flight_model
-
-    with pytest.raises(MotorNotFoundError, match="C99"):
-        build_flight_model(validate(RawDocument(imp.config, {}, bad)))
+    imp = import_ork(bad, 3)  # simulation 4 flew the (renamed) C6-5
+    motor = imp.config["rocket"]["stages"][0]["motor"]
+    assert any("C99 is not in the motor library" in w for w in imp.warnings)
+    t, f = (np.array(c) for c in zip(*motor["thrust_curve"]))
+    assert np.trapezoid(f, t) == pytest.approx(8.82, rel=0.05)  # the C6's 8.8 N s, sampled by OpenRocket
+    assert motor["total_mass"] == pytest.approx(0.0231, rel=0.05)
+    validate(RawDocument(imp.config, {}, bad))
 
 
 def test_import_cli_writes_yaml_per_simulation(tmp_path):
