@@ -121,7 +121,7 @@ def test_model_rocket_cd_lies_in_the_band_of_fig_6_4g():
     for conf in asm.configurations:
         for v in (20.0, 60.0, 120.0):
             cd = float(dragmod.cd_build_up(conf.drag_model, v / 340.0, 1.225 * v / 1.79e-5))
-            assert 0.5 <= cd <= 0.95, (conf.name, v, cd)
+            assert 0.5 <= cd <= 0.9, (conf.name, v, cd)  # Fig. 6.4g spans 0.5 to 0.9
 
 
 def test_cd_is_continuous_across_mach_0_7_and_1_and_shows_wave_drag():
