@@ -91,6 +91,7 @@ class Event:
     time_s: float
     name: str
     kind: str  # ignition | burnout | drop_body | drop_connector | drop_boosters | ejection
+    stage: int = -1  # index of the stage it belongs to (-1: boosters or the whole rocket)
 
 
 @dataclass
@@ -262,6 +263,9 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None) ->
     stages = rocket.stages
     n = len(stages)
     names = [st.name or (f"stage {i + 1}" if n > 1 else "rocket") for i, st in enumerate(stages)]
+    for i, nm in enumerate(names):  # event names must tell stages apart
+        if names.count(nm) > 1:
+            names[i] = f"{nm} {i + 1}"
     ref_diameter_nose = (stages[-1].nose.diameter or stages[-1].body.outer_diameter)
     pieces: list[Piece] = []
     motors: list[MotorPlacement] = []
@@ -336,9 +340,10 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None) ->
             if k < n - 1:
                 d = st.delays
                 tb = t_ign
-                events.append(Event(tb + d.body, f"{names[k]} body dropped", "drop_body"))
+                events.append(Event(tb + d.body, f"{names[k]} body dropped", "drop_body", k))
                 if st.connector is not None:
-                    events.append(Event(tb + d.body + d.connector, f"{names[k]} connector dropped", "drop_connector"))
+                    events.append(Event(tb + d.body + d.connector, f"{names[k]} connector dropped", "drop_connector",
+                                        k))
             continue
         label, tables = resolve_motor(st.motor)
         pos = st.motor.position if st.motor.position is not None else st.body.length - tables.length_m
@@ -350,17 +355,17 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None) ->
         if st.cluster is not None:
             motors.append(MotorPlacement(f"{label} x{st.cluster.count}", k, st.cluster.count, tables,
                                          body_tops[k] + pos, t_ign, st.cluster.radial_distance))
-        events.append(Event(t_ign, f"{names[k]} ignition", "ignition"))
+        events.append(Event(t_ign, f"{names[k]} ignition", "ignition", k))
         tb = mp.burnout_s
-        events.append(Event(tb, f"{names[k]} burnout", "burnout"))
+        events.append(Event(tb, f"{names[k]} burnout", "burnout", k))
         last_burnout = tb
         d = st.delays
         if k < n - 1:
             t_body = tb + d.body
             t_conn = t_body + d.connector
-            events.append(Event(t_body, f"{names[k]} body dropped", "drop_body"))
+            events.append(Event(t_body, f"{names[k]} body dropped", "drop_body", k))
             if st.connector is not None:
-                events.append(Event(t_conn, f"{names[k]} connector dropped", "drop_connector"))
+                events.append(Event(t_conn, f"{names[k]} connector dropped", "drop_connector", k))
             t_ign = t_conn + d.next_ignition
         else:
             if tables.ejection_time_s is not None:
@@ -394,10 +399,8 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None) ->
 
     def present(t):
         """Pieces and motors flying at time t (drops at their event time are already gone)."""
-        gone_body = {k for k in range(n - 1) if any(e.kind == "drop_body" and e.name.startswith(names[k])
-                                                     and e.time_s <= t + 1e-12 for e in events)}
-        gone_conn = {k for k in range(n - 1) if any(e.kind == "drop_connector" and e.name.startswith(names[k])
-                                                     and e.time_s <= t + 1e-12 for e in events)}
+        gone_body = {e.stage for e in events if e.kind == "drop_body" and e.time_s <= t + 1e-12}
+        gone_conn = {e.stage for e in events if e.kind == "drop_connector" and e.time_s <= t + 1e-12}
         boosters_gone = any(e.kind == "drop_boosters" and e.time_s <= t + 1e-12 for e in events)
         ps = [p for p in pieces if not ((p.group == "structure" and p.stage in gone_body)
                                         or (p.group == "connector" and p.stage in gone_conn)

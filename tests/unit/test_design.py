@@ -162,3 +162,15 @@ def test_induced_drag_factor_by_hand():
     model = dragmod.DragModel(reference_area=12.566e-4, fin_sets=[(4.433, 72e-4, 0.75)])
     assert dragmod.induced_drag_factor(model) == pytest.approx(4.433**2 * 12.566 / (72 * math.pi * 0.75 * 0.9),
                                                                rel=1e-9)
+
+
+def test_stages_with_the_same_name_drop_separately(tmp_path):
+    base = (CONFIGS / "thesis" / "model-rocket.yaml").read_text()
+    p = tmp_path / "same.yaml"
+    p.write_text(base.replace("name: booster", "name: stage").replace("name: sustainer", "name: stage"))
+    asm = build_assembly(load_config(p)[0])
+    drops = [e for e in asm.events if e.kind == "drop_body"]
+    assert len(drops) == 1 and drops[0].stage == 0
+    # the sustainer keeps its structure after the booster's body drops: 44.06 g after its burnout
+    assert asm.segments[-1].mass[-1] == pytest.approx(0.04406, abs=1e-6)
+    assert len({e.name for e in asm.events}) == len(asm.events)
