@@ -121,3 +121,18 @@ def test_outputs_do_not_depend_on_internal_steps():
     za = np.interp(common, ta, a.series["altitude"])
     zb = np.interp(common, tb, b.series["altitude"])
     assert np.max(np.abs(za - zb)) < 0.05  # metres over a 440 m flight
+
+
+def test_descent_under_the_canopy_settles_at_the_terminal_velocity_of_eq_5_4():
+    # the descent is integrated by the Rosenbrock method ROS2 (dopri54.step_ros2): in still air the rocket
+    # must land at sqrt(2 m g / (rho CdA)) with the local density
+    r = _fly(CONFIGS / "examples" / "model-rocket.yaml", ['environment.wind={"model": "none"}',
+                                                          "simulation.gravity=constant",
+                                                          "simulation.earth_rotation=false", "site.rail.elevation=90"])
+    s = r.series
+    m = s["mass"][-1]
+    rho = s["air_density"][-1]
+    cda = 0.695 * math.pi * 0.30**2 / 4
+    expected = math.sqrt(2 * m * G0 / (rho * cda))
+    assert r.summary["descent_speed_mps"] == pytest.approx(expected, rel=0.002)
+    assert abs(r.summary["landing_east_m"]) < 0.5 and abs(r.summary["landing_north_m"]) < 0.5
