@@ -12,7 +12,7 @@ protocol, not an import): this module knows nothing of files.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -238,7 +238,9 @@ def fin_piece(fins, body, x_body_top: float, stage: int, name: str, ref_diameter
     cna = finmod.barrowman_cna(g, r_body, ref_diameter)  # eq. 4.48 on the area of ref_diameter
     comp = dragmod.DragComponent("fins", name, length=g.mean_chord, wetted_area=area_total,
                                  thickness=fins.thickness, root_chord=fins.root_chord, body_radius=r_body,
-                                 count=g.count, roughness=fins.roughness)
+                                 count=g.count, roughness=fins.roughness, edges=fins.edges,
+                                 frontal_area=g.count * fins.span * fins.thickness,
+                                 sweep_cos2=fins.span**2 / (fins.span**2 + g.sweep**2))
     return Piece(name, stage, "structure", mass, x_le + xbar, inertia,
                  cna_area=cna * math.pi * ref_diameter**2 / 4, cp=x_le + finmod.barrowman_cp(g), drag=[comp],
                  diameter=0.0, x_top=x_le, x_bottom=x_le + fins.root_chord)
@@ -258,7 +260,8 @@ def lug_piece(lug, body, x_body_top: float, stage: int, name: str) -> Piece:
 
 # ---------------------------------------------------------------- assembly
 
-def assemble(rocket, resolve_motor, transition_reynolds: float | None = None) -> Assembly:
+def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
+             drag_options: dict | None = None) -> Assembly:
     """Build the timeline of a rocket. ``resolve_motor(motor_ref) -> (label, MotorTables)``."""
     stages = rocket.stages
     n = len(stages)
@@ -312,23 +315,28 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None) ->
         for pm in st.point_masses:
             pieces.append(Piece(f"{names[k]} {pm.name}", k, "structure", pm.mass, x_top + pm.position, pm.inertia,
                                 x_top=x_top + pm.position, x_bottom=x_top + pm.position))
-        if st.override is not None:
-            group = [p for p in pieces if p.stage == k and p.group == "structure"]
-            m, xc, ii = combine([p.mass for p in group], [p.cm for p in group], [p.inertia for p in group])
-            ov = st.override
-            m_new = ov.mass if ov.mass is not None else m
-            xc_new = x_top + ov.cm if ov.cm is not None else xc
-            i_new = ov.inertia if ov.inertia is not None else ii
-            for p in group:
-                p.mass, p.cm, p.inertia = 0.0, xc_new, 0.0
-            group[0].mass, group[0].inertia = m_new, i_new
         if st.motor is None and k == 0:
             raise DesignError(f"{names[k]} has no motor: the first stage needs one to lift off")
 
     for dev in rocket.recovery:
         if dev.mass > 0:
             k = n - 1
-            pieces.append(Piece(dev.name, k, "structure", dev.mass, body_tops[k] + 0.02, 0.0))
+            pieces.append(Piece(dev.name, k, "structure", dev.mass, body_tops[k] + dev.position, 0.0))
+
+    for k, st in enumerate(stages):
+        if st.override is None:
+            continue
+        # the whole stage without motors: its structure, and on the last stage the nose and recovery devices;
+        # a connector drops on its own and keeps its mass
+        group = [p for p in pieces if p.stage == k and p.group in ("structure", "nose")]
+        m, xc, ii = combine([p.mass for p in group], [p.cm for p in group], [p.inertia for p in group])
+        ov = st.override
+        m_new = ov.mass if ov.mass is not None else m
+        xc_new = body_tops[k] + ov.cm if ov.cm is not None else xc
+        i_new = ov.inertia if ov.inertia is not None else ii
+        for p in group:
+            p.mass, p.cm, p.inertia = 0.0, xc_new, 0.0
+        group[0].mass, group[0].inertia = m_new, i_new
 
     # timeline: ignitions, burnouts, drops (Fig. 5.7)
     events: list[Event] = []
@@ -417,7 +425,7 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None) ->
         start = "lift-off" if i == 0 else ", ".join(e.name for e in events if e.kind.startswith("drop")
                                                     and abs(e.time_s - t) < 1e-12)
         config_at[t] = len(configurations)
-        configurations.append(_configuration(ps, ms, start, transition_reynolds, stages, body_bottoms))
+        configurations.append(_configuration(ps, ms, start, transition_reynolds, stages, body_bottoms, drag_options))
 
     # segments between consecutive event times
     times = sorted({0.0} | {e.time_s for e in events})
@@ -439,7 +447,7 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None) ->
     return Assembly(configurations, segments, events, names, gross, motor_ejection, last_burnout, length)
 
 
-def _configuration(ps, ms, start, re_tr, stages, body_bottoms) -> Configuration:
+def _configuration(ps, ms, start, re_tr, stages, body_bottoms, drag_options=None) -> Configuration:
     diam = max(p.diameter for p in ps if p.group != "booster")
     aref = math.pi * diam**2 / 4
     cna_area = sum(p.cna_area for p in ps)
@@ -456,9 +464,10 @@ def _configuration(ps, ms, start, re_tr, stages, body_bottoms) -> Configuration:
                 panel = c.wetted_area / c.count
                 span = panel / c.length  # planform / mean chord
                 fin_sets.append((p.cna_area / aref, c.wetted_area, 2 * span**2 / panel))
+    components = [replace(c, x_start=p.x_top) if c.kind in dragmod.BODY_KINDS else c for p in ps for c in p.drag]
     model = dragmod.DragModel(
-        components=[c for p in ps for c in p.drag], reference_area=aref, reference_diameter=diam, base_diameter=base_d,
-        transition_reynolds=re_tr or 5e5, fin_sets=fin_sets)
+        components=components, reference_area=aref, reference_diameter=diam, base_diameter=base_d,
+        transition_reynolds=re_tr or 5e5, fin_sets=fin_sets, **(drag_options or {}))
     return Configuration(name=start, start_event=start, pieces=ps, motors=ms,
                          reference_area=aref, reference_diameter=diam, length=length, cna=cna_area / aref, cp=cp,
                          drag_model=model, induced_factor=dragmod.induced_drag_factor(model))

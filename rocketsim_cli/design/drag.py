@@ -3,6 +3,22 @@
 Friction: eq. 4.59-4.61 with compressibility 4.66-4.69 and OpenRocket's roughness-limited floor
 0.032 (k/L)^0.2 (research notes 5.2; the thesis has no roughness term). Pressure: nose and connectors
 4.52-4.53, launch lugs 4.58, base 4.57, fin interference 4.56, fin friction with thickness 4.54.
+
+Two choices go beyond the thesis, each a physical correction for rockets the thesis did not fly:
+- ``friction_length="running"``: the boundary layer of the body does not restart at every joint. A part
+  from x0 to x0 + L behind the nose tip carries the flat-plate friction of a plate of length x0 + L minus
+  that of a plate of length x0 (the integral of the local coefficient); eq. 4.59's per-part length
+  ("part", the thesis) keeps each part laminar at its leading edge and overstates the roughness floor of
+  short parts. Fins start their own boundary layer either way.
+- fin ``edges``: the thesis's fins are thin plates (eq. 4.54 is friction only). Real fins have blunt edges:
+  a square leading edge carries the stagnation pressure 0.85 q_stag/q, a rounded or airfoil one the
+  (1 - M^2)^-0.417 - 1 rise, both times cos^2 of the leading-edge sweep; a square trailing edge the base
+  drag 0.12 + 0.13 M^2, a rounded one half of it (Hoerner ch. 3 and 16, as OpenRocket documents), all on
+  span x thickness of each fin. These terms carry their own Mach dependence (no Prandtl-Glauert factor).
+- ``nose_pressure="forebody"``: eq. 4.52 fits Fig. 4.4, drag of cones standing alone in the flow; its
+  0.233 at a zero half-angle is the cone's own base drag, which eq. 4.57 already counts for a nose on a
+  body. A forebody joined to a cylinder has the subsonic pressure drag 0.8 sin^2(eps) (Hoerner, Fluid-
+  Dynamic Drag, ch. 3; the value OpenRocket documents), zero for a slender nose as experiments show.
 Compressibility: Prandtl-Glauert (4.64) on the pressure-type terms below Mach 0.7 and above 1.2, nose wave
 drag 4.65 above Mach 1, and between 0.7 and 1 a cubic matching value and slope of both sides (section 5.6).
 Induced drag (4.55) depends on the angle of attack and is returned as a factor k with CD_ind = k alpha^2.
@@ -34,7 +50,10 @@ class DragComponent:
     root_chord: float = 0.0
     body_radius: float = 0.0
     count: int = 0
-    frontal_area: float = 0.0  # launch lugs
+    frontal_area: float = 0.0  # launch lugs; fins: span x thickness x count
+    edges: str = "thin"  # fins: thin | square | rounded | airfoil
+    sweep_cos2: float = 1.0  # fins: cos^2 of the leading-edge sweep
+    x_start: float = 0.0  # fore end behind the nose tip [m] (running friction length)
 
 
 @dataclass
@@ -45,6 +64,11 @@ class DragModel:
     base_diameter: float = 1.0  # aft diameter of the flying body (boat tail aft end)
     transition_reynolds: float = 5e5
     fin_sets: list = field(default_factory=list)  # (CNa on the reference area, planform of the set, aspect ratio)
+    friction_length: str = "part"  # part (eq. 4.59, the thesis) | running (from the nose tip)
+    nose_pressure: str = "cone"  # cone (eq. 4.52) | forebody (0.8 sin^2 eps)
+
+
+BODY_KINDS = ("nose", "body", "connector", "boattail")
 
 
 def pressure_cd_cone(half_angle_deg):
@@ -52,10 +76,53 @@ def pressure_cd_cone(half_angle_deg):
     return 0.233 + 0.011 * half_angle_deg
 
 
+def pressure_cd_forebody(half_angle_deg):
+    """Subsonic pressure drag of a cone joined to a cylinder, on its base area (Hoerner ch. 3)."""
+    return 0.8 * math.sin(math.radians(half_angle_deg)) ** 2
+
+
 def nose_wave_cd(mach, half_angle_deg):
     """eq. 4.65, M > 1."""
     m = np.maximum(mach, 1.0)
     return (0.083 + 0.096 / m**2) * (half_angle_deg / 10.0) ** 1.69
+
+
+def stagnation_cd(mach):
+    """Blunt face: 0.85 q_stag / q (Hoerner ch. 16)."""
+    m = np.asarray(mach, float)
+    sub = 1 + m**2 / 4 + m**4 / 40
+    ms = np.maximum(m, 1.0)
+    sup = 1.84 - 0.76 / ms**2 + 0.166 / ms**4 + 0.035 / ms**6
+    return 0.85 * np.where(m <= 1, sub, sup)
+
+
+def blunt_base_cd(mach):
+    """Base drag of a blunt trailing edge: 0.12 + 0.13 M^2, 0.25 / M above Mach 1 (Hoerner ch. 16)."""
+    m = np.asarray(mach, float)
+    return np.where(m <= 1, 0.12 + 0.13 * m**2, 0.25 / np.maximum(m, 1.0))
+
+
+def rounded_edge_cd(mach):
+    """Rounded leading edge (Hoerner): (1 - M^2)^-0.417 - 1 below Mach 0.9, linear to 1 at Mach 1, then
+    1.214 - 0.502/M^2 + 0.1095/M^4."""
+    m = np.asarray(mach, float)
+    low = (1 - np.minimum(m, 0.9) ** 2) ** -0.417 - 1
+    mid = 1 - 1.785 * (m - 0.9)
+    ms = np.maximum(m, 1.0)
+    high = 1.214 - 0.502 / ms**2 + 0.1095 / ms**4
+    return np.where(m < 0.9, low, np.where(m < 1.0, mid, high))
+
+
+def fin_edge_cd(model: DragModel, mach):
+    """Pressure drag of the fins' leading and trailing edges on the reference area (module docstring)."""
+    out = np.zeros(np.shape(mach))
+    for c in model.components:
+        if c.kind != "fins" or c.edges == "thin":
+            continue
+        lead = stagnation_cd(mach) if c.edges == "square" else rounded_edge_cd(mach)
+        trail = {"square": 1.0, "rounded": 0.5, "airfoil": 0.0}[c.edges] * blunt_base_cd(mach)
+        out = out + (lead * c.sweep_cos2 + trail) * c.frontal_area / model.reference_area
+    return out
 
 
 def _turb_factor(mach):
@@ -101,12 +168,19 @@ def _incompressible_parts(model: DragModel, mach, re_unit):
         if c.kind == "lug":
             press = press + (1.2 * c.frontal_area + 0.0045 * c.wetted_area) / s  # eq. 4.58
             continue
-        cf = skin_friction(re_unit * c.length, mach, model.transition_reynolds, c.roughness / max(c.length, 1e-6),
-                           factors)
+        if model.friction_length == "running" and c.kind in BODY_KINDS and c.x_start > 0:
+            x0, x1 = c.x_start, c.x_start + max(c.length, 1e-6)
+            cf0 = skin_friction(re_unit * x0, mach, model.transition_reynolds, c.roughness / x0, factors)
+            cf1 = skin_friction(re_unit * x1, mach, model.transition_reynolds, c.roughness / x1, factors)
+            cf = (cf1 * x1 - cf0 * x0) / (x1 - x0)  # the plate from the tip to x1 minus the plate to x0
+        else:
+            cf = skin_friction(re_unit * c.length, mach, model.transition_reynolds,
+                               c.roughness / max(c.length, 1e-6), factors)
         term_f = cf * c.wetted_area / s
         term_p = 0.0
         if c.kind in ("nose", "connector", "booster") and c.pressure_area > 0:
-            term_p = pressure_cd_cone(c.half_angle_deg) * c.pressure_area / s  # eq. 4.52, 4.53
+            cdp = (pressure_cd_forebody if model.nose_pressure == "forebody" else pressure_cd_cone)(c.half_angle_deg)
+            term_p = cdp * c.pressure_area / s  # eq. 4.52, 4.53
         fric = fric + term_f
         press = press + term_p
         if c.kind in ("nose", "body", "connector", "boattail"):
@@ -120,10 +194,11 @@ def _incompressible_parts(model: DragModel, mach, re_unit):
 
 def _branch(model, mach, re_unit, supersonic: bool):
     fric, press, wave_angle, wave_area = _incompressible_parts(model, mach, re_unit)
+    edges = fin_edge_cd(model, mach)
     if not supersonic:
-        return fric + press / np.sqrt(1 - np.minimum(mach, 0.7) ** 2)  # eq. 4.64
+        return fric + press / np.sqrt(1 - np.minimum(mach, 0.7) ** 2) + edges  # eq. 4.64
     pg = 1 / np.sqrt(np.maximum(mach, 1.2) ** 2 - 1)  # eq. 4.64, held at its 1.2 value between 1 and 1.2
-    out = fric + press * pg
+    out = fric + press * pg + edges
     if wave_angle is not None:
         out = out + nose_wave_cd(mach, wave_angle) * wave_area / model.reference_area  # eq. 4.65
     return out

@@ -55,16 +55,18 @@ def solid_properties(shape, length, base_radius, mass):
 
 
 def shell_properties(shape, length, base_radius, thickness, mass=None, density=None):
-    """A thin-walled nose: mass from the surface area, CM and inertia (thin rings: r^2/2 + (xi - xc)^2)."""
+    """A hollow nose of wall ``thickness`` (normal to the surface): mass, CM from the tip and inertia about the
+    CM, from annular slices (eq. 4.11, 4.33 with the inner profile taken out). A thick wall near a slender tip
+    holds much less material than surface area times thickness."""
     xi = np.linspace(0, length, N_PROFILE)
     r = radius(shape, xi, length, base_radius)
-    ds = np.sqrt(1 + np.gradient(r, xi) ** 2)
-    da = 2 * math.pi * r * ds
-    area = np.trapezoid(da, xi)
+    ri = np.maximum(r - thickness * np.sqrt(1 + np.gradient(r, xi) ** 2), 0.0)
+    dv = math.pi * (r * r - ri * ri)
+    vol = np.trapezoid(dv, xi)
     if mass is None:
-        mass = density * thickness * area
-    xc = np.trapezoid(xi * da, xi) / area
-    inertia = mass / area * np.trapezoid((r * r / 2 + (xi - xc) ** 2) * da, xi)
+        mass = density * vol
+    xc = np.trapezoid(xi * dv, xi) / vol
+    inertia = mass / vol * np.trapezoid(((r * r + ri * ri) / 4 + (xi - xc) ** 2) * dv, xi)
     return float(mass), float(xc), float(inertia)
 
 

@@ -1,5 +1,6 @@
 """Rocket design formulas against hand calculations and numerical integration (thesis chapter 4)."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -174,3 +175,84 @@ def test_stages_with_the_same_name_drop_separately(tmp_path):
     # the sustainer keeps its structure after the booster's body drops: 44.06 g after its burnout
     assert asm.segments[-1].mass[-1] == pytest.approx(0.04406, abs=1e-6)
     assert len({e.name for e in asm.events}) == len(asm.events)
+
+
+def _tube(name, x_start, length, radius=0.0125):
+    return dragmod.DragComponent("body", name, length=length, wetted_area=2 * math.pi * radius * length,
+                                 roughness=60e-6, x_start=x_start)
+
+
+@pytest.mark.parametrize("speed", [10.0, 60.0, 250.0])
+def test_running_friction_length_is_additive_over_joints(speed):
+    # one 60 cm tube behind a 10 cm nose, or the same tube cut in two: with the boundary layer running from the
+    # tip, the friction must not depend on where the joints are (a flat-plate integral); per-part lengths do
+    re_unit = speed / 1.46e-5
+    mach = speed / 340.3
+    whole = dragmod.DragModel(components=[_tube("a", 0.1, 0.6)], reference_area=4.9e-4, friction_length="running")
+    cut = dragmod.DragModel(components=[_tube("a", 0.1, 0.25), _tube("b", 0.35, 0.35)], reference_area=4.9e-4,
+                            friction_length="running")
+    f_whole = dragmod._incompressible_parts(whole, np.array([mach]), np.array([re_unit]))[0]
+    f_cut = dragmod._incompressible_parts(cut, np.array([mach]), np.array([re_unit]))[0]
+    assert f_cut[0] == pytest.approx(f_whole[0], rel=1e-9)
+    # and it is the plate of 70 cm minus the plate of 10 cm
+    cf = lambda x: dragmod.skin_friction(re_unit * x, mach, 5e5, 60e-6 / x)  # noqa: E731
+    area = 2 * math.pi * 0.0125 * 0.6
+    assert f_whole[0] == pytest.approx((cf(0.7) * 0.7 - cf(0.1) * 0.1) / 0.6 * area / 4.9e-4, rel=1e-9)
+    parts = dataclasses.replace(cut, friction_length="part")
+    f_parts = dragmod._incompressible_parts(parts, np.array([mach]), np.array([re_unit]))[0]
+    assert abs(f_parts[0] / f_whole[0] - 1) > 0.02
+
+
+def test_forebody_nose_pressure_drag_vanishes_for_a_slender_nose():
+    assert dragmod.pressure_cd_forebody(0.0) == 0.0
+    assert dragmod.pressure_cd_forebody(15.0) == pytest.approx(0.8 * math.sin(math.radians(15)) ** 2, rel=1e-12)
+    assert dragmod.pressure_cd_cone(0.0) == pytest.approx(0.233)  # eq. 4.52 keeps its isolated-cone base drag
+    nose = dragmod.DragComponent("nose", "nose", length=0.1, wetted_area=5.3e-3, pressure_area=4.909e-4,
+                                 half_angle_deg=7.1)
+    cone = dragmod.DragModel(components=[nose], reference_area=4.909e-4)
+    fore = dataclasses.replace(cone, nose_pressure="forebody")
+    m, r = np.array([0.1]), np.array([2e6])
+    fric, p_cone = (v[0] for v in dragmod._incompressible_parts(cone, m, r)[:2])
+    p_fore = dragmod._incompressible_parts(fore, m, r)[1][0]
+    # pressure = the nose coefficient on Sb = S, plus eq. 4.57's base drag on the fore-body CD
+    for cdp, got in ((0.233 + 0.011 * 7.1, p_cone), (0.8 * math.sin(math.radians(7.1)) ** 2, p_fore)):
+        assert got == pytest.approx(cdp + 0.029 / math.sqrt(fric + cdp), rel=1e-9)
+    assert p_cone - p_fore > 0.2
+
+
+def test_fin_edge_pressure_drag_by_hand():
+    # three fins 3 cm x 2 mm, unswept, on S = 4.909 cm^2: frontal 1.8 cm^2
+    def model(edges, sweep_cos2=1.0):
+        fins = dragmod.DragComponent("fins", "f", length=0.05, wetted_area=4.5e-3, thickness=2e-3, count=3,
+                                     edges=edges, frontal_area=3 * 0.03 * 0.002, sweep_cos2=sweep_cos2)
+        return dragmod.DragModel(components=[fins], reference_area=4.909e-4)
+    k = 3 * 0.03 * 0.002 / 4.909e-4
+    m0 = np.array([0.0])
+    assert dragmod.fin_edge_cd(model("thin"), m0)[0] == 0.0
+    assert dragmod.fin_edge_cd(model("square"), m0)[0] == pytest.approx((0.85 + 0.12) * k, rel=1e-12)
+    assert dragmod.fin_edge_cd(model("rounded"), m0)[0] == pytest.approx(0.06 * k, rel=1e-12)
+    assert dragmod.fin_edge_cd(model("airfoil"), m0)[0] == 0.0
+    # Mach 0.5: square 0.85 (1 + 0.25/4 + 0.0625/40) + 0.12 + 0.13/4, swept 30 deg on the leading edge
+    m = np.array([0.5])
+    sq = 0.85 * (1 + 0.0625 + 0.0625 / 40) * 0.75 + 0.12 + 0.13 * 0.25
+    assert dragmod.fin_edge_cd(model("square", 0.75), m)[0] == pytest.approx(sq * k, rel=1e-12)
+    rd = ((1 - 0.25) ** -0.417 - 1) + 0.5 * (0.12 + 0.13 * 0.25)
+    assert dragmod.fin_edge_cd(model("rounded"), m)[0] == pytest.approx(rd * k, rel=1e-12)
+    # continuous through Mach 0.9 and 1 (Hoerner's fits meet there)
+    for edge in (0.9, 1.0):
+        lo, hi = dragmod.rounded_edge_cd(np.array([edge - 1e-9, edge + 1e-9]))
+        assert hi == pytest.approx(lo, abs=2e-2)
+
+
+def test_hollow_nose_mass_from_annular_slices():
+    # a cone 10 cm long, base radius 1.25 cm, wall 2 mm normal to the surface: the solid cone minus the inner
+    # cone whose surface lies 2 mm inside, i.e. dr = t / cos(eps) radially, apex x0 = dr / tan(eps) behind the tip
+    length, r, t = 0.1, 0.0125, 0.002
+    eps = math.atan(r / length)
+    dr = t / math.cos(eps)
+    x0 = dr / math.tan(eps)
+    v_exact = math.pi / 3 * (r**2 * length - (r - dr) ** 2 * (length - x0))
+    mass, xc, _ = nosemod.shell_properties("conical", length, r, t, None, 1000.0)
+    assert mass == pytest.approx(1000.0 * v_exact, rel=2e-3)
+    # surface area x thickness, the thin-wall estimate, overstates this thick wall by more than 10 %
+    assert 1000.0 * t * nosemod.wetted_area("conical", length, r) > 1.1 * mass

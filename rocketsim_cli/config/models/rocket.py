@@ -76,6 +76,9 @@ class FinSet(Model):
     sweep_length: Length | None = Field(None, description="leading-edge sweep length s [m]")
     sweep_angle: Angle | None = Field(None, gt=-1.5, lt=1.5, description="leading-edge sweep angle [deg]")
     thickness: Length = Field(2e-3, gt=0, description="fin thickness [m]")
+    edges: Literal["thin", "square", "rounded", "airfoil"] = Field(
+        "thin", description="edge profile for the pressure drag of the leading and trailing edges (Hoerner, on span "
+                            "x thickness): thin (none, the thesis's eq. 4.54 only), square, rounded or airfoil")
     position: Length | None = Field(None, ge=0, description="distance from the top of the body tube to the root "
                                                              "leading edge [m]; default: flush with the aft end")
     mass: Mass | None = Field(None, gt=0, description="mass of the whole fin set [kg]; default: density x volume")
@@ -247,6 +250,8 @@ class Parachute(Model):
     shape: Literal["flat_circular", "conical", "biconical", "triconical", "hemispherical", "annular", "cross"] = Field(
         "hemispherical", description="canopy shape (thesis Table 4.1)")
     mass: Mass = Field(0.0, ge=0, description="mass, if not already in a stage's masses [kg]")
+    position: Length = Field(0.02, ge=0, description="centre of the packed device below the top of the last "
+                                                     "stage's body [m] (where its mass sits)")
     deploy: Deployment = Field(default_factory=Deployment, description="when it opens (default: at apogee)")
 
     @model_validator(mode="after")
@@ -266,6 +271,8 @@ class Streamer(Model):
                                                              "polyethylene")
     cd: float | None = Field(None, gt=0, description="drag coefficient on length x width; default eq. 4.70")
     mass: Mass = Field(0.0, ge=0, description="mass, if not already in a stage's masses [kg]")
+    position: Length = Field(0.02, ge=0, description="centre of the packed device below the top of the last "
+                                                     "stage's body [m] (where its mass sits)")
     deploy: Deployment = Field(default_factory=Deployment, description="when it opens (default: at apogee)")
 
 
@@ -277,6 +284,12 @@ class Drag(Model):
     points: list[tuple[float, float]] | None = Field(None, description="inline [[mach, cd], ...]")
     scale: float = Field(1.0, gt=0, description="factor on the CD (dispersion of the drag model)")
     transition_reynolds: float = Field(5e5, gt=1e4, lt=1e8, description="Re_tr of eq. 4.61 (3e5 to 1e6)")
+    friction_length: Literal["part", "running"] = Field(
+        "part", description="length in the friction Reynolds number: each part's own (eq. 4.59, the thesis) or "
+                            "the running length from the nose tip, the boundary layer continuing over the joints")
+    nose_pressure: Literal["cone", "forebody"] = Field(
+        "cone", description="nose and shoulder pressure drag: eq. 4.52 (cones alone in the flow, the thesis) or "
+                            "0.8 sin^2 of the half-angle (a forebody joined to a cylinder, Hoerner; OpenRocket's)")
 
     @model_validator(mode="after")
     def _inputs(self):
