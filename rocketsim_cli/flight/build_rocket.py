@@ -57,7 +57,8 @@ def build_assembly(cfg, library: MotorLibrary | None = None) -> Assembly:
         motor_labels[label] = data
         return label, tables
 
-    asm = assemble(rocket, resolve, rocket.drag.transition_reynolds)
+    asm = assemble(rocket, resolve, rocket.drag.transition_reynolds,
+                   {"friction_length": rocket.drag.friction_length, "nose_pressure": rocket.drag.nose_pressure})
     drag = rocket.drag
     shape = (len(dragmod.MACH_GRID), len(dragmod.LOG10_RE_GRID))
     for conf in asm.configurations:

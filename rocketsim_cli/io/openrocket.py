@@ -24,6 +24,7 @@ from rocketsim_cli.errors import ConfigError, ConfigIssue
 SHAPES = {"conical": "conical", "ogive": "ogive", "ellipsoid": "elliptical", "parabolic": "parabolic",
           "power": "parabolic", "haack": "haack"}
 EXTERNAL = ("nosecone", "bodytube", "transition")
+EDGES = {"square": "square", "rounded": "rounded", "airfoil": "airfoil"}  # <crosssection>
 INTERNAL_MASS = ("innertube", "centeringring", "bulkhead", "tubecoupler", "engineblock", "masscomponent",
                  "shockcord")
 # OpenRocket finishes -> roughness height [m] (its ExternalComponent.Finish, research notes 4.8)
@@ -153,7 +154,10 @@ def import_ork(path: str | Path, simulation: int | None = None) -> Imported:
     stages_out.reverse()  # rocketsim lists stages in firing order
     if chosen is not None:
         _motors_from_stored_data(stages_out, root, chosen, w)
-    cfg = {"name": name, "rocket": {"name": name, "stages": stages_out, "recovery": recovery}}
+    # the boundary layer running from the nose tip and a forebody's pressure drag are the physics OpenRocket
+    # documents for a nose on a body; eq. 4.52's isolated-cone fit would add a base drag already counted
+    drag = {"friction_length": "running", "nose_pressure": "forebody"}
+    cfg = {"name": name, "rocket": {"name": name, "stages": stages_out, "recovery": recovery, "drag": drag}}
     if chosen:
         cfg.update(_conditions(chosen["conditions"]))
         cfg["expect"] = _expect(chosen)
@@ -221,9 +225,11 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
             w.warn(f"nose cone: {shape} with parameter {param:g} is flown as {mapped}")
         nose_len = _ext_length(c)
         r = _f(c, "aftradius", body_radius)
-        mass = _nose_mass(c, nose_len, r)
+        mass, cm = _nose_mass(c, nose_len, r)
         out["nose"] = {"shape": mapped, "length": nose_len, "diameter": 2 * body_radius, "mass": round(mass, 9),
                        "roughness": FINISH.get(c.findtext("finish") or "normal", 60e-6)}
+        if cm is not None:
+            out["nose"]["override"] = {"cm": round(cm, 6)}  # the shell with its shoulder
         if abs(r - body_radius) > 0.05 * body_radius:
             w.warn(f"nose cone base radius {r * 1000:.1f} mm is flown at the body's {body_radius * 1000:.1f} mm")
     for c, x0, length in transitions:
@@ -251,6 +257,8 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
         if sub is None:
             continue
         prev = 0.0
+        tube_inner = body_radius - _f(c, "thickness", 0.001)
+        mount_radius = max((_f(s, "outerradius", 0.0) or 0.0 for s in sub if s.tag == "innertube"), default=0.0)
         for s in sub:
             own = _f(s, "length", 0.0) or _f(s, "packedlength", 0.0) or _f(s, "rootchord", 0.0) or 0.0
             front = _place(s, length, own, prev)
@@ -267,8 +275,9 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
                 lugs.append(_lug(s, rel, body_radius))
             elif s.tag in ("parachute", "streamer"):
                 recovery.append(_recovery(s, configid, w))
+                recovery[-1]["position"] = round(max(rel + own / 2, 0.0), 6)
             elif s.tag in INTERNAL_MASS:
-                m = _internal_mass(s, body_radius)
+                m = _internal_mass(s, tube_inner, mount_radius)
                 if m > 0:
                     point_masses.append({"name": (s.findtext("name") or s.tag).strip(), "mass": round(m, 9),
                                          "position": max(rel + own / 2, 0.0)})
@@ -276,7 +285,7 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
                 if mm is not None and motor is None:
                     motor = _motor(s, mm, configid, rel, own, w, out, stage_name)
                 for inner in (s.find("subcomponents") or []):
-                    mi = _internal_mass(inner, body_radius)
+                    mi = _internal_mass(inner, _f(s, "outerradius", tube_inner) - _f(s, "thickness", 0.0005), 0.0)
                     if mi > 0:
                         point_masses.append({"name": (inner.findtext("name") or inner.tag).strip(),
                                              "mass": round(mi, 9), "position": max(rel + own / 2, 0.0)})
@@ -314,28 +323,37 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
 
 
 def _nose_mass(c, length, r):
+    """Mass and CM from the tip of a nose cone with its shoulder, or None for the CM where only the mass is
+    overridden."""
     from rocketsim_cli.design.nose import shell_properties, solid_properties
 
     ov = c.find("overridemass")
     if ov is not None and ov.text:
-        return float(ov.text)
+        return float(ov.text), None
     rho = _density(c, 1050.0)
     shape = SHAPES.get((c.findtext("shape") or "ogive").strip(), "ogive")
     if (c.findtext("filled") or "").strip() == "true":
-        _, _, vol = solid_properties(shape, length, r, 1.0)
+        xc, _, vol = solid_properties(shape, length, r, 1.0)
         mass = rho * vol
     else:
-        mass, _, _ = shell_properties(shape, length, r, _f(c, "thickness", 0.002), None, rho)
+        mass, xc, _ = shell_properties(shape, length, r, _f(c, "thickness", 0.002), None, rho)
+    moment = mass * xc
     sl = _f(c, "aftshoulderlength", 0.0)
     if sl:
         sr, st = _f(c, "aftshoulderradius", r), _f(c, "aftshoulderthickness", 0.002)
-        mass += rho * math.pi * (sr**2 - max(sr - st, 0) ** 2) * sl
+        ms = rho * math.pi * (sr**2 - max(sr - st, 0) ** 2) * sl
+        moment += ms * (length + sl / 2)
+        mass += ms
         if (c.findtext("aftshouldercapped") or "").strip() == "true":
-            mass += rho * math.pi * max(sr - st, 0) ** 2 * st
-    return mass
+            mc = rho * math.pi * max(sr - st, 0) ** 2 * st
+            moment += mc * (length + sl - st / 2)
+            mass += mc
+    return mass, moment / mass
 
 
-def _internal_mass(s, body_radius):
+def _internal_mass(s, inner_radius, mount_radius=0.0):
+    """Mass of an internal component of a tube of ``inner_radius``; OpenRocket's automatic radii: rings and
+    bulkheads fill the tube, a centering ring's hole fits the motor mount beside it."""
     if s.tag == "masscomponent":
         return _f(s, "mass", 0.0)
     if s.tag == "shockcord":
@@ -345,15 +363,18 @@ def _internal_mass(s, body_radius):
     if ov is not None and ov.text:
         return float(ov.text)
     length = _f(s, "length", 0.0)
-    ro = _f(s, "outerradius", body_radius)
+    ro = _f(s, "outerradius", inner_radius)
     if ro is None:
-        ro = body_radius
+        ro = inner_radius
     if s.tag in ("bulkhead",):
         return _density(s) * math.pi * ro**2 * length
     if s.tag in ("innertube", "tubecoupler"):
         t = _f(s, "thickness", 0.0005)
         count = _cluster_count(s)
         return count * _density(s) * math.pi * (ro**2 - max(ro - t, 0) ** 2) * length
+    if s.tag == "centeringring":
+        ri = _f(s, "innerradius", mount_radius)
+        return _density(s) * math.pi * max(ro**2 - (ri if ri is not None else mount_radius) ** 2, 0.0) * length
     ri = _f(s, "innerradius", 0.0) or 0.0
     return _density(s) * math.pi * max(ro**2 - ri**2, 0.0) * length
 
@@ -394,7 +415,8 @@ def _fins(s, rel, w, stage_name):
         count = new
     own = cr
     return {"count": count, "root_chord": cr, "tip_chord": ct, "span": span, "sweep_length": sweep,
-            "thickness": thickness, "density": density, "position": max(rel, 0.0) if own else rel,
+            "thickness": thickness, "edges": EDGES.get((s.findtext("crosssection") or "square").strip(), "square"),
+            "density": density, "position": max(rel, 0.0) if own else rel,
             "roughness": FINISH.get(s.findtext("finish") or "normal", 60e-6)}
 
 
