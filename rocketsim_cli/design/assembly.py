@@ -467,7 +467,7 @@ def _configuration(ps, ms, start, re_tr, stages, body_bottoms, drag_options=None
     components = [replace(c, x_start=p.x_top) if c.kind in dragmod.BODY_KINDS else c for p in ps for c in p.drag]
     model = dragmod.DragModel(
         components=components, reference_area=aref, reference_diameter=diam, base_diameter=base_d,
-        transition_reynolds=re_tr or 5e5, fin_sets=fin_sets, **(drag_options or {}))
+        transition_reynolds=5e5 if re_tr is None else re_tr, fin_sets=fin_sets, **(drag_options or {}))
     return Configuration(name=start, start_event=start, pieces=ps, motors=ms,
                          reference_area=aref, reference_diameter=diam, length=length, cna=cna_area / aref, cp=cp,
                          drag_model=model, induced_factor=dragmod.induced_drag_factor(model))

@@ -1,7 +1,7 @@
 """Drag build-up (thesis section 4.5, 5.6): CD(Mach, Reynolds per metre) of one configuration.
 
-Friction: eq. 4.59-4.61 with compressibility 4.66-4.69 and OpenRocket's roughness-limited floor
-0.032 (k/L)^0.2 (research notes 5.2; the thesis has no roughness term). Pressure: nose and connectors
+Friction: eq. 4.59-4.61 with compressibility 4.66-4.69 and, on the turbulent part of each plate, the
+roughness-limited coefficient 0.032 (k/L)^0.2 (research notes 5.2; the thesis has no roughness term). Pressure: nose and connectors
 4.52-4.53, launch lugs 4.58, base 4.57, fin interference 4.56, fin friction with thickness 4.54.
 
 Two choices go beyond the thesis, each a physical correction for rockets the thesis did not fly:
@@ -133,20 +133,31 @@ def _lam_factor(mach):
     return np.where(mach < 1.0, 1.0, 1 / (1 + 0.045 * mach**2) ** 0.25)  # eq. 4.66, 4.68
 
 
+def _rough(roughness_over_length, mach):
+    """Fully rough turbulent plate, 0.032 (k/L)^0.2 with its compressibility (research notes 5.2)."""
+    return 0.032 * roughness_over_length**0.2 * np.where(mach < 1, 1 - 0.1 * mach**2, 1 / (1 + 0.18 * mach**2))
+
+
 def skin_friction(re_l, mach, re_tr=5e5, roughness_over_length=0.0, factors=None):
     """Flat-plate friction coefficient with transition (eq. 4.61) and compressibility (4.66-4.69).
-    ``factors`` = (turbulent, laminar) compressibility factors at ``mach``, if already computed."""
+
+    A roughness height k acts on the turbulent part of the plate only: both turbulent terms of eq. 4.61 (the
+    plate of length L and the plate up to the transition point x_tr = L Re_tr / Re_L) take the larger of the
+    smooth and the fully rough coefficient. A laminar plate is unchanged, and the coefficient stays continuous
+    through Re_tr. ``factors`` = (turbulent, laminar) compressibility factors at ``mach``, if already computed."""
     re_l = np.maximum(np.asarray(re_l, float), MIN_RE_L)
     mach = np.asarray(mach, float)
     tf, lf = factors if factors is not None else (_turb_factor(mach), _lam_factor(mach))
     turb = 0.074 * re_l**-0.2 * tf
-    lam_full = 1.33 * re_l**-0.5 * lf
-    corr = re_tr / re_l * (0.074 * re_tr**-0.2 * tf - 1.33 * re_tr**-0.5 * lf)
-    cf = np.where(re_l <= re_tr, lam_full, turb - corr)  # eq. 4.61
+    if re_tr <= 0:  # a boundary layer tripped at the leading edge: the turbulent plate
+        return np.maximum(turb, _rough(roughness_over_length, mach)) if roughness_over_length > 0 else turb
+    turb_tr = 0.074 * re_tr**-0.2 * tf
     if roughness_over_length > 0:
-        rough = 0.032 * roughness_over_length**0.2 * np.where(mach < 1, 1 - 0.1 * mach**2, 1 / (1 + 0.18 * mach**2))
-        cf = np.maximum(cf, rough)
-    return cf
+        turb = np.maximum(turb, _rough(roughness_over_length, mach))
+        turb_tr = np.maximum(turb_tr, _rough(roughness_over_length * np.maximum(re_l / re_tr, 1.0), mach))
+    lam_full = 1.33 * re_l**-0.5 * lf
+    corr = re_tr / re_l * (turb_tr - 1.33 * re_tr**-0.5 * lf)
+    return np.where(re_l <= re_tr, lam_full, turb - corr)  # eq. 4.61
 
 
 def _incompressible_parts(model: DragModel, mach, re_unit):

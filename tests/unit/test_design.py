@@ -256,3 +256,22 @@ def test_hollow_nose_mass_from_annular_slices():
     assert mass == pytest.approx(1000.0 * v_exact, rel=2e-3)
     # surface area x thickness, the thin-wall estimate, overstates this thick wall by more than 10 %
     assert 1000.0 * t * nosemod.wetted_area("conical", length, r) > 1.1 * mass
+
+
+def test_roughness_acts_on_the_turbulent_part_only_and_keeps_eq_4_61_continuous():
+    k_over_l = 60e-6 / 0.05
+    lam = dragmod.skin_friction(3e5, 0.2, 5e5, k_over_l)
+    assert lam == pytest.approx(dragmod.skin_friction(3e5, 0.2, 5e5, 0.0), rel=1e-12)  # laminar: unchanged
+    below, above = dragmod.skin_friction(np.array([5e5 * (1 - 1e-9), 5e5 * (1 + 1e-9)]), 0.2, 5e5, k_over_l)
+    assert above == pytest.approx(below, rel=1e-6)
+    # far above transition the fully rough plate governs: 0.032 (k/L)^0.2 (1 - 0.1 M^2) less eq. 4.61's laminar run
+    re = 1e8
+    rough = 0.032 * k_over_l**0.2 * (1 - 0.1 * 0.04)
+    rough_tr = 0.032 * (k_over_l * re / 5e5) ** 0.2 * (1 - 0.1 * 0.04)
+    lam_tr = 1.33 * 5e5**-0.5
+    assert dragmod.skin_friction(re, 0.2, 5e5, k_over_l) == pytest.approx(rough - 5e5 / re * (rough_tr - lam_tr),
+                                                                          rel=1e-12)
+    # Re_tr = 0: turbulent from the leading edge, max(smooth, rough)
+    smooth = 0.074 * 3e5**-0.2 * (1 - 0.12 * 0.04)
+    assert dragmod.skin_friction(3e5, 0.2, 0.0, 0.0) == pytest.approx(smooth, rel=1e-12)
+    assert dragmod.skin_friction(3e5, 0.2, 0.0, k_over_l) == pytest.approx(max(smooth, rough), rel=1e-12)

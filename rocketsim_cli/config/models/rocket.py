@@ -283,7 +283,8 @@ class Drag(Model):
     file: str | None = Field(None, description="CSV of mach,cd (relative to the config file)")
     points: list[tuple[float, float]] | None = Field(None, description="inline [[mach, cd], ...]")
     scale: float = Field(1.0, gt=0, description="factor on the CD (dispersion of the drag model)")
-    transition_reynolds: float = Field(5e5, gt=1e4, lt=1e8, description="Re_tr of eq. 4.61 (3e5 to 1e6)")
+    transition_reynolds: float = Field(5e5, ge=0, lt=1e8, description="Re_tr of eq. 4.61 (3e5 to 1e6); 0 = turbulent "
+                                                                     "from the leading edge (OpenRocket's assumption)")
     friction_length: Literal["part", "running"] = Field(
         "part", description="length in the friction Reynolds number: each part's own (eq. 4.59, the thesis) or "
                             "the running length from the nose tip, the boundary layer continuing over the joints")
