@@ -360,12 +360,21 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
                               f"body ({st.body.length * 100:.1f} cm) and would reach into the stage above")
         mp = MotorPlacement(label, k, 1, tables, body_tops[k] + pos, t_ign)
         motors.append(mp)
-        if st.cluster is not None:
-            motors.append(MotorPlacement(f"{label} x{st.cluster.count}", k, st.cluster.count, tables,
-                                         body_tops[k] + pos, t_ign, st.cluster.radial_distance))
         events.append(Event(t_ign, f"{names[k]} ignition", "ignition", k))
         tb = mp.burnout_s
         events.append(Event(tb, f"{names[k]} burnout", "burnout", k))
+        if st.cluster is not None:
+            cl = st.cluster
+            c_label, c_tables = (label, tables) if cl.motor is None else resolve_motor(cl.motor)
+            c_pos = pos if cl.motor is None or cl.motor.position is None else cl.motor.position
+            mc = MotorPlacement(f"{c_label} x{cl.count}", k, cl.count, c_tables, body_tops[k] + c_pos,
+                                t_ign + cl.ignition_delay, cl.radial_distance)
+            motors.append(mc)
+            if cl.ignition_delay > 0:
+                events.append(Event(mc.ignition_s, f"{names[k]} air start ({c_label} x{cl.count})", "ignition", k))
+            if abs(mc.burnout_s - tb) > 1e-9:
+                events.append(Event(mc.burnout_s, f"{names[k]} {c_label} x{cl.count} burnout", "burnout", k))
+            tb = max(tb, mc.burnout_s)  # the stage separates when its last motor is out
         last_burnout = tb
         d = st.delays
         if k < n - 1:

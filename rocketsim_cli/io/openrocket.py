@@ -226,6 +226,8 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
         nose_len = _ext_length(c)
         r = _f(c, "aftradius", body_radius)
         mass, cm = _nose_mass(c, nose_len, r)
+        if cm is not None:
+            mass, cm = _with_nose_contents(c, nose_len, mass, cm)
         out["nose"] = {"shape": mapped, "length": nose_len, "diameter": 2 * body_radius, "mass": round(mass, 9),
                        "roughness": FINISH.get(c.findtext("finish") or "normal", 60e-6)}
         if cm is not None:
@@ -284,6 +286,8 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
                 mm = s.find("motormount")
                 if mm is not None and motor is None:
                     motor = _motor(s, mm, configid, rel, own, w, out, stage_name)
+                elif mm is not None:
+                    _second_mount(s, mm, configid, rel, own, w, out, stage_name)
                 for inner in (s.find("subcomponents") or []):
                     mi = _internal_mass(inner, _f(s, "outerradius", tube_inner) - _f(s, "thickness", 0.0005), 0.0)
                     if mi > 0:
@@ -348,6 +352,26 @@ def _nose_mass(c, length, r):
             mc = rho * math.pi * max(sr - st, 0) ** 2 * st
             moment += mc * (length + sl - st / 2)
             mass += mc
+    return mass, moment / mass
+
+
+def _with_nose_contents(c, length, mass, cm):
+    """Add the masses inside a nose cone (nose weight, altimeter bays) to its mass and CM from the tip."""
+    sub = c.find("subcomponents")
+    if sub is None:
+        return mass, cm
+    moment, prev = mass * cm, 0.0
+    for s in sub:
+        if s.tag not in INTERNAL_MASS:
+            continue
+        own = _f(s, "length", 0.0) or _f(s, "packedlength", 0.0) or 0.0
+        front = _place(s, length, own, prev)
+        if isinstance(front, tuple):
+            front = front[1]  # absolute, from the tip of the rocket, which is the nose's
+        prev = front + own
+        m = _internal_mass(s, _f(c, "aftradius", 0.01) - _f(c, "thickness", 0.002))
+        moment += m * (front + own / 2)
+        mass += m
     return mass, moment / mass
 
 
@@ -497,6 +521,44 @@ def _motor(tube, mm, configid, rel, tube_len, w, stage_out, stage_name):
         stage_out["cluster"] = {"count": count - 1, "radial_distance": 2 * r * scale}
         w.warn(f"{stage_name}: the {count}-motor cluster is flown as a core motor and {count - 1} around it")
     return ref
+
+
+def _ignition_delay(mm, configid):
+    delay = _f(mm, "ignitiondelay", 0.0) or 0.0
+    for ic in mm.findall("ignitionconfiguration"):
+        if ic.get("configid") == configid:
+            delay = _f(ic, "ignitiondelay", delay) or 0.0
+    return delay
+
+
+def _second_mount(tube, mm, configid, rel, tube_len, w, stage_out, stage_name):
+    """A second motor mount of a stage: its motors fly as the stage's cluster, lit after their delay."""
+    scratch: dict = {}
+    ref = _motor(tube, mm, configid, rel, tube_len, _Quiet(), scratch, stage_name)
+    if ref is None:
+        return
+    if "cluster" in stage_out:
+        w.warn(f"{stage_name}: a third motor mount ({tube.findtext('name')}) is not represented")
+        return
+    count = _cluster_count(tube)
+    r = _f(tube, "outerradius", 0.01) or 0.01
+    radial = _f(tube, "radialposition", 0.0) or 0.0
+    scale = _f(tube, "clusterscale", 1.0) or 1.0
+    ref.pop("_diameter", None)
+    ref.pop("_length", None)
+    delay = _ignition_delay(mm, configid)
+    # a ring of n tubes, neighbours 2 r x scale apart centre to centre
+    ring = 2 * r * scale / (2 * math.sin(math.pi / count)) if count > 1 else max(radial, r)
+    stage_out["cluster"] = {"count": count, "radial_distance": round(ring, 6),
+                            "motor": ref, "ignition_delay": delay}
+    w.warn(f"{stage_name}: the second motor mount ({(tube.findtext('name') or '').strip()}, {count} x "
+           f"{ref['name']}, lit at {delay:g} s) flies as a cluster around the rocket axis at "
+           f"{stage_out['cluster']['radial_distance'] * 1000:.0f} mm")
+
+
+class _Quiet:
+    def warn(self, msg):
+        pass
 
 
 def _stored_series(root, sim_index):

@@ -275,3 +275,26 @@ def test_roughness_acts_on_the_turbulent_part_only_and_keeps_eq_4_61_continuous(
     smooth = 0.074 * 3e5**-0.2 * (1 - 0.12 * 0.04)
     assert dragmod.skin_friction(3e5, 0.2, 0.0, 0.0) == pytest.approx(smooth, rel=1e-12)
     assert dragmod.skin_friction(3e5, 0.2, 0.0, k_over_l) == pytest.approx(max(smooth, rough), rel=1e-12)
+
+
+def test_an_air_started_cluster_lights_after_its_delay(tmp_path):
+    base = (CONFIGS / "examples" / "model-rocket.yaml").read_text()
+    p = tmp_path / "air.yaml"
+    p.write_text(base.replace("      motor: Estes C6-5\n", "      motor: Estes C6-5\n      cluster:\n        count: 2\n"
+                              "        radial_distance: 8 mm\n        motor: Estes A8-0\n"
+                              "        ignition_delay: 0.5 s\n"))
+    asm = build_assembly(load_config(p)[0])
+    core, ring = (m for m in asm.configurations[0].motors)
+    assert ring.count == 2 and ring.ignition_s == pytest.approx(0.5)
+    names = [e.name for e in asm.events]
+    assert any("air start" in n for n in names)
+    t = np.array([0.2, 0.6])
+    thrust_core = core.state(t)[3]
+    thrust_ring = ring.state(t)[3]
+    assert thrust_ring[0] == 0.0 and thrust_ring[1] > 0.0  # dark before its delay, burning after
+    # the lift-off mass holds both unlit A8s; the ring's thrust is twice one A8's
+    a8 = ring.tables
+    assert thrust_ring[1] == pytest.approx(2 * np.interp(0.1, a8.time_s, a8.thrust_n), rel=1e-9)
+    assert thrust_core[0] > 0.0
+    plain = build_assembly(load_config(CONFIGS / "examples" / "model-rocket.yaml")[0])
+    assert asm.gross_mass == pytest.approx(plain.gross_mass + 2 * a8.mass_kg[0], rel=1e-9)

@@ -1,5 +1,6 @@
 """OpenRocket import: every example design imports and validates; the simple design flies."""
 
+import math
 from pathlib import Path
 
 import pytest
@@ -75,7 +76,7 @@ def test_import_cli_writes_yaml_per_simulation(tmp_path):
 # OpenRocket's stored lift-off mass [kg] and CG [m from the tip] (first point of each stored time series, in
 # ../shared/reference/openrocket-examples/stored_results.json, "stored_initial"); the issue asks 1 %
 LIFTOFF = {"simple-model-rocket": (0.065, 0.248), "clustered-motors": (0.235, 0.440),
-           "three-stage-low-power": (0.127, 0.364), "dual-parachute-deployment": (1.613, None)}
+           "three-stage-low-power": (0.127, 0.364), "dual-parachute-deployment": (1.613, 0.963)}
 
 
 @pytest.mark.parametrize("stem", sorted(LIFTOFF))
@@ -88,8 +89,7 @@ def test_liftoff_mass_and_cg_match_openrocket(stem):
     mass, cg = LIFTOFF[stem]
     # the stored values carry three decimals: half a unit of the last digit is part of the tolerance
     assert seg.mass[0] == pytest.approx(mass, rel=0.01, abs=5e-4)
-    if cg is not None:  # dual deployment: our CG is 0.981 m against 0.963 (open, see benchmarks/RESULTS.md)
-        assert seg.cm[0] == pytest.approx(cg, rel=0.01, abs=5e-4)
+    assert seg.cm[0] == pytest.approx(cg, rel=0.01, abs=5e-4)
 
 
 # stored apogees [m] of OpenRocket's simulations of these designs ("maxaltitude" in each file's flight data)
@@ -116,3 +116,21 @@ def test_apogees_of_the_imported_designs_against_openrocket():
     # run against OpenRocket's 6-DOF with a fully turbulent boundary layer, see benchmarks/RESULTS.md)
     assert np.median(diffs) < 0.05
     assert diffs.max() < 0.15
+
+
+def test_a_second_motor_mount_flies_as_an_air_started_cluster():
+    # Airstart timing: a 54 mm core (K550W) and a 3-ring of 38 mm tubes (I211W) lit 1 s after lift-off in its
+    # second simulation; the I211W is not in the library, so the flight itself cannot be checked here
+    path = ROOT.parent / "shared" / "reference" / "openrocket-examples" / "airstart-timing.ork"
+    if not path.exists():
+        pytest.skip("the OpenRocket examples are not on this machine")
+    imp = import_ork(path, 1)
+    st = imp.config["rocket"]["stages"][0]
+    assert st["motor"]["name"] == "AeroTech K550W"
+    cl = st["cluster"]
+    assert (cl["count"], cl["motor"]["name"], cl["ignition_delay"]) == (3, "AeroTech I211W", 1.0)
+    # three tubes of outer radius 20.94 mm, centres 2.5 diameters apart: on a circle of 2 r / (2 sin 60 deg)
+    assert cl["radial_distance"] == pytest.approx(2 * 0.0209423 * 2.5 / (2 * math.sin(math.pi / 3)), rel=1e-4)
+    assert any("second motor mount" in w for w in imp.warnings)
+    # the 4.08 kg nose weight inside the nose cone counts
+    assert imp.config["rocket"]["stages"][0]["nose"]["mass"] > 4.08

@@ -154,10 +154,18 @@ class MotorRef(Model):
 
 
 class Cluster(Model):
-    """Identical motors around the first stage's core motor, equally spaced (thesis 5.2)."""
+    """Motors around a stage's core motor, equally spaced (thesis 5.2): by default the core's motor repeated
+    and lit with it; or another motor, lit later (an air start)."""
 
-    count: int = Field(ge=2, le=8, description="number of motors around the core (the core's motor is repeated)")
+    count: int = Field(ge=1, le=8, description="number of motors around the core")
     radial_distance: Length = Field(gt=0, description="distance of their axes from the rocket axis [m]")
+    motor: MotorRef | str | None = Field(None, description="their motor, if not the core's")
+    ignition_delay: Time = Field(0.0, ge=0, description="after the stage's ignition [s] (an air start)")
+
+    @field_validator("motor", mode="before")
+    @classmethod
+    def _motor_string(cls, v):
+        return {"name": v} if isinstance(v, str) else v
 
 
 class Delays(Model):
