@@ -121,10 +121,7 @@ def test_apogees_of_the_imported_designs_against_openrocket():
 def test_a_second_motor_mount_flies_as_an_air_started_cluster():
     # Airstart timing: a 54 mm core (K550W) and a 3-ring of 38 mm tubes (I211W) lit 1 s after lift-off in its
     # second simulation; the I211W is not in the library, so the flight itself cannot be checked here
-    path = ROOT.parent / "shared" / "reference" / "openrocket-examples" / "airstart-timing.ork"
-    if not path.exists():
-        pytest.skip("the OpenRocket examples are not on this machine")
-    imp = import_ork(path, 1)
+    imp = import_ork(DATA / "airstart-timing.ork", 1)
     st = imp.config["rocket"]["stages"][0]
     assert st["motor"]["name"] == "AeroTech K550W"
     cl = st["cluster"]
