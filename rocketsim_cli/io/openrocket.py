@@ -288,11 +288,23 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
                     motor = _motor(s, mm, configid, rel, own, w, out, stage_name)
                 elif mm is not None:
                     _second_mount(s, mm, configid, rel, own, w, out, stage_name)
+                inner_prev = 0.0
                 for inner in (s.find("subcomponents") or []):
+                    inner_own = _f(inner, "length", 0.0) or _f(inner, "packedlength", 0.0) or 0.0
+                    inner_front = _place(inner, own, inner_own, inner_prev)
+                    if isinstance(inner_front, tuple):
+                        inner_front = 0.0
+                    inner_prev = inner_front + inner_own
                     mi = _internal_mass(inner, _f(s, "outerradius", tube_inner) - _f(s, "thickness", 0.0005), 0.0)
                     if mi > 0:
                         point_masses.append({"name": (inner.findtext("name") or inner.tag).strip(),
-                                             "mass": round(mi, 9), "position": max(rel + own / 2, 0.0)})
+                                             "mass": round(mi, 9),
+                                             "position": max(rel + inner_front + inner_own / 2, 0.0)})
+                    imm = inner.find("motormount")  # a motor tube inside a coupler
+                    if imm is not None and motor is None:
+                        motor = _motor(inner, imm, configid, rel + inner_front, inner_own, w, out, stage_name)
+                    elif imm is not None:
+                        _second_mount(inner, imm, configid, rel + inner_front, inner_own, w, out, stage_name)
             elif s.tag in ("podset", "parallelstage", "boosterset", "tubefinset"):
                 continue
         mm = c.find("motormount")

@@ -131,3 +131,12 @@ def test_a_second_motor_mount_flies_as_an_air_started_cluster():
     assert any("second motor mount" in w for w in imp.warnings)
     # the 4.08 kg nose weight inside the nose cone counts
     assert imp.config["rocket"]["stages"][0]["nose"]["mass"] > 4.08
+
+
+def test_a_motor_tube_inside_a_coupler_is_found_and_pods_are_named():
+    # Pods--powered with recovery deployment: the booster's B6 sits in a motor tube inside a tube coupler
+    imp = import_ork(DATA / "pods-powered-recovery.ork", 0)
+    booster = imp.config["rocket"]["stages"][0]
+    assert booster["name"] == "Booster" and booster["motor"]["name"] == "Estes B6"
+    assert any("podset elements are not represented" in w for w in imp.warnings)
+    validate(RawDocument(imp.config, {}, DATA / "pods-powered-recovery.ork"))
