@@ -8,6 +8,7 @@ import yaml
 
 from rocketsim_cli.config.issues import validate
 from rocketsim_cli.config.loader import RawDocument
+from rocketsim_cli.errors import ConfigError
 from rocketsim_cli.io.openrocket import import_ork
 from tests.conftest import ROOT
 
@@ -22,6 +23,12 @@ def test_every_example_design_imports_and_validates(path):
     cfg = validate(RawDocument(imp.config, {}, path))
     assert cfg.expect["apogee_m"].reference
     for i in range(len(imp.simulations)):
+        if (path.stem, i) == ("pods-powered-recovery", 2):
+            # "Sustainer Only": the booster flies unpowered below a sustainer lit at launch; a bottom stage
+            # without a motor is refused with a message, not flown wrong
+            with pytest.raises(ConfigError, match="a motor in the bottom stage"):
+                import_ork(path, i)
+            continue
         validate(RawDocument(import_ork(path, i).config, {}, path))
 
 
