@@ -184,7 +184,7 @@ class Stage(Model):
     fins: FinSet | None = Field(None, description="the stage's fin set")
     boattail: Transition | None = Field(None, description="a transition at the aft end of the body")
     motor: MotorRef | str | None = Field(None, description="the motor: a library name or a table")
-    cluster: Cluster | None = Field(None, description="more motors around the core (first stage only)")
+    cluster: Cluster | None = Field(None, description="more motors around the core motor")
     delays: Delays = Field(default_factory=Delays, description="burnout -> body drop -> connector drop -> next "
                                                               "ignition (thesis Fig. 5.7)")
     launch_lugs: list[LaunchLug] = Field(default_factory=list, description="launch lugs or rail buttons")
