@@ -1,0 +1,158 @@
+# Imported from clustered-motors.ork (OpenRocket) by rocketsim import, simulation 1: Simulation 2
+# Approximations (check them before trusting the results):
+#   - Sustainer: the 4-motor cluster is flown as a core motor and 3 around it
+#   - Sustainer: elliptical fins are flown as trapezoids of the same span and area
+#   - Sustainer: the fins reach past the tube's end and are moved up to it
+# The expect: block holds OpenRocket's stored results, for `rocketsim check`.
+name: 'Clustered motors: Simulation 2'
+rocket:
+  name: Clustered motors
+  stages:
+  - name: Sustainer
+    body:
+      length: 0.6
+      outer_diameter: 0.055
+      inner_diameter: 0.053
+      mass: 0.069215569
+      roughness: 6.0e-05
+    nose:
+      shape: elliptical
+      length: 0.1
+      diameter: 0.055
+      mass: 0.041636022
+      roughness: 6.0e-05
+      override:
+        cm: 0.078397
+    cluster:
+      count: 3
+      radial_distance: 0.0209
+    fins:
+      count: 3
+      root_chord: 0.06
+      tip_chord: 0.0342477796
+      span: 0.06
+      sweep_length: 0.0128761102
+      thickness: 0.003
+      edges: square
+      density: 680.0
+      position: 0.54
+      roughness: 6.0e-05
+    launch_lugs:
+    - length: 0.035
+      outer_diameter: 0.007
+      inner_diameter: 0.005
+      count: 1
+      position: 0.2825
+      mass: 0.000448619431
+    - length: 0.035
+      outer_diameter: 0.007
+      inner_diameter: 0.005
+      count: 1
+      position: 0.555
+      mass: 0.000448619431
+    point_masses:
+    - name: Clustered Inner Tube
+      mass: 0.005928185
+      position: 0.5675
+    - name: Engine block
+      mass: 0.000865195
+      position: 0.5345
+    - name: Centering ring
+      mass: 0.002573153
+      position: 0.599
+    - name: Centering ring
+      mass: 0.002573153
+      position: 0.554
+    - name: Shock cord
+      mass: 0.00258
+      position: 0.061
+    - name: Wadding
+      mass: 0.002
+      position: 0.105
+    - name: Pressure distribution tube
+      mass: 0.007914929
+      position: 0.31
+    - name: Centering ring
+      mass: 0.002573153
+      position: 0.494
+    - name: Centering ring
+      mass: 0.002573153
+      position: 0.129
+    motor:
+      name: Estes B4
+      position: 0.538
+      delay: 4.0
+  recovery:
+  - type: parachute
+    name: Parachute
+    diameter: 0.4
+    cd: 0.8
+    mass: 0.010219468
+    deploy:
+      at: motor_delay
+      delay: 0.0
+    position: 0.061
+  drag:
+    friction_length: running
+    nose_pressure: forebody
+site:
+  latitude: 45.0
+  longitude: 0.0
+  altitude: 0.0
+  rail:
+    length: 1.0
+    elevation: 90.0
+    azimuth: 90.0
+environment:
+  atmosphere:
+    model: us1976
+  wind:
+    model: constant
+    speed: 2.0
+    from_direction: 90.0
+simulation:
+  max_time: 1200.0
+  output_rate: 20.0
+expect:
+  apogee_m:
+    value: 142.209
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  max_speed_mps:
+    value: 57.628
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  max_mach:
+    value: 0.17
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  apogee_time_s:
+    value: 5.316
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  landing_time_s:
+    value: 29.569
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  descent_speed_mps:
+    value: 6.197
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  rail_exit_speed_mps:
+    value: 19.178
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
+      ±0.3 %)
+    reference: true

@@ -1,0 +1,153 @@
+# Imported from dual-parachute-deployment.ork (OpenRocket) by rocketsim import, simulation 2: Simulation 3
+# Approximations (check them before trusting the results):
+#   - Sustainer: 4 body tubes and the transitions between them become one 119.4 cm tube of 5.66 cm
+#   - Sustainer: its mass override 1360.8 g replaces the stage structure
+# The expect: block holds OpenRocket's stored results, for `rocketsim check`.
+name: 'Dual parachute deployment: Simulation 3'
+rocket:
+  name: Dual parachute deployment
+  stages:
+  - name: Sustainer
+    body:
+      length: 1.1938
+      outer_diameter: 0.056642
+      inner_diameter: 0.0546608
+      mass: 0.361808966
+      roughness: 6.0e-05
+    nose:
+      shape: ogive
+      length: 0.28321
+      diameter: 0.056642
+      mass: 0.104778128
+      roughness: 6.0e-05
+      override:
+        cm: 0.227767
+    fins:
+      count: 3
+      root_chord: 0.1524
+      tip_chord: 0.0889
+      span: 0.0762
+      sweep_length: 0.0439940905
+      thickness: 0.0023622
+      edges: square
+      density: 1850.0
+      position: 1.0393934
+      roughness: 6.0e-05
+    launch_lugs:
+    - length: 0.0097
+      outer_diameter: 0.0097
+      inner_diameter: 0.008
+      count: 2
+      position: 0.8001
+      mass: 0.002
+    point_masses:
+    - name: Tube coupler
+      mass: 0.075133513
+      position: 0.4191
+    - name: Inner Tube
+      mass: 0.095088353
+      position: 0.9906
+    - name: Tube coupler
+      mass: 0.060106811
+      position: 0.7366
+    - name: Bulkhead
+      mass: 0.007499271
+      position: 0.6868
+    - name: Centering Ring
+      mass: 0.003882942
+      position: 0.80745
+    - name: Centering Ring
+      mass: 8.5693e-05
+      position: 1.0383934
+    - name: Centering Ring
+      mass: 8.5693e-05
+      position: 1.1928
+    motor:
+      name: AeroTech J570W
+      position: 0.7275
+    override:
+      mass: 1.36077711
+  recovery:
+  - type: parachute
+    name: Elliptical 12-Gore 42" Parachute
+    diameter: 1.0668
+    cd: 1.5
+    mass: 0.075126236
+    deploy:
+      at: altitude
+      delay: 0.0
+      value: 152.4
+    position: 0.132629
+  - type: parachute
+    name: Apex 12" Drouge Parachute
+    diameter: 0.3048
+    cd: 0.61
+    mass: 0.034019428
+    deploy:
+      at: apogee
+      delay: 0.0
+    position: 0.5842
+  drag:
+    friction_length: running
+    nose_pressure: forebody
+site:
+  latitude: 28.61
+  longitude: -80.6
+  altitude: 0.0
+  rail:
+    length: 3.048
+    elevation: 90.0
+    azimuth: 90.0
+environment:
+  atmosphere:
+    model: us1976
+  wind:
+    model: constant
+    speed: 2.0
+    from_direction: 90.0
+simulation:
+  max_time: 1200.0
+  output_rate: 20.0
+expect:
+  apogee_m:
+    value: 2223.846
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 3' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  max_speed_mps:
+    value: 388.569
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 3' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  max_mach:
+    value: 1.147
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 3' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  apogee_time_s:
+    value: 17.352
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 3' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  landing_time_s:
+    value: 129.906
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 3' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  descent_speed_mps:
+    value: 5.006
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 3' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  rail_exit_speed_mps:
+    value: 54.125
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 3' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
