@@ -3,6 +3,8 @@
 #   - Sustainer: the 4-motor cluster is flown as a core motor and 3 around it
 #   - Sustainer: elliptical fins are flown as trapezoids of the same span and area
 #   - Sustainer: the fins reach past the tube's end and are moved up to it
+# rocket.drag: the boundary layer runs from the nose tip over the joints and the nose has a forebody's
+# pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their cross-section.
 # The expect: block holds OpenRocket's stored results, for `rocketsim check`.
 name: 'Clustered motors: Simulation 3 - too short delay'
 rocket:

@@ -1,6 +1,8 @@
 # Imported from simple-model-rocket.ork (OpenRocket) by rocketsim import, simulation 0: Simulation 1
 # Approximations (check them before trusting the results):
 #   - none
+# rocket.drag: the boundary layer runs from the nose tip over the joints and the nose has a forebody's
+# pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their cross-section.
 # The expect: block holds OpenRocket's stored results, for `rocketsim check`.
 name: 'A simple model rocket: Simulation 1'
 rocket:

@@ -2,6 +2,8 @@
 # Approximations (check them before trusting the results):
 #   - Booster stage: free-form fins are flown as trapezoids of the same span, root and area
 #   - Booster stage: the fins reach past the tube's end and are moved up to it
+# rocket.drag: the boundary layer runs from the nose tip over the joints and the nose has a forebody's
+# pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their cross-section.
 # The expect: block holds OpenRocket's stored results, for `rocketsim check`.
 name: 'Three stage low power rocket: Simulation 3'
 rocket:
