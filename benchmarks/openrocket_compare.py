@@ -99,11 +99,14 @@ def drag_split(stored, stems=("simple-model-rocket", "clustered-motors", "dual-p
         path = Path(f["_folder"]) / f["file"]
         if path.stem not in stems:
             continue
-        _, cfg = _config(path, 0)
+        # the simulation with the most points between Mach 0.05 and 0.8 (before any staging)
+        best = max(range(len(f["simulations"])), key=lambda i: sum(
+            0.05 < p["mach"] < 0.8 for p in f["simulations"][i]["stored_cd_vs_mach_ascent"]))
+        _, cfg = _config(path, best)
         asm = build_assembly(cfg)
         conf = asm.configurations[0]
         model = conf.drag_model
-        for p in f["simulations"][0]["stored_cd_vs_mach_ascent"]:
+        for p in f["simulations"][best]["stored_cd_vs_mach_ascent"]:
             if not 0.05 < p["mach"] < 0.8:
                 continue
             re_unit = p["reynolds"] / asm.length  # OpenRocket's Reynolds number is on the rocket's length

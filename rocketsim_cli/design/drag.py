@@ -93,13 +93,13 @@ def stagnation_cd(mach):
     sub = 1 + m**2 / 4 + m**4 / 40
     ms = np.maximum(m, 1.0)
     sup = 1.84 - 0.76 / ms**2 + 0.166 / ms**4 + 0.035 / ms**6
-    return 0.85 * np.where(m <= 1, sub, sup)
+    return 0.85 * np.where(m < 1, sub, sup)  # Mach 1 itself on the supersonic side, as the other terms
 
 
 def blunt_base_cd(mach):
     """Base drag of a blunt trailing edge: 0.12 + 0.13 M^2, 0.25 / M above Mach 1 (Hoerner ch. 16)."""
     m = np.asarray(mach, float)
-    return np.where(m <= 1, 0.12 + 0.13 * m**2, 0.25 / np.maximum(m, 1.0))
+    return np.where(m < 1, 0.12 + 0.13 * m**2, 0.25 / np.maximum(m, 1.0))
 
 
 def rounded_edge_cd(mach):

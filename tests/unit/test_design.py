@@ -298,3 +298,17 @@ def test_an_air_started_cluster_lights_after_its_delay(tmp_path):
     assert thrust_core[0] > 0.0
     plain = build_assembly(load_config(CONFIGS / "examples" / "model-rocket.yaml")[0])
     assert asm.gross_mass == pytest.approx(plain.gross_mass + 2 * a8.mass_kg[0], rel=1e-9)
+
+
+def test_transonic_cubic_does_not_dip_with_blunt_fin_edges():
+    # a slope taken across a step at Mach 1 once made the section 5.6 cubic fall 40 % below both ends
+    fins = dragmod.DragComponent("fins", "f", length=0.1, wetted_area=0.02, thickness=0.003, count=3,
+                                 edges="square", frontal_area=3 * 0.08 * 0.003, roughness=60e-6)
+    body = dragmod.DragComponent("body", "b", length=1.0, wetted_area=0.2, roughness=60e-6, x_start=0.25)
+    nose = dragmod.DragComponent("nose", "n", length=0.25, wetted_area=0.03, pressure_area=2.5e-3,
+                                 half_angle_deg=6.0, roughness=60e-6)
+    model = dragmod.DragModel(components=[nose, body, fins], reference_area=2.5e-3, reference_diameter=0.057,
+                              base_diameter=0.057, friction_length="running", nose_pressure="forebody")
+    m = np.linspace(0.7, 1.0, 31)
+    cd = dragmod.cd_build_up(model, m, 5e6)
+    assert cd.min() >= min(cd[0], cd[-1]) * 0.99
