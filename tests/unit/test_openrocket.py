@@ -119,7 +119,7 @@ def test_apogees_of_the_imported_designs_against_openrocket():
             res = solve(build_flight_model(validate(RawDocument(imp.config, {}, path))))
             diffs.append(res.summary["apogee_m"] / ref - 1)
     diffs = np.abs(diffs)
-    # the issue's bounds; measured 2026-12-13: +1.4 % to +10.9 %, median 3.7 % (3-DOF with eq. 4.61's laminar
+    # the issue's bounds; measured 2026-12-13: +2.1 % to +10.9 %, median 3.7 % (3-DOF with eq. 4.61's laminar
     # run against OpenRocket's 6-DOF with a fully turbulent boundary layer, see benchmarks/RESULTS.md)
     assert np.median(diffs) < 0.05
     assert diffs.max() < 0.15
