@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -246,6 +247,24 @@ def fin_piece(fins, body, x_body_top: float, stage: int, name: str, ref_diameter
                  diameter=0.0, x_top=x_le, x_bottom=x_le + fins.root_chord)
 
 
+def tube_fin_piece(tf, body, x_body_top: float, stage: int, name: str, ref_diameter: float) -> Piece:
+    """Tube fins: lift, CP and inertia of flat rectangular fins spanning a tube's diameter over its length (the
+    closest shape Barrowman's method has); mass of the tubes; drag of the tubes themselves (drag.py)."""
+    do, l, t = tf.outer_diameter, tf.length, tf.thickness
+    di = do - 2 * t
+    mass = tf.mass if tf.mass is not None else (tf.density or DEFAULT_FIN_DENSITY) * tf.count * math.pi / 4 * (
+        do * do - di * di) * l
+    flat = SimpleNamespace(count=tf.count, root_chord=l, tip_chord=l, span=do, sweep_length=0.0, sweep_angle=None,
+                           thickness=t, position=tf.position, mass=mass, density=None, override=None,
+                           roughness=tf.roughness, edges="thin")
+    piece = fin_piece(flat, body, x_body_top, stage, name, ref_diameter)
+    piece.drag = [dragmod.DragComponent("tube_fins", name, length=l, wetted_area=tf.count * math.pi * (do + di) * l,
+                                        frontal_area=tf.count * math.pi / 4 * (do * do - di * di),
+                                        pressure_area=tf.count * math.pi / 4 * di * di, thickness=di,
+                                        count=tf.count, roughness=tf.roughness)]
+    return piece
+
+
 def lug_piece(lug, body, x_body_top: float, stage: int, name: str) -> Piece:
     pos = lug.position if lug.position is not None else body.length / 2 - lug.length / 2
     mass = lug.mass * lug.count
@@ -310,6 +329,8 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
         x_top = body_tops[k]
         if st.fins is not None:
             pieces.append(fin_piece(st.fins, st.body, x_top, k, f"{names[k]} fins", ref_diameter_nose))
+        if st.tube_fins is not None:
+            pieces.append(tube_fin_piece(st.tube_fins, st.body, x_top, k, f"{names[k]} tube fins", ref_diameter_nose))
         for j, lug in enumerate(st.launch_lugs):
             pieces.append(lug_piece(lug, st.body, x_top, k, f"{names[k]} lug {j + 1}"))
         for pm in st.point_masses:

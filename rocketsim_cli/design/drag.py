@@ -15,6 +15,9 @@ Two choices go beyond the thesis, each a physical correction for rockets the the
   (1 - M^2)^-0.417 - 1 rise, both times cos^2 of the leading-edge sweep; a square trailing edge the base
   drag 0.12 + 0.13 M^2, a rounded one half of it (Hoerner ch. 3 and 16, as OpenRocket documents), all on
   span x thickness of each fin. These terms carry their own Mach dependence (no Prandtl-Glauert factor).
+- tube fins: the walls wetted inside and out, the pressure drop of the flow through each tube (Darcy-
+  Weisbach at the free-stream dynamic pressure, an upper bound: the inner flow is slower) on its bore, and a
+  blunt face and base on each annulus.
 - ``nose_pressure="forebody"``: eq. 4.52 fits Fig. 4.4, drag of cones standing alone in the flow; its
   0.233 at a zero half-angle is the cone's own base drag, which eq. 4.57 already counts for a nose on a
   body. A forebody joined to a cylinder has the subsonic pressure drag 0.8 sin^2(eps) (Hoerner, Fluid-
@@ -39,7 +42,8 @@ OSWALD_E = 0.9  # eq. 4.55: e <= 1 (1 for elliptical planforms); trapezoidal fin
 
 @dataclass
 class DragComponent:
-    kind: str  # nose | body | connector | boattail | fins | lug | booster
+    kind: str  # nose | body | connector | boattail | fins | tube_fins | lug | booster
+    # tube_fins: wetted_area both walls, frontal_area the annuli, pressure_area the bores, thickness the bore
     name: str
     length: float = 0.0  # friction length [m]
     wetted_area: float = 0.0  # [m^2] (fins: planform of all fins, one side)
@@ -117,6 +121,9 @@ def fin_edge_cd(model: DragModel, mach):
     """Pressure drag of the fins' leading and trailing edges on the reference area (module docstring)."""
     out = np.zeros(np.shape(mach))
     for c in model.components:
+        if c.kind == "tube_fins":  # the tubes' annuli: a blunt face and a blunt base each
+            out = out + (stagnation_cd(mach) + blunt_base_cd(mach)) * c.frontal_area / model.reference_area
+            continue
         if c.kind != "fins" or c.edges == "thin":
             continue
         lead = stagnation_cd(mach) if c.edges == "square" else rounded_edge_cd(mach)
@@ -175,6 +182,16 @@ def _incompressible_parts(model: DragModel, mach, re_unit):
             cf = skin_friction(re_unit * chord, mach, model.transition_reynolds, c.roughness / chord, factors)
             fric = fric + 2 * cf * (1 + 2 * c.thickness / chord) * c.wetted_area / s  # eq. 4.54
             fric = fric + 2 * cf * c.root_chord * c.body_radius * c.count / s  # eq. 4.56
+            continue
+        if c.kind == "tube_fins":
+            # walls wetted inside and out, and the pressure drop of the flow through the tubes (Darcy-Weisbach,
+            # Blasius 0.316 Re_d^-0.25, or 64/Re_d when laminar) on their bore, all at the free-stream q
+            cf = skin_friction(re_unit * c.length, mach, model.transition_reynolds,
+                               c.roughness / max(c.length, 1e-6), factors)
+            fric = fric + cf * c.wetted_area / s
+            re_d = np.maximum(re_unit * c.thickness, 1.0)
+            darcy = np.where(re_d < 2300, 64 / re_d, 0.316 * re_d**-0.25)
+            fric = fric + darcy * c.length / c.thickness * c.pressure_area / s
             continue
         if c.kind == "lug":
             press = press + (1.2 * c.frontal_area + 0.0045 * c.wetted_area) / s  # eq. 4.58

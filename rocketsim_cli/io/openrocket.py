@@ -305,8 +305,8 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
                         motor = _motor(inner, imm, configid, rel + inner_front, inner_own, w, out, stage_name)
                     elif imm is not None:
                         _second_mount(inner, imm, configid, rel + inner_front, inner_own, w, out, stage_name)
-            elif s.tag == "tubefinset" and fins is None:
-                fins = _tube_fins(s, rel, body_radius, w, stage_name)
+            elif s.tag == "tubefinset" and "tube_fins" not in out:
+                out["tube_fins"] = _tube_fins(s, rel, body_radius, w, stage_name)
             elif s.tag in ("podset", "parallelstage", "boosterset", "tubefinset"):
                 continue
         mm = c.find("motormount")
@@ -460,11 +460,6 @@ def _fins(s, rel, w, stage_name):
 
 
 def _tube_fins(s, rel, body_radius, w, stage_name):
-    """Tube fins as the closest planar fin set: n rectangular fins of the tubes' length, spanning a tube's
-    diameter, with the tubes' own mass. Barrowman's method has no tube fins; this keeps their radial extent
-    and chord (lift of a flat panel of that size), not their drag: the flow through each tube (a Darcy
-    pressure drop), the frontal annuli and walls that are wetted inside and out. The tube-fin example's CD
-    is 1.78 in OpenRocket and 0.71 with this equivalent."""
     n = int(_f(s, "fincount", None) or _f(s, "instancecount", 6) or 6)
     length = _f(s, "length", 0.075)
     t = _f(s, "thickness", 0.0005)
@@ -472,14 +467,15 @@ def _tube_fins(s, rel, body_radius, w, stage_name):
     if r is None:  # OpenRocket's automatic radius: the tubes touch each other and the body
         sn = math.sin(math.pi / n)
         r = body_radius * sn / (1 - sn)
-    mass = n * _density(s) * math.pi * (r**2 - max(r - t, 0.0) ** 2) * length
-    count = min((3, 4, 6), key=lambda c: abs(c - n))
-    w.warn(f"{stage_name}: {n} tube fins ({2 * r * 1000:.1f} mm x {length * 1000:.1f} mm) are flown as {count} "
-           f"flat rectangular fins of that span and chord, with the tubes' mass; the drag of the flow through "
-           f"the tubes and on their walls is not represented (OpenRocket puts CD 1.8 on such a rocket)")
-    return {"count": count, "root_chord": length, "tip_chord": length, "span": 2 * r, "sweep_length": 0.0,
-            "thickness": t, "edges": "square", "mass": round(mass, 9), "position": max(rel, 0.0),
-            "roughness": FINISH.get(s.findtext("finish") or "normal", 60e-6)}
+    count = n
+    if n not in (3, 4, 6):
+        count = min((3, 4, 6), key=lambda c: abs(c - n))
+        w.warn(f"{stage_name}: {n} tube fins are flown as {count}")
+    w.warn(f"{stage_name}: tube fins lift as flat fins of their diameter and length (Barrowman's method has no "
+           f"tubes); their drag is the tubes' own")
+    return {"count": count, "outer_diameter": 2 * r, "length": length, "thickness": t,
+            "mass": round(n * _density(s) * math.pi * (r**2 - max(r - t, 0.0) ** 2) * length, 9),
+            "position": max(rel, 0.0), "roughness": FINISH.get(s.findtext("finish") or "normal", 60e-6)}
 
 
 def _lug(s, rel, body_radius):

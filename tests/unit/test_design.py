@@ -312,3 +312,42 @@ def test_transonic_cubic_does_not_dip_with_blunt_fin_edges():
     m = np.linspace(0.7, 1.0, 31)
     cd = dragmod.cd_build_up(model, m, 5e6)
     assert cd.min() >= min(cd[0], cd[-1]) * 0.99
+
+
+def test_tube_fin_drag_by_hand():
+    # six tubes 24.8 mm x 76.2 mm, wall 0.33 mm, on S = 4.83 cm^2, at 60 m/s (Re 4.1e6 per metre)
+    n, do, l, t, s = 6, 0.0248, 0.0762, 3.3e-4, 4.83e-4
+    di = do - 2 * t
+    comp = dragmod.DragComponent("tube_fins", "t", length=l, wetted_area=n * math.pi * (do + di) * l,
+                                 frontal_area=n * math.pi / 4 * (do**2 - di**2), pressure_area=n * math.pi / 4 * di**2,
+                                 thickness=di, count=n)
+    model = dragmod.DragModel(components=[comp], reference_area=s)
+    re_unit, mach = 4.1e6, 0.176
+    fric = dragmod._incompressible_parts(model, np.array([mach]), np.array([re_unit]))[0][0]
+    cf = dragmod.skin_friction(re_unit * l, mach, 5e5, 0.0)
+    darcy = 0.316 * (re_unit * di) ** -0.25  # Re_d 1e5: turbulent pipe flow (Blasius)
+    assert fric == pytest.approx(cf * n * math.pi * (do + di) * l / s + darcy * l / di * n * math.pi / 4 * di**2 / s,
+                                 rel=1e-9)
+    annulus = n * math.pi / 4 * (do**2 - di**2) / s
+    assert dragmod.fin_edge_cd(model, np.array([0.0]))[0] == pytest.approx((0.85 + 0.12) * annulus, rel=1e-12)
+    # laminar pipe flow below Re_d 2300: 64 / Re_d
+    slow = dragmod._incompressible_parts(model, np.array([0.001]), np.array([1e4]))[0][0]
+    cf_slow = dragmod.skin_friction(1e4 * l, 0.001, 5e5, 0.0)
+    lam = 64 / (1e4 * di) * l / di * n * math.pi / 4 * di**2 / s
+    assert slow == pytest.approx(cf_slow * n * math.pi * (do + di) * l / s + lam, rel=1e-9)
+
+
+def test_tube_fins_lift_like_flat_fins_of_their_extent(tmp_path):
+    base = (CONFIGS / "examples" / "model-rocket.yaml").read_text()
+    p = tmp_path / "tubes.yaml"
+    p.write_text(base.replace("      launch_lugs:", "      tube_fins: {count: 6, outer_diameter: 2.5 cm, length: 7.5 cm, "
+                                                   "thickness: 0.4 mm, density: 894 kg/m^3}\n      launch_lugs:"))
+    asm = build_assembly(load_config(p)[0])
+    tube = next(pc for pc in asm.configurations[0].pieces if pc.name.endswith("tube fins"))
+    di = 0.025 - 0.0008
+    assert tube.mass == pytest.approx(894 * 6 * math.pi / 4 * (0.025**2 - di**2) * 0.075, rel=1e-9)
+    g = finmod.FinGeometry(6, 0.075, 0.075, 0.025, 0.0, 0.0004)
+    cna = finmod.barrowman_cna(g, 0.0125, 0.025)
+    assert tube.cna_area == pytest.approx(cna * math.pi * 0.025**2 / 4, rel=1e-12)
+    assert tube.cp == pytest.approx(0.10 + 0.40 - 0.075 + finmod.barrowman_cp(g), rel=1e-12)
+    assert [c.kind for c in tube.drag] == ["tube_fins"]

@@ -149,15 +149,16 @@ def test_a_motor_tube_inside_a_coupler_is_found_and_pods_are_named():
     validate(RawDocument(imp.config, {}, DATA / "pods-powered-recovery.ork"))
 
 
-def test_tube_fins_become_flat_fins_of_their_extent_with_a_warning():
+def test_tube_fins_are_imported_as_tube_fins():
     imp = import_ork(DATA / "tube-fin-rocket.ork", 0)
-    fins = imp.config["rocket"]["stages"][0]["fins"]
-    body_r = imp.config["rocket"]["stages"][0]["body"]["outer_diameter"] / 2
+    stage = imp.config["rocket"]["stages"][0]
+    tf = stage["tube_fins"]
+    body_r = stage["body"]["outer_diameter"] / 2
     # six tubes of OpenRocket's automatic radius touch each other and the body: R = r sin30 / (1 - sin30) = r
-    assert fins["count"] == 6 and fins["span"] == pytest.approx(2 * body_r, rel=1e-6)
-    assert fins["root_chord"] == fins["tip_chord"] == pytest.approx(0.0762)
+    assert tf["count"] == 6 and tf["outer_diameter"] == pytest.approx(2 * body_r, rel=1e-6)
+    assert tf["length"] == pytest.approx(0.0762)
     # their mass is the six paper tubes': 6 rho pi (R^2 - (R - t)^2) l
     t, rho = 3.302e-4, 894.4
-    assert fins["mass"] == pytest.approx(6 * rho * math.pi * (body_r**2 - (body_r - t) ** 2) * 0.0762, rel=1e-4)
-    assert any("tube fins" in w and "not represented" in w for w in imp.warnings)
+    assert tf["mass"] == pytest.approx(6 * rho * math.pi * (body_r**2 - (body_r - t) ** 2) * 0.0762, rel=1e-4)
+    assert any("tube fins lift as flat fins" in w for w in imp.warnings)
     validate(RawDocument(imp.config, {}, DATA / "tube-fin-rocket.ork"))

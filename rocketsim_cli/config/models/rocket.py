@@ -95,6 +95,27 @@ class FinSet(Model):
         return self
 
 
+class TubeFinSet(Model):
+    """Tube fins: short open tubes around the body, touching it. Their lift is that of flat fins of the same
+    radial extent and length; their drag has its own terms (flow through the tubes, their annuli, both walls)."""
+
+    count: Literal[3, 4, 6] = Field(description="number of tubes (3, 4 or 6, as for fins)")
+    outer_diameter: Length = Field(gt=0, description="tube outer diameter [m]")
+    length: Length = Field(gt=0, description="tube length [m]")
+    thickness: Length = Field(5e-4, gt=0, description="wall thickness [m]")
+    position: Length | None = Field(None, ge=0, description="distance from the top of the body tube to the tubes' "
+                                                             "fore end [m]; default: flush with the aft end")
+    mass: Mass | None = Field(None, gt=0, description="mass of all tubes [kg]; default: density x wall volume")
+    density: Density | None = Field(None, gt=0, description="material density [kg/m^3]; default 680 (cardboard)")
+    roughness: Length = Field(0.0, ge=0, description=ROUGHNESS_DOC)
+
+    @model_validator(mode="after")
+    def _wall(self):
+        if 2 * self.thickness >= self.outer_diameter:
+            raise ValueError("expected a wall thinner than half the outer diameter")
+        return self
+
+
 class LaunchLug(Model):
     length: Length = Field(gt=0, description="lug length [m]")
     outer_diameter: Length = Field(gt=0, description="outer diameter [m]")
@@ -182,6 +203,7 @@ class Stage(Model):
     connector: Transition | None = Field(None, description="connector to the stage above (not on the last stage)")
     body: BodyTube = Field(description="the stage's body tube")
     fins: FinSet | None = Field(None, description="the stage's fin set")
+    tube_fins: TubeFinSet | None = Field(None, description="tube fins, alone or beside the fin set")
     boattail: Transition | None = Field(None, description="a transition at the aft end of the body")
     motor: MotorRef | str | None = Field(None, description="the motor: a library name or a table")
     cluster: Cluster | None = Field(None, description="more motors around the core motor")
