@@ -6,6 +6,8 @@ from pathlib import Path
 
 import typer
 
+from rocketsim_cli.cli.boundary import err_console
+from rocketsim_cli.cli.exit_codes import ExitStatus
 from rocketsim_cli.cli.render import make_console
 
 console = make_console()
@@ -41,19 +43,33 @@ def import_command(design: Path = typer.Argument(..., help="an OpenRocket .ork f
                    all_: bool = typer.Option(False, "--all", help="one config per stored simulation")):
     """Bring an OpenRocket design: a rocketsim config, OpenRocket's stored results as expectations."""
     from rocketsim_cli.io.atomic import atomic_write_text
-    from rocketsim_cli.io.openrocket import import_ork
+    from rocketsim_cli.io.openrocket import import_ork, list_simulations
 
-    first = import_ork(design, simulation)
     if all_:
+        from rocketsim_cli.cli.boundary import report
+        from rocketsim_cli.errors import RocketsimError
+
         folder = output or Path(".")
-        for i in range(max(len(first.simulations), 1)):
-            imp = import_ork(design, i) if first.simulations else first
+        sims = list_simulations(design)
+        failed, warnings = 0, []
+        for i in range(max(len(sims), 1)):
+            try:
+                imp = import_ork(design, i if sims else None)
+            except RocketsimError as exc:  # one simulation we cannot represent: say so, write the others
+                err_console.print(f"simulation {i} ({sims[i] if sims else ''}) not written:")
+                report(exc)
+                failed += 1
+                continue
             target = folder / f"{design.stem}-sim{i}.yaml"
-            atomic_write_text(target, _yaml_text(imp, design, i if first.simulations else None))
+            atomic_write_text(target, _yaml_text(imp, design, i if sims else None))
             console.print(f"wrote {target}")
-        for w in first.warnings:
+            warnings += [w for w in imp.warnings if w not in warnings]
+        for w in warnings:
             console.print(f"[yellow]approximated:[/yellow] {w}")
+        if failed:
+            raise typer.Exit(int(ExitStatus.BAD_INPUT))
         return
+    first = import_ork(design, simulation)
     text = _yaml_text(first, design, (simulation or 0) if first.simulations else None)
     if output is None:
         typer.echo(text, nl=False)

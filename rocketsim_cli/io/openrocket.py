@@ -118,6 +118,11 @@ def _radius_of(el, fallback):
     return r if r is not None else fallback
 
 
+def list_simulations(path: str | Path) -> list[str]:
+    """Names of the simulations stored in a design file, in order."""
+    return [s["name"] for s in _simulations(read_ork_xml(Path(path)))]
+
+
 def import_ork(path: str | Path, simulation: int | None = None) -> Imported:
     path = Path(path)
     root = read_ork_xml(path)
@@ -150,7 +155,8 @@ def import_ork(path: str | Path, simulation: int | None = None) -> Imported:
         x_rocket += stage.pop("_length")
     for tag in ("podset", "parallelstage", "boosterset"):
         if rocket.find(f".//{tag}") is not None:
-            w.warn(f"{tag} elements are not represented: their mass, drag, lift and motors are left out")
+            w.warn(f"{tag} elements are not represented: their structure, mass, drag and lift are left out"
+                   + (" (motors in pods fly as clusters, see above)" if tag == "podset" else ", and their motors"))
     stages_out.reverse()  # rocketsim lists stages in firing order
     if chosen is not None:
         _motors_from_stored_data(stages_out, root, chosen, w)

@@ -162,3 +162,15 @@ def test_tube_fins_are_imported_as_tube_fins():
     assert tf["mass"] == pytest.approx(6 * rho * math.pi * (body_r**2 - (body_r - t) ** 2) * 0.0762, rel=1e-4)
     assert any("tube fins lift as flat fins" in w for w in imp.warnings)
     validate(RawDocument(imp.config, {}, DATA / "tube-fin-rocket.ork"))
+
+
+def test_import_all_writes_what_it_can_and_names_what_it_cannot(tmp_path):
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "rocketsim_cli", "import", str(DATA / "pods-powered-recovery.ork"),
+                        "--all", "-o", str(tmp_path)], capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert r.returncode == 2
+    assert sorted(p.name for p in tmp_path.glob("*.yaml")) == [f"pods-powered-recovery-sim{i}.yaml" for i in (0, 1, 3)]
+    assert "simulation 2 (Sustainer Only [Turn Off Booster]) not written" in r.stderr
+    assert "Traceback" not in r.stderr
