@@ -327,8 +327,10 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
 
     for k, st in enumerate(stages):
         x_top = body_tops[k]
-        if st.fins is not None:
-            pieces.append(fin_piece(st.fins, st.body, x_top, k, f"{names[k]} fins", ref_diameter_nose))
+        fin_sets = st.fins if isinstance(st.fins, list) else ([st.fins] if st.fins is not None else [])
+        for j, fins in enumerate(fin_sets):
+            label = f"{names[k]} fins" + (f" {j + 1}" if j else "")
+            pieces.append(fin_piece(fins, st.body, x_top, k, label, ref_diameter_nose))
         if st.tube_fins is not None:
             pieces.append(tube_fin_piece(st.tube_fins, st.body, x_top, k, f"{names[k]} tube fins", ref_diameter_nose))
         for j, lug in enumerate(st.launch_lugs):

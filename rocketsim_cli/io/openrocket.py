@@ -5,8 +5,9 @@ launch lugs and rail buttons, motor mounts (with clusters) and their motors, par
 each stored simulation's launch conditions and results. What is approximated, always with a warning:
 several body tubes of one stage become one tube; elliptical and free-form fins become trapezoids of the same
 span and area; internal parts (inner tubes, rings, bulkheads, couplers, blocks, shock cords, mass components)
-become point masses of their computed mass at their centre; tube fins, pods and parallel boosters are not
-represented. Positions follow OpenRocket's axial methods (after, top, middle, bottom, absolute).
+become point masses of their computed mass at their centre; tube fins lift as flat fins of their extent;
+a second motor mount flies as an air-started cluster and motors in pods as the stage's cluster; fin sets of
+one planform at one station are merged; pods' structure and parallel boosters are not represented. Positions follow OpenRocket's axial methods (after, top, middle, bottom, absolute).
 """
 
 from __future__ import annotations
@@ -259,7 +260,7 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
         out["connector"] = {"length": 1e-3, "fore_diameter": upper_diameter, "aft_diameter": 2 * body_radius,
                             "mass": 1e-6}
     # subcomponents of every body tube (positions relative to the merged tube's top)
-    point_masses, fins, lugs, motor = [], None, [], None
+    point_masses, fin_sets, lugs, motor = [], [], [], None
     for c, x0, length in tube_parts:
         sub = c.find("subcomponents")
         if sub is None:
@@ -275,10 +276,7 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
             prev = front + own
             rel = x0 - body_top + front  # from the merged tube's top
             if s.tag in ("trapezoidfinset", "ellipticalfinset", "freeformfinset"):
-                if fins is not None:
-                    w.warn(f"{stage_name}: a second fin set ({s.findtext('name')}) is not represented")
-                    continue
-                fins = _fins(s, rel, w, stage_name)
+                fin_sets.append(_fins(s, rel, w, stage_name))
             elif s.tag in ("launchlug", "railbutton"):
                 lugs.append(_lug(s, rel, body_radius))
             elif s.tag in ("parachute", "streamer"):
@@ -318,11 +316,13 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
         mm = c.find("motormount")
         if mm is not None and motor is None:
             motor = _motor(c, mm, configid, x0 - body_top, length, w, out, stage_name)
-    if fins is not None:
+    fin_sets = _merged_fin_sets(fin_sets, w, stage_name)
+    for fins in fin_sets:
         if fins["position"] + fins["root_chord"] > body_len:
             fins["position"] = max(body_len - fins["root_chord"], 0.0)
             w.warn(f"{stage_name}: the fins reach past the tube's end and are moved up to it")
-        out["fins"] = fins
+    if fin_sets:
+        out["fins"] = fin_sets[0] if len(fin_sets) == 1 else fin_sets
     if lugs:
         out["launch_lugs"] = lugs
     if point_masses:
@@ -454,10 +454,6 @@ def _fins(s, rel, w, stage_name):
         top = [x for x, y in pts if abs(y - span) < 1e-6]
         sweep = (min(top) if top else 0.0) - min(xs)
         w.warn(f"{stage_name}: free-form fins are flown as trapezoids of the same span, root and area")
-    if count not in (3, 4, 6):
-        new = min((3, 4, 6), key=lambda c: abs(c - count))
-        w.warn(f"{stage_name}: {count} fins are flown as {new} (Barrowman's method admits 3, 4 or 6)")
-        count = new
     own = cr
     return {"count": count, "root_chord": cr, "tip_chord": ct, "span": span, "sweep_length": sweep,
             "thickness": thickness, "edges": EDGES.get((s.findtext("crosssection") or "square").strip(), "square"),
@@ -482,6 +478,29 @@ def _tube_fins(s, rel, body_radius, w, stage_name):
     return {"count": count, "outer_diameter": 2 * r, "length": length, "thickness": t,
             "mass": round(n * _density(s) * math.pi * (r**2 - max(r - t, 0.0) ** 2) * length, 9),
             "position": max(rel, 0.0), "roughness": FINISH.get(s.findtext("finish") or "normal", 60e-6)}
+
+
+def _merged_fin_sets(sets, w, stage_name):
+    """OpenRocket designs often draw one fin set as several (fins at chosen angles): sets of one planform at
+    one station become one set of their total count. Counts Barrowman's method does not admit are rounded."""
+    def key(f):
+        return tuple(round(f[k], 4) for k in ("root_chord", "tip_chord", "span", "sweep_length", "position"))
+
+    merged: list[dict] = []
+    for f in sets:
+        same = next((m for m in merged if key(m) == key(f)), None)
+        if same is None:
+            merged.append(dict(f))
+        else:
+            same["count"] += f["count"]
+            w.warn(f"{stage_name}: fin sets of the same planform at the same station are merged "
+                   f"({same['count']} fins)")
+    for f in merged:
+        if f["count"] not in (3, 4, 6):
+            new = min((3, 4, 6), key=lambda c: abs(c - f["count"]))
+            w.warn(f"{stage_name}: {f['count']} fins are flown as {new} (Barrowman's method admits 3, 4 or 6)")
+            f["count"] = new
+    return merged
 
 
 def _lug(s, rel, body_radius):

@@ -174,3 +174,17 @@ def test_import_all_writes_what_it_can_and_names_what_it_cannot(tmp_path):
     assert sorted(p.name for p in tmp_path.glob("*.yaml")) == [f"pods-powered-recovery-sim{i}.yaml" for i in (0, 1, 3)]
     assert "simulation 2 (Sustainer Only [Turn Off Booster]) not written" in r.stderr
     assert "Traceback" not in r.stderr
+
+
+def test_fin_sets_of_one_planform_are_merged_and_others_kept():
+    imp = import_ork(DATA / "pods-powered-recovery.ork", 1)
+    sustainer = imp.config["rocket"]["stages"][-1]
+    assert isinstance(sustainer["fins"], list) and len(sustainer["fins"]) == 3
+    assert all(f["count"] in (3, 4, 6) for f in sustainer["fins"])
+    assert any("merged (2 fins)" in w for w in imp.warnings)
+    assert any("1 fins are flown as 3" in w for w in imp.warnings)
+    cfg = validate(RawDocument(imp.config, {}, DATA / "pods-powered-recovery.ork"))
+    from rocketsim_cli.flight.build_rocket import build_assembly
+
+    pieces = [p.name for p in build_assembly(cfg).configurations[0].pieces]
+    assert {"Sustainer fins", "Sustainer fins 2", "Sustainer fins 3"} <= set(pieces)

@@ -202,7 +202,8 @@ class Stage(Model):
     nose: NoseCone | None = Field(None, description="the nose (last stage only)")
     connector: Transition | None = Field(None, description="connector to the stage above (not on the last stage)")
     body: BodyTube = Field(description="the stage's body tube")
-    fins: FinSet | None = Field(None, description="the stage's fin set")
+    fins: FinSet | list[FinSet] | None = Field(None, description="the stage's fin set, or a list of them "
+                                                                  "(canards, strakes), each on the body")
     tube_fins: TubeFinSet | None = Field(None, description="tube fins, alone or beside the fin set")
     boattail: Transition | None = Field(None, description="a transition at the aft end of the body")
     motor: MotorRef | str | None = Field(None, description="the motor: a library name or a table")
