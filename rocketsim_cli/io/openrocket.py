@@ -154,17 +154,33 @@ def import_ork(path: str | Path, simulation: int | None = None) -> Imported:
         upper_diameter = stage.pop("_aft_diameter")
         stages_out.append(stage)
         x_rocket += stage.pop("_length")
-    for tag in ("podset", "parallelstage", "boosterset"):
+    bottom = stages_out[-1]
+    stages_out_boosters = None
+    for st_out in stages_out:
+        boosters = st_out.pop("_boosters", None)
+        if boosters is None:
+            continue
+        if st_out is bottom and boosters.get("motor"):
+            stages_out_boosters = boosters
+            w.warn(f"{st_out['name']}: its {boosters['count']} parallel boosters fly as external boosters "
+                   f"({boosters['motor']['name']}, dropped {boosters['drop_delay']:g} s after burnout); their "
+                   f"CNa and CP from Barrowman on their nose and fins, their drag as bodies of their size")
+        else:
+            w.warn(f"{st_out['name']}: parallel boosters are represented only on the bottom stage, with a motor")
+    booster_cfg = stages_out_boosters
+    for tag in ("podset", "boosterset") + (() if booster_cfg else ("parallelstage",)):
         if rocket.find(f".//{tag}") is not None:
             w.warn(f"{tag} elements are not represented: their structure, mass, drag and lift are left out"
                    + (" (motors in pods fly as clusters, see above)" if tag == "podset" else ", and their motors"))
     stages_out.reverse()  # rocketsim lists stages in firing order
     if chosen is not None:
-        _motors_from_stored_data(stages_out, root, chosen, w)
+        _motors_from_stored_data(stages_out, root, chosen, w, other_motors=bool(booster_cfg))
     # the boundary layer running from the nose tip and a forebody's pressure drag are the physics OpenRocket
     # documents for a nose on a body; eq. 4.52's isolated-cone fit would add a base drag already counted
     drag = {"friction_length": "running", "nose_pressure": "forebody"}
     cfg = {"name": name, "rocket": {"name": name, "stages": stages_out, "recovery": recovery, "drag": drag}}
+    if booster_cfg:
+        cfg["rocket"]["boosters"] = booster_cfg
     if chosen:
         cfg.update(_conditions(chosen["conditions"]))
         cfg["expect"] = _expect(chosen)
@@ -270,6 +286,8 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
         mount_radius = max((_f(s, "outerradius", 0.0) or 0.0 for s in sub if s.tag == "innertube"), default=0.0)
         for s in sub:
             own = _f(s, "length", 0.0) or _f(s, "packedlength", 0.0) or _f(s, "rootchord", 0.0) or 0.0
+            if s.tag == "parallelstage":
+                own = _booster_length(s)
             front = _place(s, length, own, prev)
             if isinstance(front, tuple):
                 front = front[1] - (x0 - 0.0)  # absolute: from the nose tip; approximately from this stage's top
@@ -311,6 +329,8 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
                         _second_mount(inner, imm, configid, rel + inner_front, inner_own, w, out, stage_name)
             elif s.tag == "tubefinset" and "tube_fins" not in out:
                 out["tube_fins"] = _tube_fins(s, rel, body_radius, w, stage_name)
+            elif s.tag == "parallelstage" and "_boosters" not in out:
+                out["_boosters"] = _parallel_boosters(s, rel, configid, body_radius, w, stage_name)
             elif s.tag in ("podset", "parallelstage", "boosterset", "tubefinset"):
                 continue
         mm = c.find("motormount")
@@ -478,6 +498,74 @@ def _tube_fins(s, rel, body_radius, w, stage_name):
     return {"count": count, "outer_diameter": 2 * r, "length": length, "thickness": t,
             "mass": round(n * _density(s) * math.pi * (r**2 - max(r - t, 0.0) ** 2) * length, 9),
             "position": max(rel, 0.0), "roughness": FINISH.get(s.findtext("finish") or "normal", 60e-6)}
+
+
+def _booster_length(ps):
+    return sum(_ext_length(c) for c in (ps.find("subcomponents") or []) if c.tag in EXTERNAL)
+
+
+def _parallel_boosters(ps, rel, configid, core_radius, w, stage_name):
+    """An OpenRocket parallel stage as rocketsim's external boosters: its nose, tube, fins and internals give
+    the structure mass, Barrowman's nose and fin CNa (on the core's reference area) and CP; its motor and
+    separation give the motor and the drop delay."""
+    from rocketsim_cli.design import fins as finmod
+    from rocketsim_cli.design.nose import NOSE_CNA, barrowman_cp
+
+    comps = list(ps.find("subcomponents") or [])
+    nose = next((c for c in comps if c.tag == "nosecone"), None)
+    tube = next((c for c in comps if c.tag == "bodytube"), None)
+    if tube is None:
+        return {}
+    r = _radius_of(tube, core_radius)
+    nose_len = _ext_length(nose) if nose is not None else 0.0
+    tube_len = _ext_length(tube)
+    mass = _density(tube) * math.pi * (r**2 - max(r - _f(tube, "thickness", 0.001), 0.0) ** 2) * tube_len
+    cna = cp_moment = 0.0
+    if nose is not None:
+        mass += _nose_mass(nose, nose_len, r)[0]
+        cna_n = NOSE_CNA * (r / core_radius) ** 2  # eq. 4.42 on the core's reference area
+        shape = SHAPES.get((nose.findtext("shape") or "ogive").strip(), "ogive")
+        cna += cna_n
+        cp_moment += cna_n * barrowman_cp(shape, nose_len, r)
+    motor, prev = None, 0.0
+    quiet = _Quiet()
+    fin_sets = []
+    for s in tube.find("subcomponents") or []:
+        own = _f(s, "length", 0.0) or _f(s, "rootchord", 0.0) or 0.0
+        front = _place(s, tube_len, own, prev)
+        front = front[1] if isinstance(front, tuple) else front
+        prev = front + own
+        if s.tag in ("trapezoidfinset", "ellipticalfinset", "freeformfinset"):
+            fin_sets.append(_fins(s, front, quiet, stage_name))
+        elif s.tag in INTERNAL_MASS:
+            mass += _internal_mass(s, r - _f(tube, "thickness", 0.001))
+            mm = s.find("motormount")
+            if mm is not None and motor is None:
+                motor = _motor(s, mm, configid, front, own, quiet, {}, stage_name)
+            for inner in s.find("subcomponents") or []:
+                mass += _internal_mass(inner, _f(s, "outerradius", r) - _f(s, "thickness", 0.0005))
+    for f in fin_sets:
+        sweep = f["sweep_length"]
+        g4 = finmod.FinGeometry(4, f["root_chord"], f["tip_chord"], f["span"], sweep, f["thickness"])
+        cna_f = finmod.barrowman_cna(g4, r, 2 * core_radius) / 4 * f["count"]  # per fin of a planar set
+        cna += cna_f
+        cp_moment += cna_f * (nose_len + f["position"] + finmod.barrowman_cp(g4))
+        mass += f["density"] * f["thickness"] * g4.area * f["count"]
+    if motor is None:
+        return {}
+    motor.pop("position", None)
+    motor.pop("_diameter", None)
+    motor.pop("_length", None)
+    event = (ps.findtext("separationevent") or "burnout").strip()
+    drop = _f(ps, "separationdelay", 0.0) or 0.0
+    if event == "ejection":
+        drop += motor.get("delay", 0.0) or 0.0
+    offset = _f(ps, "radiusoffset", 0.0) or 0.0
+    return {"count": max(int(_f(ps, "instancecount", 2) or 2), 2), "motor": motor, "position": round(max(rel, 0.0), 6),
+            "length": round(nose_len + tube_len, 6), "diameter": round(2 * r, 6), "nose_length": round(nose_len, 6),
+            "radial_distance": round(core_radius + r + offset, 6), "mass": round(mass, 9),
+            "cna": round(cna, 6), "cp": round(cp_moment / cna if cna else (nose_len + tube_len) / 2, 6),
+            "drop_delay": drop}
 
 
 def _merged_fin_sets(sets, w, stage_name):
@@ -678,9 +766,10 @@ def _stored_series(root, sim_index):
     return cols
 
 
-def _motors_from_stored_data(stages, root, sim, w):
+def _motors_from_stored_data(stages, root, sim, w, other_motors=False):
     """A motor the library lacks: its curve and masses from OpenRocket's stored Thrust and Motor mass series
-    (single-stage designs, where the series is that motor's alone)."""
+    (single-motor designs, where the series is that motor's alone; ``other_motors``: boosters or pods burn
+    too, so the series is not)."""
     from rocketsim_cli.errors import MotorNotFoundError
     from rocketsim_cli.propulsion.library import MotorLibrary
 
@@ -694,7 +783,7 @@ def _motors_from_stored_data(stages, root, sim, w):
             continue
         except MotorNotFoundError:
             pass
-        if len(stages) > 1 or "cluster" in st:
+        if len(stages) > 1 or "cluster" in st or other_motors:
             w.warn(f"motor {ref['name']} is not in the motor library (add its .eng with --motors)")
             continue
         cols = _stored_series(root, sim["index"])

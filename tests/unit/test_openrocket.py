@@ -188,3 +188,25 @@ def test_fin_sets_of_one_planform_are_merged_and_others_kept():
 
     pieces = [p.name for p in build_assembly(cfg).configurations[0].pieces]
     assert {"Sustainer fins", "Sustainer fins 2", "Sustainer fins 3"} <= set(pieces)
+
+
+def test_a_parallel_stage_becomes_external_boosters():
+    imp = import_ork(DATA / "parallel-booster-staging.ork", 0)
+    b = imp.config["rocket"]["boosters"]
+    assert b["count"] == 2 and b["motor"]["name"] == "Estes E12"
+    # bottom-aligned on the 86.36 cm core tube: 4.445 cm nose + 12.7 cm tube
+    assert b["length"] == pytest.approx(0.04445 + 0.127, rel=1e-6)
+    assert b["position"] == pytest.approx(0.8636 - 0.17145, abs=1e-5)
+    assert b["diameter"] == pytest.approx(2 * 0.0168275, rel=1e-6)
+    assert b["radial_distance"] == pytest.approx(0.028702 + 0.0168275, abs=1e-6)  # touching the core (6 decimals)
+    # nose CNa 2 (r_b / r_core)^2 plus fins; CP between the booster's nose and its tail
+    assert b["cna"] > 2 * (0.0168275 / 0.028702) ** 2
+    assert 0.0 < b["cp"] < b["length"]
+    # the core's I115W is not in the library, and OpenRocket's stored thrust holds the boosters' E12s too
+    assert any("I115W is not in the motor library (add its .eng" in w for w in imp.warnings)
+    imp.config["rocket"]["stages"][0]["motor"] = {"name": "AeroTech I284W"}
+    cfg = validate(RawDocument(imp.config, {}, DATA / "parallel-booster-staging.ork"))
+    from rocketsim_cli.flight.build_rocket import build_assembly
+
+    asm = build_assembly(cfg)
+    assert any(e.kind == "drop_boosters" for e in asm.events)
