@@ -174,7 +174,7 @@ def import_ork(path: str | Path, simulation: int | None = None) -> Imported:
                    + (" (motors in pods fly as clusters, see above)" if tag == "podset" else ", and their motors"))
     stages_out.reverse()  # rocketsim lists stages in firing order
     if chosen is not None:
-        _motors_from_stored_data(stages_out, root, chosen, w, other_motors=bool(booster_cfg))
+        _motors_from_stored_data(stages_out, root, chosen, w)
     # the boundary layer running from the nose tip and a forebody's pressure drag are the physics OpenRocket
     # documents for a nose on a body; eq. 4.52's isolated-cone fit would add a base drag already counted
     drag = {"friction_length": "running", "nose_pressure": "forebody"}
@@ -766,10 +766,10 @@ def _stored_series(root, sim_index):
     return cols
 
 
-def _motors_from_stored_data(stages, root, sim, w, other_motors=False):
+def _motors_from_stored_data(stages, root, sim, w):
     """A motor the library lacks: its curve and masses from OpenRocket's stored Thrust and Motor mass series
-    (single-motor designs, where the series is that motor's alone; ``other_motors``: boosters or pods burn
-    too, so the series is not)."""
+    of a simulation where it burns alone (this one or another of the file), as only there the series is
+    that motor's own."""
     from rocketsim_cli.errors import MotorNotFoundError
     from rocketsim_cli.propulsion.library import MotorLibrary
 
@@ -783,10 +783,11 @@ def _motors_from_stored_data(stages, root, sim, w, other_motors=False):
             continue
         except MotorNotFoundError:
             pass
-        if len(stages) > 1 or "cluster" in st or other_motors:
+        source = _lone_motor_simulation(root, ref["name"], prefer=sim["index"])
+        if source is None:
             w.warn(f"motor {ref['name']} is not in the motor library (add its .eng with --motors)")
             continue
-        cols = _stored_series(root, sim["index"])
+        cols = _stored_series(root, source)
         if not cols or "Thrust" not in cols or "Motor mass" not in cols:
             w.warn(f"motor {ref['name']} is not in the motor library and the file stores no thrust series")
             continue
@@ -804,7 +805,28 @@ def _motors_from_stored_data(stages, root, sim, w, other_motors=False):
                     "propellant_mass": round(total - final, 9), "total_mass": round(total, 9),
                     "diameter": ref.get("_diameter", 0.029), "length": ref.get("_length", 0.1)})
         w.warn(f"motor {original} is not in the motor library: its thrust curve and masses are taken from "
-               "OpenRocket's stored simulation")
+               f"OpenRocket's stored simulation {source}, where it burns alone")
+
+
+def _lone_motor_simulation(root, name, prefer=None):
+    """A stored simulation whose only motor (one motor, no cluster, in the whole design) is ``name``: there
+    the stored thrust and motor-mass series are that motor's own. ``prefer`` is tried first."""
+    sims = _simulations(root)
+    order = ([prefer] if prefer is not None else []) + [s["index"] for s in sims if s["index"] != prefer]
+    for j in order:
+        cid = sims[j]["configid"]
+        found = []
+        for tube in root.iter():
+            mm = tube.find("motormount")
+            if mm is None:
+                continue
+            for m in mm.findall("motor"):
+                if m.get("configid") == cid:
+                    label = f"{(m.findtext('manufacturer') or '').strip()} {(m.findtext('designation') or '').strip()}"
+                    found.append((label.strip(), _cluster_count(tube)))
+        if len(found) == 1 and found[0] == (name, 1):
+            return j
+    return None
 
 
 def _simulations(root):

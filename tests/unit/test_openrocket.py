@@ -202,9 +202,12 @@ def test_a_parallel_stage_becomes_external_boosters():
     # nose CNa 2 (r_b / r_core)^2 plus fins; CP between the booster's nose and its tail
     assert b["cna"] > 2 * (0.0168275 / 0.028702) ** 2
     assert 0.0 < b["cp"] < b["length"]
-    # the core's I115W is not in the library, and OpenRocket's stored thrust holds the boosters' E12s too
-    assert any("I115W is not in the motor library (add its .eng" in w for w in imp.warnings)
-    imp.config["rocket"]["stages"][0]["motor"] = {"name": "AeroTech I284W"}
+    # the core's I115W is not in the library; this simulation's stored thrust holds the boosters' E12s too, so
+    # its curve comes from simulation 1, where it burns alone
+    assert any("I115W is not in the motor library" in w and "simulation 1, where it burns alone" in w
+               for w in imp.warnings)
+    t, f = zip(*imp.config["rocket"]["stages"][0]["motor"]["thrust_curve"])
+    assert max(f) < 200  # an I115W's peak, without the two E12s on top
     cfg = validate(RawDocument(imp.config, {}, DATA / "parallel-booster-staging.ork"))
     from rocketsim_cli.flight.build_rocket import build_assembly
 
