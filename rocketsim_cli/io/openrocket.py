@@ -77,6 +77,18 @@ def _density(el, default=680.0):
     return float(m.get("density")) if m is not None and m.get("density") else default
 
 
+def _own_length(el):
+    """A component's axial length: its length, packed length (recovery, masses) or root chord (fins)."""
+    return _f(el, "length", 0.0) or _f(el, "packedlength", 0.0) or _f(el, "rootchord", 0.0) or 0.0
+
+
+def _bare(ref, keep_position=False):
+    """A motor reference without the importer's private keys (and its position, unless kept)."""
+    for key in ("_diameter", "_length") + (() if keep_position else ("position",)):
+        ref.pop(key, None)
+    return ref
+
+
 def _place(el, parent_len, own_len, prev_end):
     """Front of a component from its parent's front (OpenRocket's axial methods)."""
     ax = el.find("axialoffset")
@@ -155,19 +167,18 @@ def import_ork(path: str | Path, simulation: int | None = None) -> Imported:
         stages_out.append(stage)
         x_rocket += stage.pop("_length")
     bottom = stages_out[-1]
-    stages_out_boosters = None
+    booster_cfg = None
     for st_out in stages_out:
         boosters = st_out.pop("_boosters", None)
         if boosters is None:
             continue
         if st_out is bottom and boosters.get("motor"):
-            stages_out_boosters = boosters
+            booster_cfg = boosters
             w.warn(f"{st_out['name']}: its {boosters['count']} parallel boosters fly as external boosters "
                    f"({boosters['motor']['name']}, dropped {boosters['drop_delay']:g} s after burnout); their "
                    f"CNa and CP from Barrowman on their nose and fins, their drag as bodies of their size")
         else:
             w.warn(f"{st_out['name']}: parallel boosters are represented only on the bottom stage, with a motor")
-    booster_cfg = stages_out_boosters
     for tag in ("podset", "boosterset") + (() if booster_cfg else ("parallelstage",)):
         if rocket.find(f".//{tag}") is not None:
             w.warn(f"{tag} elements are not represented: their structure, mass, drag and lift are left out"
@@ -189,8 +200,7 @@ def import_ork(path: str | Path, simulation: int | None = None) -> Imported:
         cfg["site"] = {"latitude": 45.0, "longitude": 0.0}
     for st in stages_out:
         if st.get("motor"):
-            st["motor"].pop("_diameter", None)
-            st["motor"].pop("_length", None)
+            _bare(st["motor"], keep_position=True)
     return Imported(cfg, w.warnings, sims, name)
 
 
@@ -285,7 +295,7 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
         tube_inner = body_radius - _f(c, "thickness", 0.001)
         mount_radius = max((_f(s, "outerradius", 0.0) or 0.0 for s in sub if s.tag == "innertube"), default=0.0)
         for s in sub:
-            own = _f(s, "length", 0.0) or _f(s, "packedlength", 0.0) or _f(s, "rootchord", 0.0) or 0.0
+            own = _own_length(s)
             if s.tag == "parallelstage":
                 own = _booster_length(s)
             front = _place(s, length, own, prev)
@@ -312,7 +322,7 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
                     _second_mount(s, mm, configid, rel, own, w, out, stage_name)
                 inner_prev = 0.0
                 for inner in (s.find("subcomponents") or []):
-                    inner_own = _f(inner, "length", 0.0) or _f(inner, "packedlength", 0.0) or 0.0
+                    inner_own = _own_length(inner)
                     inner_front = _place(inner, own, inner_own, inner_prev)
                     if isinstance(inner_front, tuple):
                         inner_front = 0.0
@@ -405,7 +415,7 @@ def _with_nose_contents(c, length, mass, cm):
     for s in sub:
         if s.tag not in INTERNAL_MASS:
             continue
-        own = _f(s, "length", 0.0) or _f(s, "packedlength", 0.0) or 0.0
+        own = _own_length(s)
         front = _place(s, length, own, prev)
         if isinstance(front, tuple):
             front = front[1]  # absolute, from the tip of the rocket, which is the nose's
@@ -531,7 +541,7 @@ def _parallel_boosters(ps, rel, configid, core_radius, w, stage_name):
     quiet = _Quiet()
     fin_sets = []
     for s in tube.find("subcomponents") or []:
-        own = _f(s, "length", 0.0) or _f(s, "rootchord", 0.0) or 0.0
+        own = _own_length(s)
         front = _place(s, tube_len, own, prev)
         front = front[1] if isinstance(front, tuple) else front
         prev = front + own
@@ -553,9 +563,7 @@ def _parallel_boosters(ps, rel, configid, core_radius, w, stage_name):
         mass += f["density"] * f["thickness"] * g4.area * f["count"]
     if motor is None:
         return {}
-    motor.pop("position", None)
-    motor.pop("_diameter", None)
-    motor.pop("_length", None)
+    _bare(motor)
     event = (ps.findtext("separationevent") or "burnout").strip()
     drop = _f(ps, "separationdelay", 0.0) or 0.0
     if event == "ejection":
@@ -683,9 +691,7 @@ def _pod_motors(st, configid, w, stage_out, stage_name, body_radius, core):
                 continue
             ref = _motor(tube, mm, configid, 0.0, _f(tube, "length", 0.07), _Quiet(), {}, stage_name)
             if ref is not None:
-                ref.pop("position", None)
-                ref.pop("_diameter", None)
-                ref.pop("_length", None)
+                _bare(ref)
                 found.append((ref, pods * _cluster_count(tube), _ignition_delay(mm, configid)))
     if not found:
         return core
@@ -730,8 +736,7 @@ def _second_mount(tube, mm, configid, rel, tube_len, w, stage_out, stage_name):
     r = _f(tube, "outerradius", 0.01) or 0.01
     radial = _f(tube, "radialposition", 0.0) or 0.0
     scale = _f(tube, "clusterscale", 1.0) or 1.0
-    ref.pop("_diameter", None)
-    ref.pop("_length", None)
+    _bare(ref, keep_position=True)
     delay = _ignition_delay(mm, configid)
     # a ring of n tubes, neighbours 2 r x scale apart centre to centre
     ring = 2 * r * scale / (2 * math.sin(math.pi / count)) if count > 1 else max(radial, r)
