@@ -1,11 +1,14 @@
 """Generate atmospheres/us1976-upper.csv: the U.S. Standard Atmosphere 1976 from 86 to 1000 km.
 
-Number densities of N2, O, O2, Ar and He from the report's diffusion equations (molecular diffusion with
-D_i = a_i (T/273.15)^b_i / n(N2), eddy diffusion K = 120 m^2/s below 95 km decaying to 0 at 115 km, mean
-molecular weight 28.9644 below 100 km and N2's above, thermal diffusion alpha(He) = -0.4, the vertical
-flux terms of O, O2 and Ar), starting from their 86 km values; hydrogen in diffusive equilibrium with an
-escape flux of 7.2e11 m^-2 s^-1 and 8.0e10 m^-3 at 500 km. The helium flux term is left out: with it, as
-recalled here, helium at 1000 km comes out 14 % above the report's table; without it 2 %.
+Number densities of N2, O, O2, Ar and He from the report's diffusion equations, starting from their 86 km
+values: molecular diffusion D_i = a_i (T/273.15)^b_i / n_c through each gas's carrier mixture (N2 for O
+and O2; N2 + O + O2 for Ar and He, whose mean molecular weight M_c also replaces 28.9644 in the eddy term
+above 100 km), eddy diffusion K = 120 m^2/s below 95 km decaying to 0 at 115 km, thermal diffusion
+alpha(He) = -0.4, and the vertical flux terms Q (z - U)^2 exp(-W (z - U)^3) of O, O2, Ar and He (Table 7);
+hydrogen in diffusive equilibrium through all five with an escape flux of 7.2e11 m^-2 s^-1 and 8.0e10 m^-3
+at 500 km. Within 0.05 % of the report's p and rho from 86 to 1000 km. (An earlier version diffused every
+gas through N2 alone: with the helium flux that put He 14 % high at 1000 km; the carrier mixture was the
+missing piece, not the flux constants.)
 
 Run: python tools/generate_us1976_upper.py  (takes a few seconds; the result is committed).
 """
@@ -33,7 +36,7 @@ N86 = {"N2": 1.129794e20, "O": 8.6e16, "O2": 3.030898e19, "Ar": 1.351400e18, "He
 ALPHA = {"He": -0.4, "H": -0.25}
 A = {"O": 6.986e20, "O2": 4.863e20, "Ar": 4.487e20, "He": 1.7e21, "H": 3.305e21}
 B = {"O": 0.75, "O2": 0.75, "Ar": 0.87, "He": 0.691, "H": 0.5}
-Q = {"O": -5.809644e-4, "O2": 1.366212e-4, "Ar": 9.434079e-5, "He": 0.0}
+Q = {"O": -5.809644e-4, "O2": 1.366212e-4, "Ar": 9.434079e-5, "He": -2.457369e-4}
 U = {"O": 56.90311, "O2": 86.0, "Ar": 86.0, "He": 86.0}
 W = {"O": 2.706240e-5, "O2": 8.333333e-5, "Ar": 8.333333e-5, "He": 6.666667e-4}
 Q_O_LOW, U_O_LOW, W_O_LOW = -3.416248e-3, 97.0, 5.008765e-4
@@ -65,11 +68,14 @@ def eddy(z_km):
 def rhs(z, y):
     n = np.exp(y)
     t, dt, g = temperature(z), dtdz(z), gravity(z)
-    m_mix = M0 if z < 100 else M["N2"]
     out = np.empty(len(SPECIES))
-    out[0] = -(g * m_mix / (R_STAR * t) + dt / t)  # N2: mixed below 100 km, diffusive above (per km)
+    out[0] = -(g * (M0 if z < 100 else M["N2"]) / (R_STAR * t) + dt / t)  # N2: mixed below 100 km
     for i, s in enumerate(SPECIES[1:], start=1):
-        d = A[s] * (t / 273.15) ** B[s] / n[0]
+        # O and O2 diffuse through N2; Ar and He through N2 + O + O2 (the report's mixture for each gas)
+        carriers = 1 if s in ("O", "O2") else 3
+        n_carrier = n[:carriers].sum()
+        m_mix = M0 if z < 100 else sum(n[j] * M[SPECIES[j]] for j in range(carriers)) / n_carrier
+        d = A[s] * (t / 273.15) ** B[s] / n_carrier
         k = eddy(z)
         molecular = g * M[s] / (R_STAR * t) + (1 + ALPHA.get(s, 0.0)) * dt / t
         mixing = g * m_mix / (R_STAR * t) + dt / t
@@ -91,7 +97,7 @@ def main():
     ln_tau = np.concatenate([[0.0], np.cumsum(0.5 * (f_h[1:] + f_h[:-1]) * np.diff(z))])
     i500 = int(np.argmin(abs(z - 500)))
     ln_tau -= ln_tau[i500]
-    d_h = A["H"] * (t / 273.15) ** B["H"] / n[0]
+    d_h = A["H"] * (t / 273.15) ** B["H"] / n.sum(axis=0)  # H diffuses through all the other gases
     integrand = np.exp(ln_tau) / d_h * 1000.0
     integral = np.concatenate([[0.0], np.cumsum(0.5 * (integrand[1:] + integrand[:-1]) * np.diff(z))])
     integral -= integral[i500]

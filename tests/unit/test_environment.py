@@ -30,12 +30,10 @@ def test_us1976_against_the_report_from_0_to_1000_km():
     for r in _check_rows():
         z = float(r["z_km"]) * 1000
         t, p, rho = (float(v[0]) for v in us1976_full(z))
-        # 0.1 % to 230 km; above, 2.5 %: the helium flux constants of the report could not be confirmed
-        # (tools/generate_us1976_upper.py)
-        tol = 1e-3 if z <= 230e3 else 0.025
+        # 0.1 % everywhere (the figure); measured: 4e-4 largest, at 86 km in T and 1000 km in p
         assert t == pytest.approx(float(r["T_K"]), rel=1e-3), z
-        assert p == pytest.approx(float(r["p_Pa"]), rel=tol), z
-        assert rho == pytest.approx(float(r["rho_kg_m3"]), rel=tol), z
+        assert p == pytest.approx(float(r["p_Pa"]), rel=1e-3), z
+        assert rho == pytest.approx(float(r["rho_kg_m3"]), rel=1e-3), z
         n += 1
     assert n >= 35
 

@@ -4,7 +4,7 @@ Below 86 km: the exact defining equations (seven geopotential layers, M0 = 28.96
 Above 86 km: the report's temperature definition (isothermal 86-91 km, elliptical 91-110 km, linear
 110-120 km, exponential above) and pressure and density from the species number densities of its
 diffusion equations, tabulated by tools/generate_us1976_upper.py into atmospheres/us1976-upper.csv
-(within 0.05 % of the report up to 230 km, 2 % at 1000 km).
+(within 0.05 % of the report's tables from 86 to 1000 km).
 """
 
 from __future__ import annotations
