@@ -2,7 +2,7 @@
 # Approximations (check them before trusting the results):
 #   - Sustainer: 4 body tubes and the transitions between them become one 119.4 cm tube of 5.66 cm
 #   - Sustainer: its mass override 1360.8 g replaces the stage structure
-#   - motor AeroTech I1299N is not in the motor library: its thrust curve and masses are taken from OpenRocket's stored simulation
+#   - motor AeroTech I1299N is not in the motor library: its thrust curve and masses are taken from OpenRocket's stored simulation 4, where it burns alone (0-0.34 s; 192.0 g of propellant, 422.0 g loaded)
 # rocket.drag: the boundary layer runs from the nose tip over the joints and the nose has a forebody's
 # pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their cross-section.
 # The expect: block holds OpenRocket's stored results, for `rocketsim check`.

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from rocketsim_cli.errors import ConfigError, ConfigIssue
+from rocketsim_cli.io.openrocket_stored_motors import Mount, recover_motors
 
 SHAPES = {"conical": "conical", "ogive": "ogive", "ellipsoid": "elliptical", "parabolic": "parabolic",
           "power": "parabolic", "haack": "haack"}
@@ -307,6 +308,12 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
                 fin_sets.append(_fins(s, rel, w, stage_name))
             elif s.tag in ("launchlug", "railbutton"):
                 lugs.append(_lug(s, rel, body_radius))
+            elif s.tag in ("parachute", "streamer") and k > 0:
+                # it recovers a stage that separates, whose own descent is not flown: its mass leaves with it
+                dev = _recovery(s, configid, w)
+                point_masses.append({"name": dev["name"], "mass": dev["mass"], "position": max(rel + own / 2, 0.0)})
+                w.warn(f"{stage_name}: {dev['name']} recovers the separated {stage_name}, whose descent is not "
+                       f"flown: it is carried as {dev['mass'] * 1000:.1f} g of that stage until separation")
             elif s.tag in ("parachute", "streamer"):
                 recovery.append(_recovery(s, configid, w))
                 recovery[-1]["position"] = round(max(rel + own / 2, 0.0), 6)
@@ -752,86 +759,64 @@ class _Quiet:
         pass
 
 
-def _stored_series(root, sim_index):
-    """The first data branch of a stored simulation: column name -> list of floats."""
-    sims = list(root.iter("simulation"))
-    fd = sims[sim_index].find("flightdata")
-    br = fd.find("databranch") if fd is not None else None
-    if br is None:
-        return None
-    names = br.get("types", "").split(",")
-    cols = {n: [] for n in names}
-    for dp in br.findall("datapoint"):
-        vals = (dp.text or "").split(",")
-        for n, v in zip(names, vals):
-            try:
-                cols[n].append(float(v))
-            except ValueError:
-                cols[n].append(math.nan)
-    return cols
+def _mounts(root, configid):
+    """The motor mounts flying a motor in configuration ``configid``, with the stage (or parallel stage or
+    pod set) that carries each."""
+    out = []
+
+    def walk(el, stage):
+        if el.tag in ("stage", "parallelstage", "podset"):
+            stage = (el.findtext("id") or "").strip()
+        mm = el.find("motormount")
+        if mm is not None:
+            for m in mm.findall("motor"):
+                if m.get("configid") == configid:
+                    label = f"{(m.findtext('manufacturer') or '').strip()} {(m.findtext('designation') or '').strip()}"
+                    out.append(Mount((el.findtext("id") or "").strip(), label.strip(), _cluster_count(el), stage))
+        for child in el:
+            walk(child, stage)
+
+    walk(root.find("rocket") if root.find("rocket") is not None else root, "")
+    return out
 
 
 def _motors_from_stored_data(stages, root, sim, w):
-    """A motor the library lacks: its curve and masses from OpenRocket's stored Thrust and Motor mass series
-    of a simulation where it burns alone (this one or another of the file), as only there the series is
-    that motor's own."""
+    """Motors the library lacks: curve and masses from OpenRocket's stored series wherever they burn alone
+    (openrocket_stored_motors)."""
     from rocketsim_cli.errors import MotorNotFoundError
     from rocketsim_cli.propulsion.library import MotorLibrary
 
     lib = MotorLibrary()
-    for st in stages:
-        ref = st.get("motor")
-        if not ref:
-            continue
+
+    def library_masses(label):
         try:
-            lib.find(ref["name"])
-            continue
+            data = lib.find(label)[0].data
         except MotorNotFoundError:
-            pass
-        source = _lone_motor_simulation(root, ref["name"], prefer=sim["index"])
-        if source is None:
-            w.warn(f"motor {ref['name']} is not in the motor library (add its .eng with --motors)")
+            return None
+        return data.propellant_mass_kg, data.total_mass_kg
+
+    refs = [r for st in stages for r in (st.get("motor"), (st.get("cluster") or {}).get("motor")) if r]
+    wanted = {r["name"] for r in refs if library_masses(r["name"]) is None}
+    if not wanted:
+        return
+    found = recover_motors(list(root.iter("simulation")), lambda cid: _mounts(root, cid), wanted, library_masses,
+                           prefer=sim["index"])
+    for ref in refs:
+        got = found.get(ref["name"])
+        if ref["name"] not in wanted:
             continue
-        cols = _stored_series(root, source)
-        if not cols or "Thrust" not in cols or "Motor mass" not in cols:
-            w.warn(f"motor {ref['name']} is not in the motor library and the file stores no thrust series")
+        if got is None:
+            w.warn(f"motor {ref['name']} is not in the motor library and burns alone in no stored simulation of "
+                   f"the file (add its .eng with --motors)")
             continue
-        t, f, mm = cols["Time"], cols["Thrust"], cols["Motor mass"]
-        on = [i for i, v in enumerate(f) if v > 1e-6]
-        if not on:
-            continue
-        t0 = t[0]
-        pts = [[round(t[i] - t0, 6), round(f[i], 6)] for i in range(on[0], on[-1] + 1) if t[i] > t0 + 1e-9]
-        end = min(on[-1] + 1, len(t) - 1)
-        pts.append([round(t[end] - t0, 6), 0.0])
-        total, final = mm[0], mm[end]
         original = ref["name"]
-        ref.update({"name": original + " (from OpenRocket's stored run)", "thrust_curve": pts,
-                    "propellant_mass": round(total - final, 9), "total_mass": round(total, 9),
+        ref.update({"name": original + " (from OpenRocket's stored run)", "thrust_curve": got.thrust_curve,
+                    "propellant_mass": round(got.propellant_mass, 9), "total_mass": round(got.total_mass, 9),
                     "diameter": ref.get("_diameter", 0.029), "length": ref.get("_length", 0.1)})
         w.warn(f"motor {original} is not in the motor library: its thrust curve and masses are taken from "
-               f"OpenRocket's stored simulation {source}, where it burns alone")
-
-
-def _lone_motor_simulation(root, name, prefer=None):
-    """A stored simulation whose only motor (one motor, no cluster, in the whole design) is ``name``: there
-    the stored thrust and motor-mass series are that motor's own. ``prefer`` is tried first."""
-    sims = _simulations(root)
-    order = ([prefer] if prefer is not None else []) + [s["index"] for s in sims if s["index"] != prefer]
-    for j in order:
-        cid = sims[j]["configid"]
-        found = []
-        for tube in root.iter():
-            mm = tube.find("motormount")
-            if mm is None:
-                continue
-            for m in mm.findall("motor"):
-                if m.get("configid") == cid:
-                    label = f"{(m.findtext('manufacturer') or '').strip()} {(m.findtext('designation') or '').strip()}"
-                    found.append((label.strip(), _cluster_count(tube)))
-        if len(found) == 1 and found[0] == (name, 1):
-            return j
-    return None
+               f"OpenRocket's stored simulation {got.simulation}, where it burns alone "
+               f"({got.start_s:g}-{got.end_s:g} s; {got.propellant_mass * 1000:.1f} g of propellant, "
+               f"{got.total_mass * 1000:.1f} g loaded)")
 
 
 def _simulations(root):

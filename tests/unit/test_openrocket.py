@@ -127,17 +127,30 @@ def test_apogees_of_the_imported_designs_against_openrocket():
 
 def test_a_second_motor_mount_flies_as_an_air_started_cluster():
     # Airstart timing: a 54 mm core (K550W) and a 3-ring of 38 mm tubes (I211W) lit 1 s after lift-off in its
-    # second simulation; the I211W is not in the library, so the flight itself cannot be checked here
+    # second simulation; the I211W is not in the library and comes from the stored series where it burns alone
     imp = import_ork(DATA / "airstart-timing.ork", 1)
     st = imp.config["rocket"]["stages"][0]
     assert st["motor"]["name"] == "AeroTech K550W"
     cl = st["cluster"]
-    assert (cl["count"], cl["motor"]["name"], cl["ignition_delay"]) == (3, "AeroTech I211W", 1.0)
+    assert (cl["count"], cl["ignition_delay"]) == (3, 1.0)
+    assert cl["motor"]["name"].startswith("AeroTech I211W") and cl["motor"]["thrust_curve"]
     # three tubes of outer radius 20.94 mm, centres 2.5 diameters apart: on a circle of 2 r / (2 sin 60 deg)
     assert cl["radial_distance"] == pytest.approx(2 * 0.0209423 * 2.5 / (2 * math.sin(math.pi / 3)), rel=1e-4)
     assert any("second motor mount" in w for w in imp.warnings)
     # the 4.08 kg nose weight inside the nose cone counts
     assert imp.config["rocket"]["stages"][0]["nose"]["mass"] > 4.08
+
+
+def test_the_airstart_design_flies_with_all_motors_lit_at_launch():
+    from rocketsim_cli.flight.build import build_flight_model
+    from rocketsim_cli.flight.solve import solve
+
+    path = DATA / "airstart-timing.ork"
+    imp = import_ork(path, 0)
+    res = solve(build_flight_model(validate(RawDocument(imp.config, {}, path))))
+    # measured 2026-12-13: +0.9 % (the later air starts fly -6..-18 %: after a 9 m/s rail exit the 3-DOF
+    # thrust along the air speed turns the path into the wind, benchmarks/RESULTS.md)
+    assert res.summary["apogee_m"] == pytest.approx(float(imp.simulations[0]["flightdata"]["maxaltitude"]), rel=0.03)
 
 
 def test_a_motor_tube_inside_a_coupler_is_found_and_pods_are_named():
