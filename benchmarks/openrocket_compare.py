@@ -1,9 +1,10 @@
 """Fly every stored simulation of OpenRocket's example designs through `rocketsim import` and compare.
 
-    python benchmarks/openrocket_compare.py [../shared/reference/openrocket-examples] [--turbulent]
+    python benchmarks/openrocket_compare.py [../shared/reference/openrocket-examples] [--laminar] [--thesis-attitude]
 
---turbulent flies the imports with a boundary layer turbulent from every leading edge (transition_reynolds 0,
-OpenRocket's own assumption) instead of eq. 4.61's transition at Re 5e5.
+Imports fly with a boundary layer turbulent from every leading edge (transition_reynolds 0) and the pitch
+attitude model. --laminar flies them with eq. 4.61's smooth-plate transition at Re 5e5 instead;
+--thesis-attitude with the thesis's oscillator and the thrust along the air speed (simulation.attitude: thesis).
 
 Prints three Markdown tables for benchmarks/RESULTS.md and the README: apogees against OpenRocket's stored
 values, lift-off mass and CG against its stored initial values, and our coast-phase CD split against its
@@ -31,13 +32,16 @@ ROOT = Path(__file__).resolve().parents[1]
 DEFAULT = ROOT.parent / "shared" / "reference" / "openrocket-examples"
 
 
-TURBULENT = False
+LAMINAR = False
+THESIS_ATTITUDE = False
 
 
 def _config(path, i, allow_unstable=False):
     imp = import_ork(path, i)
-    if TURBULENT:
-        imp.config["rocket"]["drag"]["transition_reynolds"] = 0.0
+    if LAMINAR:
+        imp.config["rocket"]["drag"]["transition_reynolds"] = 5e5
+    if THESIS_ATTITUDE:
+        imp.config.setdefault("simulation", {})["attitude"] = "thesis"
     if allow_unstable:
         imp.config["rocket"]["allow_unstable"] = True
     return imp, validate(RawDocument(imp.config, {}, path))
@@ -119,9 +123,10 @@ def drag_split(stored, stems=("simple-model-rocket", "clustered-motors", "dual-p
 
 
 def main():
-    global TURBULENT
-    args = [a for a in sys.argv[1:] if a != "--turbulent"]
-    TURBULENT = len(args) < len(sys.argv) - 1
+    global LAMINAR, THESIS_ATTITUDE
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    LAMINAR = "--laminar" in sys.argv
+    THESIS_ATTITUDE = "--thesis-attitude" in sys.argv
     folder = Path(args[0]) if args else DEFAULT
     stored = json.loads((folder / "stored_results.json").read_text())
     for f in stored["files"]:

@@ -2,8 +2,9 @@
 # Approximations (check them before trusting the results):
 #   - Sustainer: 4 body tubes and the transitions between them become one 119.4 cm tube of 5.66 cm
 #   - Sustainer: its mass override 1360.8 g replaces the stage structure
-# rocket.drag: the boundary layer runs from the nose tip over the joints and the nose has a forebody's
-# pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their cross-section.
+# rocket.drag: the boundary layer runs from the nose tip over the joints, turbulent from each leading
+# edge (a painted rocket with lugs or buttons trips it; OpenRocket's assumption); the nose has a
+# forebody's pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their section.
 # The expect: block holds OpenRocket's stored results, for `rocketsim check`.
 name: 'Dual parachute deployment: Simulation 3'
 rocket:
@@ -92,6 +93,7 @@ rocket:
   drag:
     friction_length: running
     nose_pressure: forebody
+    transition_reynolds: 0.0
 site:
   latitude: 28.61
   longitude: -80.6
@@ -141,7 +143,7 @@ expect:
     why: OpenRocket's stored result of 'Simulation 3' (one turbulence draw, about
       ±0.3 %)
     reference: true
-  descent_speed_mps:
+  ground_hit_speed_mps:
     value: 5.006
     rel: 0.15
     why: OpenRocket's stored result of 'Simulation 3' (one turbulence draw, about

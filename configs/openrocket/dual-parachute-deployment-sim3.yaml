@@ -3,8 +3,9 @@
 #   - Sustainer: 4 body tubes and the transitions between them become one 119.4 cm tube of 5.66 cm
 #   - Sustainer: its mass override 1360.8 g replaces the stage structure
 #   - motor AeroTech H999N is not in the motor library: its thrust curve and masses are taken from OpenRocket's stored simulation 3, where it burns alone (0-0.329 s; 144.0 g of propellant, 331.0 g loaded)
-# rocket.drag: the boundary layer runs from the nose tip over the joints and the nose has a forebody's
-# pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their cross-section.
+# rocket.drag: the boundary layer runs from the nose tip over the joints, turbulent from each leading
+# edge (a painted rocket with lugs or buttons trips it; OpenRocket's assumption); the nose has a
+# forebody's pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their section.
 # The expect: block holds OpenRocket's stored results, for `rocketsim check`.
 name: 'Dual parachute deployment: Simulation 4'
 rocket:
@@ -198,6 +199,7 @@ rocket:
   drag:
     friction_length: running
     nose_pressure: forebody
+    transition_reynolds: 0.0
 site:
   latitude: 28.61
   longitude: -80.6
@@ -247,7 +249,7 @@ expect:
     why: OpenRocket's stored result of 'Simulation 4' (one turbulence draw, about
       ±0.3 %)
     reference: true
-  descent_speed_mps:
+  ground_hit_speed_mps:
     value: 4.608
     rel: 0.15
     why: OpenRocket's stored result of 'Simulation 4' (one turbulence draw, about

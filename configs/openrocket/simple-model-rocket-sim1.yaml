@@ -1,8 +1,9 @@
 # Imported from simple-model-rocket.ork (OpenRocket) by rocketsim import, simulation 1: Simulation 2
 # Approximations (check them before trusting the results):
 #   - none
-# rocket.drag: the boundary layer runs from the nose tip over the joints and the nose has a forebody's
-# pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their cross-section.
+# rocket.drag: the boundary layer runs from the nose tip over the joints, turbulent from each leading
+# edge (a painted rocket with lugs or buttons trips it; OpenRocket's assumption); the nose has a
+# forebody's pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their section.
 # The expect: block holds OpenRocket's stored results, for `rocketsim check`.
 name: 'A simple model rocket: Simulation 2'
 rocket:
@@ -77,6 +78,7 @@ rocket:
   drag:
     friction_length: running
     nose_pressure: forebody
+    transition_reynolds: 0.0
 site:
   latitude: 45.0
   longitude: 0.0
@@ -126,7 +128,7 @@ expect:
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true
-  descent_speed_mps:
+  ground_hit_speed_mps:
     value: 4.709
     rel: 0.15
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about

@@ -2,8 +2,9 @@
 # Approximations (check them before trusting the results):
 #   - Booster stage: free-form fins are flown as trapezoids of the same span, root and area
 #   - Booster stage: the fins reach past the tube's end and are moved up to it
-# rocket.drag: the boundary layer runs from the nose tip over the joints and the nose has a forebody's
-# pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their cross-section.
+# rocket.drag: the boundary layer runs from the nose tip over the joints, turbulent from each leading
+# edge (a painted rocket with lugs or buttons trips it; OpenRocket's assumption); the nose has a
+# forebody's pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their section.
 # The expect: block holds OpenRocket's stored results, for `rocketsim check`.
 name: 'Three stage low power rocket: Simulation 3'
 rocket:
@@ -153,6 +154,7 @@ rocket:
   drag:
     friction_length: running
     nose_pressure: forebody
+    transition_reynolds: 0.0
 site:
   latitude: 45.0
   longitude: 0.0
@@ -202,7 +204,7 @@ expect:
     why: OpenRocket's stored result of 'Simulation 3' (one turbulence draw, about
       ±0.3 %)
     reference: true
-  descent_speed_mps:
+  ground_hit_speed_mps:
     value: 4.722
     rel: 0.15
     why: OpenRocket's stored result of 'Simulation 3' (one turbulence draw, about

@@ -4,8 +4,9 @@
 #   - Booster: 3 body tubes and the transitions between them become one 63.5 cm tube of 10.16 cm
 #   - Booster: Booster Chute recovers the separated Booster, whose descent is not flown: it is carried as 25.0 g of that stage until separation
 #   - motor AeroTech H148R is not in the motor library: its thrust curve and masses are taken from OpenRocket's stored simulation 0, where it burns alone (1.535-3.07 s; 148.0 g of propellant, 309.0 g loaded)
-# rocket.drag: the boundary layer runs from the nose tip over the joints and the nose has a forebody's
-# pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their cross-section.
+# rocket.drag: the boundary layer runs from the nose tip over the joints, turbulent from each leading
+# edge (a painted rocket with lugs or buttons trips it; OpenRocket's assumption); the nose has a
+# forebody's pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their section.
 # The expect: block holds OpenRocket's stored results, for `rocketsim check`.
 name: 'Two stage high power rocket: Simulation 1'
 rocket:
@@ -364,6 +365,7 @@ rocket:
   drag:
     friction_length: running
     nose_pressure: forebody
+    transition_reynolds: 0.0
 site:
   latitude: 32.367
   longitude: -106.83
@@ -413,7 +415,7 @@ expect:
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
-  descent_speed_mps:
+  ground_hit_speed_mps:
     value: 6.194
     rel: 0.15
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about

@@ -50,4 +50,6 @@ environment:
     surface: high_grass
     stability: neutral
 simulation:
+  # the thesis's attitude model: eq. 3.47's oscillator with the thrust T cos(alpha) along the air speed
+  attitude: thesis
   output_rate: 20 Hz

@@ -74,4 +74,6 @@ environment:
     kappa: 0.4
     c: 0.4
 simulation:
+  # the thesis's attitude model: eq. 3.47's oscillator with the thrust T cos(alpha) along the air speed
+  attitude: thesis
   output_rate: 50 Hz

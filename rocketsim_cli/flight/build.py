@@ -158,7 +158,7 @@ def build_flight_model(cfg, library=None) -> FlightModel:
     p[L.PR_MU] = MU_EARTH_M3_S2
     p[L.PR_GCONST] = 1.0 if sim.gravity == "constant" else 0.0
     p[L.PR_ROTATION] = 1.0 if sim.earth_rotation else 0.0
-    p[L.PR_ATTITUDE] = 1.0 if sim.attitude else 0.0
+    p[L.PR_ATTITUDE] = {"none": L.ATT_NONE, "thesis": L.ATT_THESIS, "pitch": L.ATT_PITCH}[sim.attitude]
     nose_height = site.nose_height if site.nose_height is not None else asm.length * math.sin(el)
     p[L.PR_Z0] = nose_height
     from rocketsim_cli.flight.build_environment import H0_M
@@ -189,6 +189,7 @@ def build_flight_model(cfg, library=None) -> FlightModel:
         gust_t=gt, gust_e=ge, gust_n=gn)
     y0 = np.zeros(L.NSTATE)
     y0[L.IZ] = nose_height
+    y0[L.IBX], y0[L.IBY], y0[L.IBZ] = p[L.PR_EL_X], p[L.PR_EL_Y], p[L.PR_EL_Z]  # the body axis on the rail
     return FlightModel(kernel=km, y0=y0, liftoff_s=t0, assembly=asm, environment=env, device_names=dev_names,
                        gust_count=len(gt), name=cfg.name or cfg.rocket.name,
                        site={"latitude_deg": site.latitude, "longitude_deg": site.longitude,

@@ -10,7 +10,7 @@ import numpy as np
 from rocketsim_cli.environment.earth import enu_to_geodetic
 from rocketsim_cli.flight.kernel import layout as L
 from rocketsim_cli.flight.kernel.forces import (
-    D_AREF, D_AX, D_AY, D_AZ, D_ALONG, D_CD, D_CM, D_CP, D_DRAG, D_INERTIA, D_MACH, D_MASS, D_Q, D_REUNIT, D_RHO,
+    D_ALPHA, D_AREF, D_AX, D_AY, D_AZ, D_ALONG, D_CD, D_CM, D_CP, D_DRAG, D_INERTIA, D_MACH, D_MASS, D_Q, D_REUNIT, D_RHO,
     D_THRUST, D_VAIR, D_WE, D_WN, NDIAG,
 )
 from rocketsim_cli.flight.result import FlightEvent, FlightResult
@@ -60,7 +60,7 @@ def solve(model, config_text: str = "") -> FlightResult:
         "velocity_up": v[:, 2], "speed": speed, "acceleration_east": acc[:, 0], "acceleration_north": acc[:, 1],
         "acceleration_up": acc[:, 2], "acceleration": np.linalg.norm(acc, axis=1),
         "longitudinal_acceleration": diag[:, D_ALONG], "mach": diag[:, D_MACH], "dynamic_pressure": diag[:, D_Q],
-        "angle_of_attack": np.degrees(y[:, L.IA]),
+        "angle_of_attack": np.degrees(diag[:, D_ALPHA]),
         "flight_path_angle": np.degrees(np.arctan2(v[:, 2], np.hypot(v[:, 0], v[:, 1]))),
         "cd": diag[:, D_CD], "thrust": diag[:, D_THRUST], "drag": diag[:, D_DRAG], "mass": diag[:, D_MASS],
         "cm": diag[:, D_CM], "cp": diag[:, D_CP], "static_margin": (diag[:, D_CP] - diag[:, D_CM]) / d_ref,
@@ -136,6 +136,8 @@ def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
         "landing_distance_m": float(math.hypot(y_land[L.IX], y_land[L.IY])) if y_land is not None else None,
         "landing_latitude_deg": None, "landing_longitude_deg": None,
         "descent_speed_mps": float(abs(y_land[L.IVZ])) if y_land is not None else None,
+        # the speed over the ground at landing, the horizontal drift included (OpenRocket's ground-hit velocity)
+        "ground_hit_speed_mps": float(np.linalg.norm(y_land[L.IVX:L.IVZ + 1])) if y_land is not None else None,
         "min_static_margin_cal": float(np.min(s["static_margin"][ascent & free]))
         if np.any(ascent & free) else float(np.min(s["static_margin"][:1])),
         "static_margin_rail_exit_cal": float(np.interp(t_rail, t, s["static_margin"])) if t_rail else None,

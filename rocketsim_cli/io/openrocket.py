@@ -188,8 +188,11 @@ def import_ork(path: str | Path, simulation: int | None = None) -> Imported:
     if chosen is not None:
         _motors_from_stored_data(stages_out, root, chosen, w)
     # the boundary layer running from the nose tip and a forebody's pressure drag are the physics OpenRocket
-    # documents for a nose on a body; eq. 4.52's isolated-cone fit would add a base drag already counted
-    drag = {"friction_length": "running", "nose_pressure": "forebody"}
+    # documents for a nose on a body; eq. 4.52's isolated-cone fit would add a base drag already counted. A
+    # painted hobby rocket with a launch lug or rail buttons trips its boundary layer at the leading edges:
+    # turbulent from there (transition_reynolds 0), as OpenRocket assumes; eq. 4.61's smooth-plate transition
+    # at Re 5e5 kept the 5 cm fins and the front of the body laminar and the coast CD 22-28 % low
+    drag = {"friction_length": "running", "nose_pressure": "forebody", "transition_reynolds": 0.0}
     cfg = {"name": name, "rocket": {"name": name, "stages": stages_out, "recovery": recovery, "drag": drag}}
     if booster_cfg:
         cfg["rocket"]["boosters"] = booster_cfg
@@ -855,7 +858,7 @@ def _expect(sim):
     fd = sim["flightdata"]
     why = f"OpenRocket's stored result of '{sim['name']}' (one turbulence draw, about ±0.3 %)"
     pairs = {"apogee_m": "maxaltitude", "max_speed_mps": "maxvelocity", "max_mach": "maxmach",
-             "apogee_time_s": "timetoapogee", "landing_time_s": "flighttime", "descent_speed_mps": "groundhitvelocity",
+             "apogee_time_s": "timetoapogee", "landing_time_s": "flighttime", "ground_hit_speed_mps": "groundhitvelocity",
              "rail_exit_speed_mps": "launchrodvelocity"}
     out = {}
     for ours, theirs in pairs.items():

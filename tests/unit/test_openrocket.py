@@ -3,6 +3,7 @@
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -119,8 +120,8 @@ def test_apogees_of_the_imported_designs_against_openrocket():
             res = solve(build_flight_model(validate(RawDocument(imp.config, {}, path))))
             diffs.append(res.summary["apogee_m"] / ref - 1)
     diffs = np.abs(diffs)
-    # the issue's bounds; measured 2026-12-13: +2.1 % to +10.9 %, median 3.7 % (3-DOF with eq. 4.61's laminar
-    # run against OpenRocket's 6-DOF with a fully turbulent boundary layer, see benchmarks/RESULTS.md)
+    # the issue's bounds; measured 2026-12-13: -0.4 % to -5.1 %, median 2.8 % (pitch attitude, boundary layer
+    # turbulent from the leading edges; with eq. 4.61's laminar run and the thesis's attitude +2.1..+10.9 %)
     assert np.median(diffs) < 0.05
     assert diffs.max() < 0.15
 
@@ -148,9 +149,30 @@ def test_the_airstart_design_flies_with_all_motors_lit_at_launch():
     path = DATA / "airstart-timing.ork"
     imp = import_ork(path, 0)
     res = solve(build_flight_model(validate(RawDocument(imp.config, {}, path))))
-    # measured 2026-12-13: +0.9 % (the later air starts fly -6..-18 %: after a 9 m/s rail exit the 3-DOF
-    # thrust along the air speed turns the path into the wind, benchmarks/RESULTS.md)
+    # measured 2026-12-13: +0.8 %
     assert res.summary["apogee_m"] == pytest.approx(float(imp.simulations[0]["flightdata"]["maxaltitude"]), rel=0.03)
+
+
+def test_an_air_start_after_a_slow_rail_exit_keeps_its_climb():
+    # simulation 5: only the K550W at launch (9 m/s off the 1 m rod in 2 m/s of wind, an air-speed angle of
+    # 12.5 deg), the three I211W at 6 s. With the thrust along the air speed (the thesis's model) the path
+    # turned into the wind within a second and the flight ended 18 % low; with the pitch model the rocket keeps
+    # pointing up while the air-speed angle shrinks, as OpenRocket's 6-DOF flight does (stored: vertical to
+    # 0.1 deg at 1 s). Measured 2026-12-13: +0.5 % (thesis attitude: -18.2 %)
+    from rocketsim_cli.flight.build import build_flight_model
+    from rocketsim_cli.flight.solve import solve
+
+    path = DATA / "airstart-timing.ork"
+    imp = import_ork(path, 4)
+    cfg = validate(RawDocument(imp.config, {}, path))
+    res = solve(build_flight_model(cfg))
+    stored = float(imp.simulations[4]["flightdata"]["maxaltitude"])
+    assert res.summary["apogee_m"] == pytest.approx(stored, rel=0.03)
+    t, gamma = res.series["time"], res.series["flight_path_angle"]
+    assert gamma[np.searchsorted(t, 1.0)] > 88.0  # still climbing nearly vertically at 1 s
+    thesis = solve(build_flight_model(cfg.model_copy(update={"simulation": cfg.simulation.model_copy(
+        update={"attitude": "thesis"})})))
+    assert thesis.summary["apogee_m"] < 0.85 * stored
 
 
 def test_a_motor_tube_inside_a_coupler_is_found_and_pods_are_named():

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import Literal
 
+from pydantic import field_validator
+
 from rocketsim_cli.config.models.base import Field, Frequency, Model, Time
 
 
@@ -22,5 +24,14 @@ class Simulation(Model):
     earth_rotation: bool = Field(True, description="Coriolis and centripetal terms of eq. 3.29")
     gravity: Literal["inverse_square", "constant"] = Field("inverse_square", description="mu/(R0+z)^2 (eq. 3.34) "
                                                                                          "or constant g0")
-    attitude: bool = Field(True, description="angle-of-attack oscillator (eq. 3.47); off = thrust along the air speed")
+    attitude: Literal["pitch", "thesis", "none"] = Field(
+        "pitch", description="pitch: the body axis turns under the restoring and damping moments (eq. 3.38-3.47 in "
+        "vector form) and the thrust and normal force act along and across it; thesis: the oscillator of eq. "
+        "3.47 with the thrust T cos(alpha) along the air speed (eq. 3.32); none: thrust along the air speed "
+        "(true and false mean pitch and none)")
+
+    @field_validator("attitude", mode="before")
+    @classmethod
+    def _attitude_bool(cls, v):
+        return {True: "pitch", False: "none"}.get(v, v) if isinstance(v, bool) else v
     outputs: Outputs = Field(default_factory=Outputs, description="which result files `fly` writes")

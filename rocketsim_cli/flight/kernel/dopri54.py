@@ -6,8 +6,9 @@ from rocketsim_cli.flight.kernel.forces import derivatives
 from rocketsim_cli.flight.kernel.jit import njit
 from rocketsim_cli.flight.kernel.layout import IA, NSTATE
 
-# The angle of attack only enters as cos(alpha) on the thrust (eq. 3.32) and alpha^2 in the induced drag:
-# an absolute error of 1e-4 rad there changes them by 5e-9, so its tolerance is looser than the positions'.
+# The angle of attack (and the body axis it comes from) enters as cos(alpha) on the thrust (eq. 3.32), alpha^2
+# in the induced drag and sin(alpha) across the air speed: an absolute error of 1e-4 there tilts the thrust by
+# 1e-4 rad for the moment it lasts, so their tolerance is looser than the positions'.
 ALPHA_ATOL_FACTOR = 100.0
 
 C2, C3, C4, C5 = 0.2, 0.3, 0.8, 8.0 / 9.0

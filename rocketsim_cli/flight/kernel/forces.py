@@ -12,7 +12,8 @@ import math
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit_inline
 from rocketsim_cli.flight.kernel.layout import (
-    A_MU, A_RHO, A_SOUND, A_WE, A_WN, IA, IAD, IVX, IVY, IVZ, IX, IY, IZ, P_AREF, P_CM, P_CNA, P_CP,
+    A_MU, A_RHO, A_SOUND, A_WE, A_WN, ATT_PITCH, ATT_THESIS, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY,
+    IZ, P_AREF, P_CM, P_CNA, P_CP,
     P_DAMP, P_IDOT, P_INERTIA, P_MASS, P_MDOT, P_THRUST, P_XNOZ, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATTITUDE, PR_DMACH, PR_DRE,
     PR_DU, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_FRAME_Z, PR_GCONST, PR_H0, PR_MACH0, PR_MU, PR_OMX, PR_OMY, PR_OMZ, PR_R0,
     PR_RE0, PR_ROTATION,
@@ -20,8 +21,24 @@ from rocketsim_cli.flight.kernel.layout import (
 
 # diagnostics written next to the derivatives
 (D_MACH, D_Q, D_CD, D_THRUST, D_DRAG, D_RHO, D_WE, D_WN, D_AX, D_AY, D_AZ, D_ALONG, D_MASS, D_CM, D_CP, D_VAIR,
- D_G, D_REUNIT, D_AREF, D_INERTIA) = range(20)
-NDIAG = 20
+ D_G, D_REUNIT, D_AREF, D_INERTIA, D_ALPHA) = range(21)
+NDIAG = 21
+
+
+@njit_inline
+def axis_angle(y, ux, uy, uz, vair):
+    """Angle of attack: between the body axis of y and the air speed (ux, uy, uz) of magnitude vair, and the
+    axis's unit vector and the air speed's (cos alpha, the normal part of the axis b - cos(alpha) u/|u|)."""
+    bx, by, bz = y[IBX], y[IBY], y[IBZ]
+    nb = math.sqrt(bx * bx + by * by + bz * bz)
+    if nb < 1e-12 or vair < 1e-9:
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0
+    bx, by, bz = bx / nb, by / nb, bz / nb
+    ex, ey, ez = ux / vair, uy / vair, uz / vair
+    c = bx * ex + by * ey + bz * ez
+    nx, ny, nz = bx - c * ex, by - c * ey, bz - c * ez
+    sn = math.sqrt(nx * nx + ny * ny + nz * nz)
+    return math.atan2(sn, c), bx, by, bz, nx, ny, nz, c
 
 
 @njit_inline
@@ -71,15 +88,22 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind,
         speed_for_cd = math.sqrt(vx * vx + vy * vy + vz * vz)
     mach = speed_for_cd / sound if sound > 0 else 0.0
     re_unit = rho * speed_for_cd / atm[A_MU] if atm[A_MU] > 0 else 0.0
-    alpha = y[IA]
+    model = int(p[PR_ATTITUDE] + 0.5) if phase == PH_FREE else 0
+    alpha, cos_a = 0.0, 1.0
+    bx = by = bz = nx = ny = nz = 0.0
+    if model == ATT_PITCH:
+        alpha, bx, by, bz, nx, ny, nz, cos_a = axis_angle(y, ax_, ay_, az_, vair)
+    elif model == ATT_THESIS:
+        alpha = y[IA]
+        cos_a = math.cos(alpha)
     cd = (drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
           + k_ind[cfg] * alpha * alpha)  # eq. 4.55 as k alpha^2
     q = 0.5 * rho * vair * vair
     dy[IX] = vx
     dy[IY] = vy
     dy[IZ] = vz
-    dy[IA] = 0.0
-    dy[IAD] = 0.0
+    for i in range(IA, IWZ + 1):
+        dy[i] = 0.0
     thrust = 0.0
     drag = 0.0
     if phase == PH_RAIL:
@@ -99,16 +123,18 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind,
         dy[IVZ] = -drag * az_ / mass - g + cz
         drag = drag * vair
         cd = cda / aref
-    else:
+    elif model != ATT_PITCH:
+        # thrust along the air speed (eq. 3.31-3.34): T cos(alpha) with the thesis's oscillator, T once the
+        # axis has followed the air speed
         inv = 1.0 / vair if vair > 1e-9 else 0.0
-        thrust = thrust_p * math.cos(alpha)  # eq. 3.32
+        thrust = thrust_p * cos_a  # eq. 3.32
         dfac = 0.5 * rho * vair * aref * cd  # eq. 3.33
         tx = thrust * inv
         dy[IVX] = (tx - dfac) * ax_ / mass + cx
         dy[IVY] = (tx - dfac) * ay_ / mass + cy
         dy[IVZ] = (tx - dfac) * az_ / mass - g + cz
         drag = dfac * vair
-        if p[PR_ATTITUDE] > 0.5 and phase == PH_FREE:
+        if model == ATT_THESIS:
             inertia = prop[P_INERTIA]
             xcm = prop[P_CM]
             arm = prop[P_XNOZ] - xcm
@@ -116,6 +142,40 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind,
             c_ms = 0.5 * rho * vair * vair * aref * prop[P_CNA] * (prop[P_CP] - xcm)  # eq. 3.38
             dy[IA] = y[IAD]
             dy[IAD] = -((c_md + prop[P_IDOT]) * y[IAD] + c_ms * alpha) / inertia  # eq. 3.47
+    else:
+        # The body axis b turns under the restoring moment of eq. 3.38 and the damping of 3.40 and 3.43; for
+        # a fixed air-speed direction this is eq. 3.47, I alpha'' + (C_md + I') alpha' + C_ms alpha = 0, in
+        # vector form (torque C_ms sin(alpha) about b x u). The thrust acts along b: T cos(alpha) along the
+        # air speed as eq. 3.32 and T sin(alpha) across it, with the normal force q A CNa sin(alpha) of the
+        # tilted body (eq. 4.29 ff.); drag along the air speed (3.33). With a fast rocket the axis settles on
+        # the air speed within a few oscillations and this is the thesis's model; off a slow rail, where the
+        # air-speed angle is large, the thrust keeps pushing where the rocket points.
+        inv = 1.0 / vair if vair > 1e-9 else 0.0
+        thrust = thrust_p * cos_a  # eq. 3.32: the part along the air speed
+        dfac = 0.5 * rho * vair * aref * cd  # eq. 3.33
+        fn = thrust_p + q * aref * prop[P_CNA]  # across the air speed, on the normal part (|n| = sin alpha)
+        tx = thrust * inv
+        dy[IVX] = (tx - dfac) * ax_ / mass + fn * nx / mass + cx
+        dy[IVY] = (tx - dfac) * ay_ / mass + fn * ny / mass + cy
+        dy[IVZ] = (tx - dfac) * az_ / mass + fn * nz / mass - g + cz
+        drag = dfac * vair
+        inertia = prop[P_INERTIA]
+        xcm = prop[P_CM]
+        arm = prop[P_XNOZ] - xcm
+        c_md = 0.5 * rho * vair * aref * prop[P_DAMP] + prop[P_MDOT] * arm * arm  # eq. 3.40, 3.43
+        c_ms = 0.5 * rho * vair * vair * aref * prop[P_CNA] * (prop[P_CP] - xcm)  # eq. 3.38
+        # torque axis b x u/|u| (|.| = sin alpha): rotating b about it turns b towards the air speed
+        ux, uy, uz = ax_ * inv, ay_ * inv, az_ * inv
+        tqx, tqy, tqz = by * uz - bz * uy, bz * ux - bx * uz, bx * uy - by * ux
+        wx, wy, wz = y[IWX], y[IWY], y[IWZ]
+        damp = c_md + prop[P_IDOT]
+        dy[IWX] = (c_ms * tqx - damp * wx) / inertia
+        dy[IWY] = (c_ms * tqy - damp * wy) / inertia
+        dy[IWZ] = (c_ms * tqz - damp * wz) / inertia
+        # b' = w x b (on the unnormalised state: its length stays 1 to the integration error)
+        dy[IBX] = wy * y[IBZ] - wz * y[IBY]
+        dy[IBY] = wz * y[IBX] - wx * y[IBZ]
+        dy[IBZ] = wx * y[IBY] - wy * y[IBX]
     diag[D_MACH] = mach
     diag[D_Q] = q
     diag[D_CD] = cd
@@ -136,3 +196,4 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind,
     diag[D_REUNIT] = re_unit
     diag[D_AREF] = aref
     diag[D_INERTIA] = prop[P_INERTIA]
+    diag[D_ALPHA] = alpha

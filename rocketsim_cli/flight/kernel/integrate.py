@@ -17,7 +17,7 @@ from rocketsim_cli.flight.kernel.interp import atmosphere_rows, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
     A_RHO, A_WE, A_WN, P_MASS, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT,
-    IA, IAD, IVX, IVY, IVZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_EL_X, PR_EL_Y,
+    ATT_PITCH, ATT_THESIS, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_ATTITUDE, PR_EL_X, PR_EL_Y,
     PR_EL_Z, PR_DU, PR_H0, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
     ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, TR_ALTITUDE, TR_APOGEE, TR_DYNQ, TR_MOTOR, TR_TIME,
 )
@@ -89,6 +89,31 @@ def _alpha_from(v, w_e, w_n):
         return 0.0
     c = (vx * tx + vy * ty + vz * tz) / (nv * nt)
     return math.acos(min(1.0, max(-1.0, c)))
+
+
+@njit
+def _set_axis(y, dx, dy_, dz):
+    """Body axis along (dx, dy_, dz), at rest: the start of an angle-of-attack oscillation (eq. 2.2: alpha is
+    then the angle between this axis and the air speed)."""
+    n = math.sqrt(dx * dx + dy_ * dy_ + dz * dz)
+    if n < 1e-12:
+        return
+    y[IBX], y[IBY], y[IBZ] = dx / n, dy_ / n, dz / n
+    y[IWX] = y[IWY] = y[IWZ] = 0.0
+
+
+@njit
+def _alpha_now(y, w_e, w_n):
+    """Angle between the body axis and the air speed, and the axis rate's magnitude."""
+    ux, uy, uz = y[IVX] - w_e, y[IVY] - w_n, y[IVZ]
+    nu = math.sqrt(ux * ux + uy * uy + uz * uz)
+    bx, by, bz = y[IBX], y[IBY], y[IBZ]
+    nb = math.sqrt(bx * bx + by * by + bz * bz)
+    w = math.sqrt(y[IWX] ** 2 + y[IWY] ** 2 + y[IWZ] ** 2)
+    if nu < 1e-12 or nb < 1e-12:
+        return 0.0, w
+    c = (ux * bx + uy * by + uz * bz) / (nu * nb)
+    return math.acos(min(1.0, max(-1.0, c))), w
 
 
 @njit
@@ -301,6 +326,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
             y[IA] = _alpha_from(y[IVX:IVZ + 1], atm[A_WE], atm[A_WN])  # eq. 2.2 at rail exit
             y[IAD] = 0.0
+            _set_axis(y, y[IVX], y[IVY], y[IVZ])  # the pitch model's axis: the rail's direction
             ev_code = EV_RAIL_EXIT
         elif best == SE_RAIL_STALL:
             status = ST_RAIL_STALL
@@ -332,10 +358,14 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, EV_SEGMENT, seg, y)
             while gi < GT.shape[0] and GT[gi] <= t + 1e-12:
                 if phase == PH_FREE or phase == PH_ALIGNED:
-                    phase = PH_FREE
                     atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
+                    # section 5.4.1: the gust restarts the oscillation with the angle of eq. 2.2 between the air
+                    # speed and the air speed with the gust added; the rocket noses into the gust's air speed,
+                    # from where its restoring moment turns it back
+                    _set_axis(y, y[IVX] - atm[A_WE] - GE[gi], y[IVY] - atm[A_WN] - GN[gi], y[IVZ])
                     y[IA] = _alpha_from(y[IVX:IVZ + 1], atm[A_WE] + GE[gi], atm[A_WN] + GN[gi])
                     y[IAD] = 0.0
+                    phase = PH_FREE
                 n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, EV_GUST, gi, y)
                 gi += 1
         for d in range(ndev):
@@ -346,16 +376,23 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                     phase = PH_DESCENT
                     y[IA] = 0.0
                     y[IAD] = 0.0
+                    y[IWX] = y[IWY] = y[IWZ] = 0.0
                 restart = True
                 n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, EV_DEPLOY, d, y)
-        # once the angle-of-attack oscillation has died out it stays at zero (eq. 3.47 is homogeneous):
-        # stop integrating it, so that its frequency no longer bounds the step; a gust restarts it
-        if (phase == PH_FREE and abs(y[IA]) < ALPHA_SETTLED_RAD and abs(y[IAD]) < 10.0 * ALPHA_SETTLED_RAD
-                and not stop):
-            y[IA] = 0.0
-            y[IAD] = 0.0
-            phase = PH_ALIGNED
-            restart = True
+        # once the angle-of-attack oscillation has died out the axis follows the air speed (eq. 3.47 is
+        # homogeneous): stop integrating it, so that its frequency no longer bounds the step; a gust restarts it
+        if phase == PH_FREE and not stop and p[PR_ATTITUDE] > 0.5:
+            if int(p[PR_ATTITUDE] + 0.5) == ATT_THESIS:
+                a_now, w_now = abs(y[IA]), abs(y[IAD])
+            else:
+                atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
+                a_now, w_now = _alpha_now(y, atm[A_WE], atm[A_WN])
+            if a_now < ALPHA_SETTLED_RAD and w_now < 10.0 * ALPHA_SETTLED_RAD:
+                y[IA] = 0.0
+                y[IAD] = 0.0
+                y[IWX] = y[IWY] = y[IWZ] = 0.0
+                phase = PH_ALIGNED
+                restart = True
         if restart or stop:
             if n_out < cap:
                 out_t[n_out] = t

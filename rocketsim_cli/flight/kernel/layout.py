@@ -5,8 +5,13 @@ from typing import NamedTuple
 import numpy as np
 
 # state y
-IX, IY, IZ, IVX, IVY, IVZ, IA, IAD = range(8)  # east, north, up [m]; velocities [m/s]; alpha [rad], alpha-dot
-NSTATE = 8
+# east, north, up [m]; velocities [m/s]; alpha [rad] and alpha-dot of the thesis's oscillator (eq. 3.47);
+# the body axis (a direction, ENU) and its angular velocity [rad/s] of the pitch model
+IX, IY, IZ, IVX, IVY, IVZ, IA, IAD, IBX, IBY, IBZ, IWX, IWY, IWZ = range(14)
+NSTATE = 14
+
+# attitude models (params[PR_ATTITUDE])
+ATT_NONE, ATT_THESIS, ATT_PITCH = 0, 1, 2
 
 # rocket property columns, tabulated against time per segment
 P_MASS, P_CM, P_INERTIA, P_IDOT, P_THRUST, P_MDOT, P_CNA, P_CP, P_DAMP, P_XNOZ, P_AREF = range(11)
@@ -23,7 +28,7 @@ NATM = 7
 NPARAM = 28
 
 # phases
-PH_RAIL, PH_FREE, PH_DESCENT, PH_DONE, PH_ALIGNED = 1, 2, 3, 4, 5  # ALIGNED: free flight, alpha damped out
+PH_RAIL, PH_FREE, PH_DESCENT, PH_DONE, PH_ALIGNED = 1, 2, 3, 4, 5  # ALIGNED: free flight, axis on the air speed
 
 # device triggers
 TR_APOGEE, TR_ALTITUDE, TR_DYNQ, TR_TIME, TR_MOTOR = range(5)
