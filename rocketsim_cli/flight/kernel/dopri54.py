@@ -25,10 +25,18 @@ D5, D6, D7 = 701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0, 69997
 
 @njit
 def step(P, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm,
-         rtol, atol):
+         rtol, atol, n):
     """One step from (t, y) with k[0] = f(t, y) already known. Fills ynew, k[6] = f(t+h, ynew) and the dense
-    coefficients ``cont`` (5, NSTATE). Returns the scaled error norm."""
-    n = NSTATE
+    coefficients ``cont`` (5, NSTATE). Returns the scaled error norm. Only the first ``n`` components move
+    (the attitude states rest outside the phases and models that use them): the others are carried over."""
+    for i in range(n, NSTATE):
+        ytmp[i] = y[i]
+        ynew[i] = y[i]
+        cont[0, i] = y[i]
+        cont[1, i] = 0.0
+        cont[2, i] = 0.0
+        cont[3, i] = 0.0
+        cont[4, i] = 0.0
     for i in range(n):
         ytmp[i] = y[i] + h * A21 * k[0, i]
     derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, t + C2 * h, ytmp, phase, seg, cfg, cda, k[1], diag, prop, atm)

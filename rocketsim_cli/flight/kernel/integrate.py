@@ -228,8 +228,11 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                             y[IVX] - atm[A_WE], y[IVY] - atm[A_WN], y[IVZ])
             order = 2.0
         elif hstep > 0.0:
+            n_act = IA  # positions and velocities; the attitude states of the model in use while it acts
+            if phase == PH_FREE:
+                n_act = IBX if int(p[PR_ATTITUDE] + 0.5) == ATT_THESIS else NSTATE
             err = step(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont,
-                       diag, prop, atm, rtol, atol)
+                       diag, prop, atm, rtol, atol, n_act)
             order = 5.0
         else:
             err = 0.0
