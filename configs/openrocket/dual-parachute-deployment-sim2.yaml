@@ -42,7 +42,7 @@ rocket:
       inner_diameter: 0.008
       count: 2
       position: 0.8001
-      mass: 0.002
+      mass: 0.000826590098
     point_masses:
     - name: Tube coupler
       mass: 0.075133513

@@ -36,7 +36,7 @@ rocket:
       inner_diameter: 0.008
       count: 2
       position: 0.06604
-      mass: 0.002
+      mass: 0.000826590098
     point_masses:
     - name: Centering Ring
       mass: 0.012160698
@@ -46,6 +46,9 @@ rocket:
       position: 0.0254
     - name: Tube Coupler
       mass: 0.036090396
+      position: 0.0
+    - name: Tube Coupler
+      mass: 0.05945756
       position: 0.0
     - name: Centering Ring
       mass: 0.012160698
@@ -62,6 +65,9 @@ rocket:
     - name: Bulkhead
       mass: 0.02498855
       position: 0.17541875
+    - name: Bulkhead
+      mass: 0.024099576
+      position: 0.17033875
     - name: Booster Chute
       mass: 0.024993641
       position: 0.2667
@@ -203,7 +209,7 @@ rocket:
       inner_diameter: 0.008
       count: 2
       position: 0.5207
-      mass: 0.002
+      mass: 0.000826590098
     point_masses:
     - name: Tube Coupler
       mass: 0.027380673

@@ -330,23 +330,41 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
                     motor = _motor(s, mm, configid, rel, own, w, out, stage_name)
                 elif mm is not None:
                     _second_mount(s, mm, configid, rel, own, w, out, stage_name)
-                inner_prev = 0.0
-                for inner in (s.find("subcomponents") or []):
-                    inner_own = _own_length(inner)
-                    inner_front = _place(inner, own, inner_own, inner_prev)
-                    if isinstance(inner_front, tuple):
-                        inner_front = 0.0
-                    inner_prev = inner_front + inner_own
-                    mi = _internal_mass(inner, _f(s, "outerradius", tube_inner) - _f(s, "thickness", 0.0005), 0.0)
-                    if mi > 0:
-                        point_masses.append({"name": (inner.findtext("name") or inner.tag).strip(),
-                                             "mass": round(mi, 9),
-                                             "position": max(rel + inner_front + inner_own / 2, 0.0)})
-                    imm = inner.find("motormount")  # a motor tube inside a coupler
-                    if imm is not None and motor is None:
-                        motor = _motor(inner, imm, configid, rel + inner_front, inner_own, w, out, stage_name)
-                    elif imm is not None:
-                        _second_mount(inner, imm, configid, rel + inner_front, inner_own, w, out, stage_name)
+                # parts inside this one (a bulkhead in a coupler, a coupler in a coupler, a motor tube in a
+                # coupler), at any depth
+                stack = [(s, rel, own, _f(s, "outerradius", tube_inner) - _f(s, "thickness", 0.0005))]
+                while stack:
+                    host, host_rel, host_len, host_inner = stack.pop()
+                    inner_prev = 0.0
+                    for inner in (host.find("subcomponents") or []):
+                        inner_own = _own_length(inner)
+                        inner_front = _place(inner, host_len, inner_own, inner_prev)
+                        if isinstance(inner_front, tuple):
+                            inner_front = 0.0
+                        inner_prev = inner_front + inner_own
+                        at = host_rel + inner_front
+                        if inner.tag in ("parachute", "streamer"):
+                            if k > 0:
+                                dev = _recovery(inner, configid, w)
+                                point_masses.append({"name": dev["name"], "mass": dev["mass"],
+                                                     "position": max(at + inner_own / 2, 0.0)})
+                            else:
+                                recovery.append(_recovery(inner, configid, w))
+                                recovery[-1]["position"] = round(max(at + inner_own / 2, 0.0), 6)
+                            continue
+                        if inner.tag not in INTERNAL_MASS + ("shockcord",):
+                            continue
+                        mi = _internal_mass(inner, host_inner, 0.0)
+                        if mi > 0:
+                            point_masses.append({"name": (inner.findtext("name") or inner.tag).strip(),
+                                                 "mass": round(mi, 9), "position": max(at + inner_own / 2, 0.0)})
+                        imm = inner.find("motormount")  # a motor tube inside a coupler
+                        if imm is not None and motor is None:
+                            motor = _motor(inner, imm, configid, at, inner_own, w, out, stage_name)
+                        elif imm is not None:
+                            _second_mount(inner, imm, configid, at, inner_own, w, out, stage_name)
+                        stack.append((inner, at, inner_own,
+                                      _f(inner, "outerradius", host_inner) - _f(inner, "thickness", 0.0005)))
             elif s.tag == "tubefinset" and "tube_fins" not in out:
                 out["tube_fins"] = _tube_fins(s, rel, body_radius, w, stage_name)
             elif s.tag == "parallelstage" and "_boosters" not in out:
@@ -614,7 +632,10 @@ def _lug(s, rel, body_radius):
         ro = _f(s, "outerdiameter", 0.01) / 2
         ri = _f(s, "innerdiameter", 0.006) / 2
         length = _f(s, "height", 0.008) or 0.008
-        mass = _f(s, "overridemass", None) or 0.002
+        # a button is a base and a flange of the outer diameter around a neck of the inner one
+        base, flange = _f(s, "baseheight", 0.002) or 0.0, _f(s, "flangeheight", 0.002) or 0.0
+        volume = math.pi * (ro**2 * (base + flange) + ri**2 * max(length - base - flange, 0.0))
+        mass = _f(s, "overridemass", None) or _density(s) * volume
     else:
         ro = _f(s, "radius", 0.0035)
         ri = ro - _f(s, "thickness", 0.0005)

@@ -85,3 +85,23 @@ def test_the_two_stage_design_flies_with_recovered_motors(i):
     # measured 2026-12-13: apogee +4.8 % / +3.9 %, flight time +4.4 % / +3.3 %
     assert res.summary["apogee_m"] == pytest.approx(float(fd["maxaltitude"]), rel=0.07)
     assert res.summary["landing_time_s"] == pytest.approx(float(fd["flighttime"]), rel=0.07)
+
+
+def test_parts_nested_at_any_depth_count():
+    # Two stage high power rocket: bulkheads inside couplers inside the switch band, and in the booster a
+    # coupler inside a coupler inside the inner tube (59.5 g: 0.1397 m of 3.2 mm wall at 603.3 kg/m^3)
+    import math
+
+    from rocketsim_cli.flight.build_rocket import build_assembly
+
+    path = DATA / "two-stage-high-power.ork"
+    imp = import_ork(path, 0)
+    booster = imp.config["rocket"]["stages"][0]
+    nested = math.pi * (0.0365506**2 - (0.0365506 - 0.0032131) ** 2) * 0.1397 * 603.3
+    assert any(pm["mass"] == pytest.approx(nested, rel=1e-6) for pm in booster["point_masses"])
+    sustainer = imp.config["rocket"]["stages"][1]
+    assert sum(pm["name"] == "Bulkhead" for pm in sustainer["point_masses"]) == 6  # four in the switch band
+    seg = build_assembly(validate(RawDocument(imp.config, {}, path))).segments[0]
+    # OpenRocket's stored lift-off mass 2.574 kg; measured 2026-12-13: -1.2 % (it was -4.4 % with only one
+    # level of nesting; the 30 g left are not found: the file has no overrides and no per-part masses stored)
+    assert seg.mass[0] == pytest.approx(2.574, rel=0.015)
