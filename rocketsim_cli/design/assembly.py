@@ -338,8 +338,9 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
         for pm in st.point_masses:
             pieces.append(Piece(f"{names[k]} {pm.name}", k, "structure", pm.mass, x_top + pm.position, pm.inertia,
                                 x_top=x_top + pm.position, x_bottom=x_top + pm.position))
-        if st.motor is None and k == 0:
-            raise DesignError(f"{names[k]} has no motor: the first stage needs one to lift off")
+        if st.motor is None and k == 0 and (st.separates or all(s.motor is None for s in stages[1:])):
+            raise DesignError(f"{names[k]} has no motor: the first stage needs one to lift off, or, flown "
+                              "unpowered, `separates: false` and a motor in the stage above")
 
     for dev in rocket.recovery:
         if dev.mass > 0:
@@ -367,8 +368,8 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
     motor_ejection = None
     last_burnout = 0.0
     for k, st in enumerate(stages):
-        if st.motor is None:  # an unpowered upper stage (payload section)
-            if k < n - 1:
+        if st.motor is None:  # an unpowered stage: a payload section, or a stage flown without its motor
+            if k < n - 1 and st.separates:
                 d = st.delays
                 tb = t_ign
                 events.append(Event(tb + d.body, f"{names[k]} body dropped", "drop_body", k))
@@ -403,9 +404,10 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
         if k < n - 1:
             t_body = tb + d.body
             t_conn = t_body + d.connector
-            events.append(Event(t_body, f"{names[k]} body dropped", "drop_body", k))
-            if st.connector is not None:
-                events.append(Event(t_conn, f"{names[k]} connector dropped", "drop_connector", k))
+            if st.separates:
+                events.append(Event(t_body, f"{names[k]} body dropped", "drop_body", k))
+                if st.connector is not None:
+                    events.append(Event(t_conn, f"{names[k]} connector dropped", "drop_connector", k))
             t_ign = t_conn + d.next_ignition
         else:
             if tables.ejection_time_s is not None:

@@ -185,6 +185,15 @@ def import_ork(path: str | Path, simulation: int | None = None) -> Imported:
             w.warn(f"{tag} elements are not represented: their structure, mass, drag and lift are left out"
                    + (" (motors in pods fly as clusters, see above)" if tag == "podset" else ", and their motors"))
     stages_out.reverse()  # rocketsim lists stages in firing order
+    if stages_out and not stages_out[-1].get("motor"):
+        # OpenRocket opens an "ejection" device at its stage's motor's ejection charge: without a motor in the
+        # top stage it never opens
+        for dev in [r for r in recovery if r["deploy"]["at"] == "motor_delay"]:
+            recovery.remove(dev)
+            stages_out[-1].setdefault("point_masses", []).append(
+                {"name": dev["name"], "mass": dev["mass"], "position": dev.get("position", 0.0)})
+            w.warn(f"{dev['name']} deploys at the ejection charge of the top stage's motor, which this "
+                   f"configuration leaves out: it never opens and is carried as {dev['mass'] * 1000:.1f} g")
     if chosen is not None:
         _motors_from_stored_data(stages_out, root, chosen, w)
     # the boundary layer running from the nose tip and a forebody's pressure drag are the physics OpenRocket
@@ -390,7 +399,17 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
     motor = _pod_motors(st, configid, w, out, stage_name, body_radius, motor)
     if motor is not None:
         out["motor"] = motor
-    elif k == n - 1:
+    sep_event = (st.findtext("separationevent") or "").strip()
+    for sc in st.findall("separationconfiguration"):
+        if sc.get("configid") == configid:
+            sep_event = (sc.findtext("separationevent") or sep_event).strip()
+    if k > 0 and (sep_event == "never" or motor is None):
+        # OpenRocket separates a stage at an event of its own motor (or never): without one, or switched off,
+        # it stays on for the whole flight
+        out["separates"] = False
+        w.warn(f"{stage_name}: never separates in this configuration "
+               f"({'separation off' if sep_event == 'never' else 'no motor of its own'}): carried to the ground")
+    if motor is None and k == n - 1 and sep_event != "never":
         raise ConfigError([ConfigIssue(w.source, None, None, f"stage {stage_name}",
                                        "a motor in the bottom stage for the chosen configuration", "none")])
     sep = st.find("separationdelay")

@@ -9,7 +9,6 @@ import yaml
 
 from rocketsim_cli.config.issues import validate
 from rocketsim_cli.config.loader import RawDocument
-from rocketsim_cli.errors import ConfigError
 from rocketsim_cli.io.openrocket import import_ork
 from tests.conftest import ROOT
 
@@ -24,13 +23,26 @@ def test_every_example_design_imports_and_validates(path):
     cfg = validate(RawDocument(imp.config, {}, path))
     assert cfg.expect["apogee_m"].reference
     for i in range(len(imp.simulations)):
-        if (path.stem, i) == ("pods-powered-recovery", 2):
-            # "Sustainer Only": the booster flies unpowered below a sustainer lit at launch; a bottom stage
-            # without a motor is refused with a message, not flown wrong
-            with pytest.raises(ConfigError, match="a motor in the bottom stage"):
-                import_ork(path, i)
-            continue
         validate(RawDocument(import_ork(path, i).config, {}, path))
+
+
+def test_a_stage_flown_unpowered_or_with_its_separation_off_stays_on():
+    from rocketsim_cli.flight.build_rocket import build_assembly
+
+    path = DATA / "pods-powered-recovery.ork"
+    # "Sustainer Only": the booster has no motor and its separation is off: the sustainer, lit at launch,
+    # carries it to the ground
+    imp = import_ork(path, 2)
+    booster, sustainer = imp.config["rocket"]["stages"]
+    assert "motor" not in booster and booster["separates"] is False and sustainer["motor"]
+    asm = build_assembly(validate(RawDocument(imp.config, {}, path)))
+    assert not any(e.kind.startswith("drop") for e in asm.events)
+    assert [e.time_s for e in asm.events if e.kind == "ignition"] == [0.0]
+    # "BoosterOnly": no sustainer motor, so its chute (opened by that motor's ejection charge) never opens
+    imp = import_ork(path, 3)
+    assert not any(r["deploy"]["at"] == "motor_delay" for r in imp.config["rocket"]["recovery"])
+    assert any("never opens" in w for w in imp.warnings)
+    validate(RawDocument(imp.config, {}, path))
 
 
 def test_simple_design_maps_components_conditions_and_results():
@@ -199,16 +211,23 @@ def test_tube_fins_are_imported_as_tube_fins():
     validate(RawDocument(imp.config, {}, DATA / "tube-fin-rocket.ork"))
 
 
-def test_import_all_writes_what_it_can_and_names_what_it_cannot(tmp_path):
+def test_import_all_writes_every_simulation_and_names_what_it_cannot(tmp_path):
     import subprocess
     import sys
 
     r = subprocess.run([sys.executable, "-m", "rocketsim_cli", "import", str(DATA / "pods-powered-recovery.ork"),
                         "--all", "-o", str(tmp_path)], capture_output=True, text=True, cwd=ROOT, timeout=300)
-    assert r.returncode == 2
-    assert sorted(p.name for p in tmp_path.glob("*.yaml")) == [f"pods-powered-recovery-sim{i}.yaml" for i in (0, 1, 3)]
-    assert "simulation 2 (Sustainer Only [Turn Off Booster]) not written" in r.stderr
+    assert r.returncode == 0, r.stderr
+    assert sorted(p.name for p in tmp_path.glob("*.yaml")) == [f"pods-powered-recovery-sim{i}.yaml" for i in range(4)]
     assert "Traceback" not in r.stderr
+    # a file that cannot be imported is named, with exit status 2
+    bad = tmp_path / "bad.ork"
+    bad.write_text("<openrocket><rocket><subcomponents><stage><name>S</name></stage></subcomponents></rocket>"
+                   "<simulations><simulation><name>x</name><conditions><configid>c</configid></conditions>"
+                   "</simulation></simulations></openrocket>")
+    r = subprocess.run([sys.executable, "-m", "rocketsim_cli", "import", str(bad), "--all", "-o", str(tmp_path / "o")],
+                       capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert r.returncode == 2 and "Traceback" not in r.stderr and "not written" in r.stderr
 
 
 def test_fin_sets_of_one_planform_are_merged_and_others_kept():

@@ -210,6 +210,9 @@ class Stage(Model):
     cluster: Cluster | None = Field(None, description="more motors around the core motor")
     delays: Delays = Field(default_factory=Delays, description="burnout -> body drop -> connector drop -> next "
                                                               "ignition (thesis Fig. 5.7)")
+    separates: bool = Field(True, description="false: the stage stays on for the whole flight (a stage flown "
+                                              "unpowered, or a separation switched off); the next stage still "
+                                              "ignites after the delays")
     launch_lugs: list[LaunchLug] = Field(default_factory=list, description="launch lugs or rail buttons")
     point_masses: list[PointMass] = Field(default_factory=list, description="payload, avionics, ballast")
     override: MassOverride | None = Field(None, description="measured mass/CM (from the stage top)/inertia of the "
