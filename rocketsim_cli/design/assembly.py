@@ -417,7 +417,7 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
 
     if rocket.boosters is not None:
         b = rocket.boosters
-        label, tables = resolve_motor(b.motor)
+        label, tables = resolve_motor(b.motor) if b.motor is not None else ("", None)
         r_axis = b.radial_distance or (stages[0].body.outer_diameter / 2 + b.diameter / 2)
         x_b = body_tops[0] + b.position
         mass = b.mass * b.count
@@ -426,15 +426,27 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
                                      wetted_area=b.count * math.pi * b.diameter * b.length,
                                      pressure_area=b.count * math.pi * b.diameter**2 / 4 if b.nose_length > 0 else 0,
                                      half_angle_deg=math.degrees(math.atan(b.diameter / 2 / b.nose_length))
-                                     if b.nose_length > 0 else 0.0)
+                                     if b.nose_length > 0 else 0.0,
+                                     count=b.count, frontal_area=b.count * math.pi * b.diameter**2 / 4)
+        drag = [comp]
+        if b.fins is not None:
+            f = b.fins
+            n_f = f.count * b.count
+            drag.append(dragmod.DragComponent(
+                "fins", "booster fins", length=0.5 * (f.root_chord + f.tip_chord),
+                wetted_area=n_f * 0.5 * (f.root_chord + f.tip_chord) * f.span, thickness=f.thickness,
+                root_chord=f.root_chord, body_radius=b.diameter / 2, count=n_f, roughness=f.roughness, edges=f.edges,
+                frontal_area=n_f * f.span * f.thickness, sweep_cos2=f.span**2 / (f.span**2 + f.sweep_length**2)))
         pieces.append(Piece("boosters", -1, "booster", mass, x_b + b.length / 2, inertia,
-                            cna_area=b.count * b.cna * math.pi * ref_diameter_nose**2 / 4, cp=x_b + b.cp, drag=[comp],
+                            cna_area=b.count * b.cna * math.pi * ref_diameter_nose**2 / 4, cp=x_b + b.cp, drag=drag,
                             x_top=x_b, x_bottom=x_b + b.length))
-        mpb = MotorPlacement(f"{label} booster x{b.count}", -1, b.count, tables,
-                             x_b + b.length - tables.length_m, 0.0, r_axis)
-        motors.append(mpb)
-        events.append(Event(mpb.burnout_s, "boosters burnout", "burnout"))
-        events.append(Event(mpb.burnout_s + b.drop_delay, "boosters dropped", "drop_boosters"))
+        if tables is not None:
+            mpb = MotorPlacement(f"{label} booster x{b.count}", -1, b.count, tables,
+                                 x_b + b.length - tables.length_m, 0.0, r_axis)
+            motors.append(mpb)
+            events.append(Event(mpb.burnout_s, "boosters burnout", "burnout"))
+            if b.separates:
+                events.append(Event(mpb.burnout_s + b.drop_delay, "boosters dropped", "drop_boosters"))
     if motor_ejection is not None:
         events.append(Event(motor_ejection, "motor ejection charge", "ejection"))
     events.sort(key=lambda e: (e.time_s, e.kind != "burnout"))

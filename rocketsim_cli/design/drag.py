@@ -213,6 +213,10 @@ def _incompressible_parts(model: DragModel, mach, re_unit):
         press = press + term_p
         if c.kind in ("nose", "body", "connector", "boattail"):
             fore_body = fore_body + term_f + term_p
+        if c.kind == "booster" and c.count > 0 and c.frontal_area > 0:
+            # each booster's own blunt base, eq. 4.57 on its fore-body drag: 0.029 (A_b/S)^1.5 / sqrt(CD_fb)
+            a1 = c.frontal_area / c.count / s
+            press = press + c.count * 0.029 * a1**1.5 / np.sqrt(np.maximum((term_f + term_p) / c.count, 1e-4))
         if c.kind == "nose":
             wave_angle, wave_area = c.half_angle_deg, c.pressure_area
     base = 0.029 * (model.base_diameter / model.reference_diameter) ** 3 / np.sqrt(np.maximum(fore_body, 1e-4))

@@ -173,13 +173,16 @@ def import_ork(path: str | Path, simulation: int | None = None) -> Imported:
         boosters = st_out.pop("_boosters", None)
         if boosters is None:
             continue
-        if st_out is bottom and boosters.get("motor"):
+        if st_out is bottom and boosters:
             booster_cfg = boosters
+            fate = (f"{boosters['motor']['name']}, " if boosters.get("motor") else "unpowered, ") + (
+                f"dropped {boosters['drop_delay']:g} s after burnout" if boosters.get("separates", True)
+                else "carried the whole flight")
             w.warn(f"{st_out['name']}: its {boosters['count']} parallel boosters fly as external boosters "
-                   f"({boosters['motor']['name']}, dropped {boosters['drop_delay']:g} s after burnout); their "
-                   f"CNa and CP from Barrowman on their nose and fins, their drag as bodies of their size")
+                   f"({fate}); their CNa and CP from Barrowman on their nose and fins, their drag as bodies of "
+                   f"their size")
         else:
-            w.warn(f"{st_out['name']}: parallel boosters are represented only on the bottom stage, with a motor")
+            w.warn(f"{st_out['name']}: parallel boosters are represented only on the bottom stage")
     for tag in ("podset", "boosterset") + (() if booster_cfg else ("parallelstage",)):
         if rocket.find(f".//{tag}") is not None:
             w.warn(f"{tag} elements are not represented: their structure, mass, drag and lift are left out"
@@ -608,15 +611,27 @@ def _parallel_boosters(ps, rel, configid, core_radius, w, stage_name):
         cna += cna_f
         cp_moment += cna_f * (nose_len + f["position"] + finmod.barrowman_cp(g4))
         mass += f["density"] * f["thickness"] * g4.area * f["count"]
-    if motor is None:
-        return {}
-    _bare(motor)
     event = (ps.findtext("separationevent") or "burnout").strip()
+    for sc in ps.findall("separationconfiguration"):
+        if sc.get("configid") == configid:
+            event = (sc.findtext("separationevent") or event).strip()
     drop = _f(ps, "separationdelay", 0.0) or 0.0
-    if event == "ejection":
-        drop += motor.get("delay", 0.0) or 0.0
+    extra = {}
+    if motor is None or event == "never":
+        extra["separates"] = False  # OpenRocket separates them at an event of their own motor, or never
+    if motor is not None:
+        _bare(motor)
+        extra["motor"] = motor
+        if event == "ejection":
+            drop += motor.get("delay", 0.0) or 0.0
+    if fin_sets:
+        big = max(fin_sets, key=lambda f: f["root_chord"] * f["span"] * f["count"])
+        extra["fins"] = {"count": sum(f["count"] for f in fin_sets if f["root_chord"] == big["root_chord"]
+                                      and f["span"] == big["span"]) or big["count"],
+                         **{k: big[k] for k in ("root_chord", "tip_chord", "span", "thickness", "sweep_length")},
+                         "edges": big.get("edges", "thin"), "roughness": big.get("roughness", 0.0)}
     offset = _f(ps, "radiusoffset", 0.0) or 0.0
-    return {"count": max(int(_f(ps, "instancecount", 2) or 2), 2), "motor": motor, "position": round(max(rel, 0.0), 6),
+    return {"count": max(int(_f(ps, "instancecount", 2) or 2), 2), **extra, "position": round(max(rel, 0.0), 6),
             "length": round(nose_len + tube_len, 6), "diameter": round(2 * r, 6), "nose_length": round(nose_len, 6),
             "radial_distance": round(core_radius + r + offset, 6), "mass": round(mass, 9),
             "cna": round(cna, 6), "cp": round(cp_moment / cna if cna else (nose_len + tube_len) / 2, 6),

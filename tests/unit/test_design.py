@@ -351,3 +351,18 @@ def test_tube_fins_lift_like_flat_fins_of_their_extent(tmp_path):
     assert tube.cna_area == pytest.approx(cna * math.pi * 0.025**2 / 4, rel=1e-12)
     assert tube.cp == pytest.approx(0.10 + 0.40 - 0.075 + finmod.barrowman_cp(g), rel=1e-12)
     assert [c.kind for c in tube.drag] == ["tube_fins"]
+
+
+def test_each_booster_carries_the_base_drag_of_eq_4_57_on_its_own_fore_body():
+    s = math.pi * 0.05**2 / 4
+    d1 = 0.03
+    boost = dragmod.DragComponent("booster", "boosters", length=0.4, wetted_area=2 * math.pi * d1 * 0.4,
+                                  count=2, frontal_area=2 * math.pi * d1**2 / 4, roughness=0.0)
+    bare = dataclasses.replace(boost, frontal_area=0.0)
+    m, r = np.array([0.2]), np.array([2e6])
+    with_base = dragmod.DragModel(components=[boost], reference_area=s, reference_diameter=0.05, base_diameter=0.0)
+    without = dragmod.DragModel(components=[bare], reference_area=s, reference_diameter=0.05, base_diameter=0.0)
+    fric, p1 = (v[0] for v in dragmod._incompressible_parts(with_base, m, r)[:2])
+    p0 = dragmod._incompressible_parts(without, m, r)[1][0]
+    a1 = math.pi * d1**2 / 4 / s
+    assert p1 - p0 == pytest.approx(2 * 0.029 * a1**1.5 / math.sqrt(fric / 2), rel=1e-9)

@@ -267,3 +267,23 @@ def test_a_parallel_stage_becomes_external_boosters():
 
     asm = build_assembly(cfg)
     assert any(e.kind == "drop_boosters" for e in asm.events)
+
+
+def test_unpowered_parallel_boosters_stay_on_and_carry_their_drag():
+    from rocketsim_cli.flight.build import build_flight_model
+    from rocketsim_cli.flight.build_rocket import build_assembly
+    from rocketsim_cli.flight.solve import solve
+
+    path = DATA / "parallel-booster-staging.ork"
+    imp = import_ork(path, 1)  # the core's I115W alone: the two boosters fly along unpowered
+    b = imp.config["rocket"]["boosters"]
+    assert "motor" not in b and b["separates"] is False
+    assert b["fins"]["count"] >= 1 and b["fins"]["edges"] == "square"
+    cfg = validate(RawDocument(imp.config, {}, path))
+    asm = build_assembly(cfg)
+    assert not any(e.kind == "drop_boosters" for e in asm.events)
+    # their fins' friction and edges and their own blunt bases are in the drag: without them the coast CD was
+    # 1.15 against OpenRocket's 1.61 and the flight +23 %; measured 2026-12-13: -2.0 %
+    res = solve(build_flight_model(cfg))
+    stored = float(imp.simulations[1]["flightdata"]["maxaltitude"])
+    assert res.summary["apogee_m"] == pytest.approx(stored, rel=0.05)

@@ -224,11 +224,25 @@ class Stage(Model):
         return {"name": v} if isinstance(v, str) else v
 
 
+class BoosterFins(Model):
+    """The fins of one external booster, for their drag (their lift is in the booster's cna and cp)."""
+
+    count: int = Field(ge=1, le=8, description="fins on one booster")
+    root_chord: Length = Field(gt=0, description="root chord [m]")
+    tip_chord: Length = Field(0.0, ge=0, description="tip chord [m]")
+    span: Length = Field(gt=0, description="span from the booster body [m]")
+    thickness: Length = Field(gt=0, description="fin thickness [m]")
+    sweep_length: Length = Field(0.0, ge=0, description="leading-edge sweep distance [m]")
+    edges: Literal["thin", "square", "rounded", "airfoil"] = Field("thin", description="edge profile (see fins)")
+    roughness: Length = Field(0.0, ge=0, description=ROUGHNESS_DOC)
+
+
 class Boosters(Model):
     """External boosters around the first stage, dropped after their delay (thesis 5.2)."""
 
     count: int = Field(ge=2, le=8, description="number of identical boosters")
-    motor: MotorRef | str = Field(description="the motor of each booster")
+    motor: MotorRef | str | None = Field(None, description="the motor of each booster; none: unpowered boosters, "
+                                                           "carried the whole flight")
     position: Length = Field(ge=0, description="distance from the top of the first stage body to the booster top [m]")
     length: Length = Field(gt=0, description="booster length including its nose [m]")
     diameter: Length = Field(gt=0, description="booster body diameter [m]")
@@ -239,6 +253,9 @@ class Boosters(Model):
     cna: float = Field(description="normal-force slope of one booster structure, on the rocket reference area")
     cp: Length = Field(description="CP of one booster from its top [m]")
     drop_delay: Time = Field(0.0, ge=0, description="burnout -> drop [s]")
+    fins: BoosterFins | None = Field(None, description="the fins of one booster, for their drag")
+    separates: bool = Field(True, description="false: the boosters stay on for the whole flight (always so "
+                                              "without a motor)")
 
     @field_validator("motor", mode="before")
     @classmethod
