@@ -58,7 +58,7 @@ rocket:
       mass: 0.005928185
       position: 0.5675
     - name: Engine block
-      mass: 0.000865195
+      mass: 0.000480664
       position: 0.5345
     - name: Centering ring
       mass: 0.002573153

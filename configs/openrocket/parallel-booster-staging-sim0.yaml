@@ -347,7 +347,7 @@ rocket:
     diameter: 0.033655
     nose_length: 0.04445
     radial_distance: 0.045529
-    mass: 0.039988424
+    mass: 0.038837069
     cna: 4.092832
     cp: 0.107223
     drop_delay: 0.0

@@ -59,7 +59,7 @@ rocket:
       mass: 0.001482046
       position: 0.2675
     - name: Engine block
-      mass: 0.000865195
+      mass: 0.000480664
       position: 0.2345
     motor:
       name: Estes C6

@@ -129,7 +129,7 @@ rocket:
       mass: 0.001482046
       position: 0.2625
     - name: Engine block
-      mass: 0.000865195
+      mass: 0.000480664
       position: 0.2295
     - name: Centering ring
       mass: 0.000179448

@@ -173,7 +173,9 @@ def nose_piece(nose, body_diameter: float, stage: int, ref_diameter: float) -> P
     area = math.pi * r * r
     eps = nosemod.half_angle_deg(L, r)
     comp = dragmod.DragComponent("nose", "nose", length=L, wetted_area=nosemod.wetted_area(nose.shape, L, r),
-                                 pressure_area=area, half_angle_deg=eps, roughness=nose.roughness)
+                                 pressure_area=area, half_angle_deg=eps, roughness=nose.roughness,
+                                 joint_angle_deg=eps if nose.shape == "conical" else 0.0,
+                                 cd_override=nose.override.cd if nose.override is not None else None)
     return Piece("nose", stage, "nose", mass, xc, inertia, cna_area=nosemod.NOSE_CNA * area,  # eq. 4.42
                  cp=nosemod.barrowman_cp(nose.shape, L, r), drag=[comp], diameter=d, x_top=0.0, x_bottom=L, aft_diameter=d)
 
@@ -190,7 +192,8 @@ def transition_piece(tr, x_top: float, stage: int, name: str, group: str) -> Pie
     kind = "connector" if da >= df else "boattail"
     comp = dragmod.DragComponent(kind, name, length=L, wetted_area=trmod.wetted_area(L, df, da),
                                  pressure_area=max(math.pi / 4 * (da * da - df * df), 0.0),
-                                 half_angle_deg=math.degrees(math.atan(abs(da - df) / 2 / L)), roughness=tr.roughness)
+                                 half_angle_deg=math.degrees(math.atan(abs(da - df) / 2 / L)), roughness=tr.roughness,
+                                 cd_override=tr.override.cd if tr.override is not None else None)
     return Piece(name, stage, group, mass, x_top + xc, inertia, cna_area=cna_area, cp=x_top + cp, drag=[comp],
                  diameter=max(df, da), x_top=x_top, x_bottom=x_top + L, aft_diameter=da)
 
@@ -202,7 +205,8 @@ def body_piece(body, x_top: float, stage: int, name: str) -> Piece:
     mass = body.mass if body.mass is not None else (body.density or DEFAULT_BODY_DENSITY) * math.pi * (ro**2 - ri**2) * L
     inertia = mass * (3 * (ro**2 + ri**2) + L**2) / 12  # eq. 4.34
     mass, xc, inertia = _override(mass, L / 2, inertia, body.override)  # eq. 4.14
-    comp = dragmod.DragComponent("body", name, length=L, wetted_area=2 * math.pi * ro * L, roughness=body.roughness)
+    comp = dragmod.DragComponent("body", name, length=L, wetted_area=2 * math.pi * ro * L, roughness=body.roughness,
+                                 cd_override=body.override.cd if body.override is not None else None)
     return Piece(name, stage, "structure", mass, x_top + xc, inertia, drag=[comp], diameter=2 * ro,
                  x_top=x_top, x_bottom=x_top + L, aft_diameter=2 * ro)
 
@@ -241,7 +245,8 @@ def fin_piece(fins, body, x_body_top: float, stage: int, name: str, ref_diameter
                                  thickness=fins.thickness, root_chord=fins.root_chord, body_radius=r_body,
                                  count=g.count, roughness=fins.roughness, edges=fins.edges,
                                  frontal_area=g.count * fins.span * fins.thickness,
-                                 sweep_cos2=fins.span**2 / (fins.span**2 + g.sweep**2))
+                                 sweep_cos2=fins.span**2 / (fins.span**2 + g.sweep**2),
+                                 cd_override=fins.override.cd if fins.override is not None else None)
     return Piece(name, stage, "structure", mass, x_le + xbar, inertia,
                  cna_area=cna * math.pi * ref_diameter**2 / 4, cp=x_le + finmod.barrowman_cp(g), drag=[comp],
                  diameter=0.0, x_top=x_le, x_bottom=x_le + fins.root_chord)
@@ -361,6 +366,10 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
         for p in group:
             p.mass, p.cm, p.inertia = 0.0, xc_new, 0.0
         group[0].mass, group[0].inertia = m_new, i_new
+        if ov.cd is not None:  # the whole stage's drag: one value on its first part, nothing on the others
+            stage_parts = [p for p in pieces if p.stage == k and p.drag]
+            for j, p in enumerate(stage_parts):
+                p.drag = [replace(c, cd_override=ov.cd if (j == 0 and i == 0) else 0.0) for i, c in enumerate(p.drag)]
 
     # timeline: ignitions, burnouts, drops (Fig. 5.7)
     events: list[Event] = []

@@ -22,6 +22,8 @@ Two choices go beyond the thesis, each a physical correction for rockets the the
   0.233 at a zero half-angle is the cone's own base drag, which eq. 4.57 already counts for a nose on a
   body. A forebody joined to a cylinder has the subsonic pressure drag 0.8 sin^2(eps) (Hoerner, Fluid-
   Dynamic Drag, ch. 3; the value OpenRocket documents), zero for a slender nose as experiments show.
+  eps there is the angle at the joint: a cone's half-angle, zero for the tangent shapes (ogive, parabola,
+  ellipse, Haack, Von Karman), whose subsonic pressure recovers over the smooth shoulder.
 Compressibility: Prandtl-Glauert (4.64) on the pressure-type terms below Mach 0.7 and above 1.2, nose wave
 drag 4.65 above Mach 1, and between 0.7 and 1 a cubic matching value and slope of both sides (section 5.6).
 Induced drag (4.55) depends on the angle of attack and is returned as a factor k with CD_ind = k alpha^2.
@@ -58,6 +60,8 @@ class DragComponent:
     edges: str = "thin"  # fins: thin | square | rounded | airfoil
     sweep_cos2: float = 1.0  # fins: cos^2 of the leading-edge sweep
     x_start: float = 0.0  # fore end behind the nose tip [m] (running friction length)
+    joint_angle_deg: float | None = None  # noses: slope angle at the base (None: half_angle_deg, a cone)
+    cd_override: float | None = None  # replaces this component's drag, on the reference area
 
 
 @dataclass
@@ -70,6 +74,10 @@ class DragModel:
     fin_sets: list = field(default_factory=list)  # (CNa on the reference area, planform of the set, aspect ratio)
     friction_length: str = "part"  # part (eq. 4.59, the thesis) | running (from the nose tip)
     nose_pressure: str = "cone"  # cone (eq. 4.52) | forebody (0.8 sin^2 eps)
+
+    @property
+    def override_cd(self) -> float:
+        return sum(c.cd_override for c in self.components if c.cd_override is not None)
 
 
 BODY_KINDS = ("nose", "body", "connector", "boattail")
@@ -121,6 +129,8 @@ def fin_edge_cd(model: DragModel, mach):
     """Pressure drag of the fins' leading and trailing edges on the reference area (module docstring)."""
     out = np.zeros(np.shape(mach))
     for c in model.components:
+        if c.cd_override is not None:
+            continue
         if c.kind == "tube_fins":  # the tubes' annuli: a blunt face and a blunt base each
             out = out + (stagnation_cd(mach) + blunt_base_cd(mach)) * c.frontal_area / model.reference_area
             continue
@@ -177,6 +187,8 @@ def _incompressible_parts(model: DragModel, mach, re_unit):
     wave_area = 0.0
     factors = (_turb_factor(mach), _lam_factor(mach))
     for c in model.components:
+        if c.cd_override is not None:  # a measured or given CD stands for the part (_branch adds it)
+            continue
         if c.kind == "fins":
             chord = c.length
             cf = skin_friction(re_unit * chord, mach, model.transition_reynolds, c.roughness / chord, factors)
@@ -207,7 +219,11 @@ def _incompressible_parts(model: DragModel, mach, re_unit):
         term_f = cf * c.wetted_area / s
         term_p = 0.0
         if c.kind in ("nose", "connector", "booster") and c.pressure_area > 0:
-            cdp = (pressure_cd_forebody if model.nose_pressure == "forebody" else pressure_cd_cone)(c.half_angle_deg)
+            if model.nose_pressure == "forebody":
+                joint = c.half_angle_deg if c.joint_angle_deg is None else c.joint_angle_deg
+                cdp = pressure_cd_forebody(joint)
+            else:
+                cdp = pressure_cd_cone(c.half_angle_deg)
             term_p = cdp * c.pressure_area / s  # eq. 4.52, 4.53
         fric = fric + term_f
         press = press + term_p
@@ -226,7 +242,7 @@ def _incompressible_parts(model: DragModel, mach, re_unit):
 
 def _branch(model, mach, re_unit, supersonic: bool):
     fric, press, wave_angle, wave_area = _incompressible_parts(model, mach, re_unit)
-    edges = fin_edge_cd(model, mach)
+    edges = fin_edge_cd(model, mach) + model.override_cd
     if not supersonic:
         return fric + press / np.sqrt(1 - np.minimum(mach, 0.7) ** 2) + edges  # eq. 4.64
     pg = 1 / np.sqrt(np.maximum(mach, 1.2) ** 2 - 1)  # eq. 4.64, held at its 1.2 value between 1 and 1.2

@@ -43,7 +43,11 @@ class Imported:
 
 
 def read_ork_xml(path: Path) -> ET.Element:
-    data = Path(path).read_bytes()
+    try:
+        data = Path(path).read_bytes()
+    except OSError as exc:
+        raise ConfigError([ConfigIssue(str(path), None, None, "", "an existing OpenRocket .ork file",
+                                       exc.strerror or str(exc))]) from None
     try:
         if data[:2] == b"PK":
             with zipfile.ZipFile(io.BytesIO(data)) as z:
@@ -283,20 +287,29 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
             out["nose"]["override"] = {"cm": round(cm, 6)}  # the shell with its shoulder
         if abs(r - body_radius) > 0.05 * body_radius:
             w.warn(f"nose cone base radius {r * 1000:.1f} mm is flown at the body's {body_radius * 1000:.1f} mm")
+    if nose:
+        _cd_override(nose[0][0], out["nose"], w)
     for c, x0, length in transitions:
         rf, ra = _f(c, "foreradius", body_radius), _f(c, "aftradius", body_radius)
         mass = _density(c) * _f(c, "thickness", 0.001) * math.pi * (rf + ra) * math.hypot(length, ra - rf)
+        ov = c.findtext("overridemass")
+        if ov is not None and ov.strip() and (c.findtext("overridesubcomponentsmass") or "").strip() != "true":
+            mass = float(ov)  # OpenRocket's mass override of the part (0 allowed there; a microgram here)
         part = {"length": length, "fore_diameter": 2 * rf, "aft_diameter": 2 * ra, "mass": round(max(mass, 1e-6), 9)}
+        cg = c.findtext("overridecg")
+        if cg is not None and cg.strip():
+            part["override"] = {"cm": max(float(cg), 0.0)}
+        _cd_override(c, part, w)
         if x0 < body_top and k > 0:
             part["fore_diameter"] = upper_diameter or 2 * rf
             part["aft_diameter"] = 2 * body_radius
             out["connector"] = part
         elif x0 >= body_top + body_len - 1e-9:
-            if ra < rf:
-                part["fore_diameter"] = 2 * body_radius
-                out["boattail"] = part
-            else:
-                w.warn(f"{stage_name}: an expanding tail transition is not represented")
+            part["fore_diameter"] = 2 * body_radius
+            out["boattail"] = part
+            if ra > rf:
+                w.warn(f"{stage_name}: an expanding tail ({2 * rf * 1000:.1f} -> {2 * ra * 1000:.1f} mm) flies as a "
+                       f"flared boat tail: the rocket's reference area and base are its aft end's")
     if k > 0 and "connector" not in out and upper_diameter and abs(upper_diameter - 2 * body_radius) > 1e-4:
         w.warn(f"{stage_name}: no transition to the stage above: a 1 mm step connector is added")
         out["connector"] = {"length": 1e-3, "fore_diameter": upper_diameter, "aft_diameter": 2 * body_radius,
@@ -476,6 +489,17 @@ def _with_nose_contents(c, length, mass, cm):
     return mass, moment / mass
 
 
+def _cd_override(el, part, w):
+    """OpenRocket's CD override of a part (on the rocket's reference area) into the part's override."""
+    cd = el.findtext("overridecd") if el is not None else None
+    if cd is None or not cd.strip():
+        return
+    part.setdefault("override", {})["cd"] = float(cd)
+    if (el.findtext("overridesubcomponentscd") or "").strip() == "true":
+        w.warn(f"{(el.findtext('name') or el.tag).strip()}: its CD override covers its subcomponents in "
+               f"OpenRocket; here it replaces the part's own drag only")
+
+
 def _internal_mass(s, inner_radius, mount_radius=0.0):
     """Mass of an internal component of a tube of ``inner_radius``; OpenRocket's automatic radii: rings and
     bulkheads fill the tube, a centering ring's hole fits the motor mount beside it."""
@@ -493,7 +517,7 @@ def _internal_mass(s, inner_radius, mount_radius=0.0):
         ro = inner_radius
     if s.tag in ("bulkhead",):
         return _density(s) * math.pi * ro**2 * length
-    if s.tag in ("innertube", "tubecoupler"):
+    if s.tag in ("innertube", "tubecoupler", "engineblock"):  # engine blocks are rings of a wall thickness too
         t = _f(s, "thickness", 0.0005)
         count = _cluster_count(s)
         return count * _density(s) * math.pi * (ro**2 - max(ro - t, 0) ** 2) * length

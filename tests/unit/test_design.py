@@ -366,3 +366,19 @@ def test_each_booster_carries_the_base_drag_of_eq_4_57_on_its_own_fore_body():
     p0 = dragmod._incompressible_parts(without, m, r)[1][0]
     a1 = math.pi * d1**2 / 4 / s
     assert p1 - p0 == pytest.approx(2 * 0.029 * a1**1.5 / math.sqrt(fric / 2), rel=1e-9)
+
+
+def test_a_tangent_nose_has_no_subsonic_forebody_pressure_drag_and_a_cone_has_its_own():
+    # 0.8 sin^2 of the angle at the joint: a cone meets the body at its half-angle, an ogive tangentially
+    from rocketsim_cli.config.models.rocket import NoseCone
+    from rocketsim_cli.design.assembly import nose_piece
+
+    for shape, joint in (("conical", math.degrees(math.atan(0.0125 / 0.1))), ("ogive", 0.0), ("elliptical", 0.0),
+                         ("von_karman", 0.0)):
+        comp = nose_piece(NoseCone(shape=shape, length=0.1), 0.025, 0, 0.025).drag[0]
+        assert comp.joint_angle_deg == pytest.approx(joint, abs=1e-12)
+        model = dragmod.DragModel(components=[comp], reference_area=math.pi * 0.0125**2, nose_pressure="forebody")
+        m, r = np.array([0.2]), np.array([2e6])
+        fric, press = (v[0] for v in dragmod._incompressible_parts(model, m, r)[:2])
+        nose_p = press - 0.029 / math.sqrt(fric + dragmod.pressure_cd_forebody(joint))  # less eq. 4.57's base
+        assert nose_p == pytest.approx(dragmod.pressure_cd_forebody(joint), abs=1e-12)

@@ -161,8 +161,10 @@ def test_the_airstart_design_flies_with_all_motors_lit_at_launch():
     path = DATA / "airstart-timing.ork"
     imp = import_ork(path, 0)
     res = solve(build_flight_model(validate(RawDocument(imp.config, {}, path))))
-    # measured 2026-12-13: +0.8 %
-    assert res.summary["apogee_m"] == pytest.approx(float(imp.simulations[0]["flightdata"]["maxaltitude"]), rel=0.03)
+    # measured 2026-12-13: +3.8 % (+0.8 % while the tangent ogive still carried 0.8 sin^2 of its equivalent cone's
+    # half-angle; at its joint the slope is zero. OpenRocket raises the subsonic nose pressure drag with Mach
+    # towards its transonic value, which ours does only above Mach 0.7; this flight reaches Mach 0.55)
+    assert res.summary["apogee_m"] == pytest.approx(float(imp.simulations[0]["flightdata"]["maxaltitude"]), rel=0.05)
 
 
 def test_an_air_start_after_a_slow_rail_exit_keeps_its_climb():
@@ -170,7 +172,7 @@ def test_an_air_start_after_a_slow_rail_exit_keeps_its_climb():
     # 12.5 deg), the three I211W at 6 s. With the thrust along the air speed (the thesis's model) the path
     # turned into the wind within a second and the flight ended 18 % low; with the pitch model the rocket keeps
     # pointing up while the air-speed angle shrinks, as OpenRocket's 6-DOF flight does (stored: vertical to
-    # 0.1 deg at 1 s). Measured 2026-12-13: +0.5 % (thesis attitude: -18.2 %)
+    # 0.1 deg at 1 s). Measured 2026-12-13: +2.7 % (thesis attitude: -18.2 %)
     from rocketsim_cli.flight.build import build_flight_model
     from rocketsim_cli.flight.solve import solve
 

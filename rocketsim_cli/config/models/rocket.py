@@ -23,6 +23,9 @@ class MassOverride(Model):
     mass: Mass | None = Field(None, gt=0, description="measured mass [kg]")
     cm: Length | None = Field(None, description="measured centre of mass from the top of the part [m]")
     inertia: Inertia | None = Field(None, gt=0, description="measured transverse inertia about its own CM [kg m^2]")
+    cd: float | None = Field(None, ge=0, le=100, description="drag coefficient on the rocket's reference area that "
+                             "replaces the part's computed friction, pressure and edge drag (OpenRocket's CD "
+                             "override; the base drag behind the rocket stays); on a stage: the whole stage's")
 
 
 class NoseCone(Model):

@@ -1,0 +1,155 @@
+# Imported from base-drag-hack-boattail.ork (OpenRocket) by rocketsim import, simulation 0: Simulation 1
+# Approximations (check them before trusting the results):
+#   - Sustainer: an expanding tail (0.0 -> 78.7 mm) flies as a flared boat tail: the rocket's reference area and base are its aft end's
+#   - Sustainer: free-form fins are flown as trapezoids of the same span, root and area
+#   - Sustainer: the fins reach past the tube's end and are moved up to it
+# rocket.drag: the boundary layer runs from the nose tip over the joints, turbulent from each leading
+# edge (a painted rocket with lugs or buttons trips it; OpenRocket's assumption); the nose has a
+# forebody's pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their section.
+# The expect: block holds OpenRocket's stored results, for `rocketsim check`.
+name: 'Base drag hack (short-wide): Simulation 1'
+rocket:
+  name: Base drag hack (short-wide)
+  stages:
+  - name: Sustainer
+    body:
+      length: 0.121138462
+      outer_diameter: 0.07874
+      inner_diameter: 0.0775286154
+      mass: 0.01224714
+      roughness: 2.0e-05
+    nose:
+      shape: elliptical
+      length: 0.0454269231
+      diameter: 0.07874
+      mass: 0.05848394
+      roughness: 6.0e-05
+      override:
+        cm: 0.022811
+    boattail:
+      length: 0.2474595
+      fore_diameter: 0.07874
+      aft_diameter: 0.07874
+      mass: 1.0e-06
+      override:
+        cm: 0.0
+        cd: 0.0
+    fins:
+      count: 4
+      root_chord: 0.066675
+      tip_chord: 0.0366845587
+      span: 0.05476748
+      sweep_length: 0.0762
+      thickness: 0.003048
+      edges: rounded
+      density: 500.0
+      position: 0.0544634615
+      roughness: 2.0e-05
+    launch_lugs:
+    - length: 0.03175
+      outer_diameter: 0.0043942
+      inner_diameter: 0.0039624
+      count: 1
+      position: 0.0446942308
+      mass: 8.04780888e-05
+    point_masses:
+    - name: Shock Cord
+      mass: 0.002322576
+      position: 0.00791307692
+    - name: 9" Nomex Blanket
+      mass: 0.015308742
+      position: 0.0193430769
+    - name: Centering Ring
+      mass: 0.005516953
+      position: 0.0425572115
+    - name: Centering Ring
+      mass: 0.005516953
+      position: 0.118757212
+    - name: 24mm Motor Mount Tube
+      mass: 0.002161642
+      position: 0.07540625
+    - name: Engine Block
+      mass: 0.000267648
+      position: 0.03254375
+    - name: Engine Adapter [Remove for "E" Engine]
+      mass: 0.001070593
+      position: 0.04841875
+    motor:
+      name: Estes C11
+      position: 0.06065125
+      delay: 5.0
+  recovery:
+  - type: parachute
+    name: 18" Mylar Parachute
+    diameter: 0.4572
+    cd: 0.8
+    mass: 0.002899975
+    deploy:
+      at: motor_delay
+      delay: 0.0
+    position: 0.014263
+  drag:
+    friction_length: running
+    nose_pressure: forebody
+    transition_reynolds: 0.0
+site:
+  latitude: 28.61
+  longitude: -80.6
+  altitude: 0.0
+  rail:
+    length: 3.048
+    elevation: 90.0
+    azimuth: 90.0
+environment:
+  atmosphere:
+    model: us1976
+  wind:
+    model: constant
+    speed: 2.0
+    from_direction: 90.0
+simulation:
+  max_time: 1200.0
+  output_rate: 20.0
+expect:
+  apogee_m:
+    value: 98.286
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  max_speed_mps:
+    value: 47.147
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  max_mach:
+    value: 0.139
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  apogee_time_s:
+    value: 4.594
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  landing_time_s:
+    value: 27.246
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  ground_hit_speed_mps:
+    value: 4.718
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
+  rail_exit_speed_mps:
+    value: 25.255
+    rel: 0.15
+    why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
+      ±0.3 %)
+    reference: true
