@@ -143,6 +143,7 @@ rocket:
       density: 680.0
       position: 1.69164
       roughness: 6.0e-05
+      mass: 0.282274564
     point_masses:
     - name: Tube coupler
       mass: 0.507810486

@@ -37,6 +37,7 @@ rocket:
       density: 1850.0
       position: 1.0393934
       roughness: 6.0e-05
+      mass: 0.136515075
     launch_lugs:
     - length: 0.0097
       outer_diameter: 0.0097

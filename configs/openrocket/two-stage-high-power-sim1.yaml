@@ -31,6 +31,7 @@ rocket:
       density: 630.0
       position: 0.4826
       roughness: 6.0e-05
+      mass: 0.129003673
     launch_lugs:
     - length: 0.0097
       outer_diameter: 0.0097
@@ -248,6 +249,7 @@ rocket:
       density: 630.0
       position: 0.9398
       roughness: 6.0e-05
+      mass: 0.111642763
     launch_lugs:
     - length: 0.0097
       outer_diameter: 0.0097

@@ -559,10 +559,12 @@ def _fins(s, rel, w, stage_name):
         sweep = (min(top) if top else 0.0) - min(xs)
         w.warn(f"{stage_name}: free-form fins are flown as trapezoids of the same span, root and area")
     own = cr
+    # a fin tab (the root extended into the body, glued to the motor tube) weighs like the fin: one per fin
+    tab = density * thickness * (_f(s, "tabheight", 0.0) or 0.0) * (_f(s, "tablength", 0.0) or 0.0)
     return {"count": count, "root_chord": cr, "tip_chord": ct, "span": span, "sweep_length": sweep,
             "thickness": thickness, "edges": EDGES.get((s.findtext("crosssection") or "square").strip(), "square"),
             "density": density, "position": max(rel, 0.0) if own else rel,
-            "roughness": FINISH.get(s.findtext("finish") or "normal", 60e-6)}
+            "roughness": FINISH.get(s.findtext("finish") or "normal", 60e-6), "_tab": tab}
 
 
 def _tube_fins(s, rel, body_radius, w, stage_name):
@@ -634,7 +636,7 @@ def _parallel_boosters(ps, rel, configid, core_radius, w, stage_name):
         cna_f = finmod.barrowman_cna(g4, r, 2 * core_radius) / 4 * f["count"]  # per fin of a planar set
         cna += cna_f
         cp_moment += cna_f * (nose_len + f["position"] + finmod.barrowman_cp(g4))
-        mass += f["density"] * f["thickness"] * g4.area * f["count"]
+        mass += (f["density"] * f["thickness"] * g4.area + f.get("_tab", 0.0)) * f["count"]
     event = (ps.findtext("separationevent") or "burnout").strip()
     for sc in ps.findall("separationconfiguration"):
         if sc.get("configid") == configid:
@@ -682,6 +684,10 @@ def _merged_fin_sets(sets, w, stage_name):
             new = min((3, 4, 6), key=lambda c: abs(c - f["count"]))
             w.warn(f"{stage_name}: {f['count']} fins are flown as {new} (Barrowman's method admits 3, 4 or 6)")
             f["count"] = new
+        tab = f.pop("_tab", 0.0)
+        if tab > 0:  # the fins' mass with their tabs (the planform's centroid stays their CM)
+            planform = 0.5 * (f["root_chord"] + f["tip_chord"]) * f["span"]
+            f["mass"] = round(f["count"] * (f["density"] * f["thickness"] * planform + tab), 9)
     return merged
 
 

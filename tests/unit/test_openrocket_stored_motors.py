@@ -102,6 +102,6 @@ def test_parts_nested_at_any_depth_count():
     sustainer = imp.config["rocket"]["stages"][1]
     assert sum(pm["name"] == "Bulkhead" for pm in sustainer["point_masses"]) == 6  # four in the switch band
     seg = build_assembly(validate(RawDocument(imp.config, {}, path))).segments[0]
-    # OpenRocket's stored lift-off mass 2.574 kg; measured 2026-12-13: -1.2 % (it was -4.4 % with only one
-    # level of nesting; the 30 g left are not found: the file has no overrides and no per-part masses stored)
-    assert seg.mass[0] == pytest.approx(2.574, rel=0.015)
+    # OpenRocket's stored lift-off mass 2.574 kg; measured 2026-12-13: +0.0 % (-4.4 % with one level of
+    # nesting, -1.4 % before the fin tabs' 35 g)
+    assert seg.mass[0] == pytest.approx(2.574, rel=0.005)
