@@ -39,12 +39,14 @@ rocket:
       root_chord: 0.066675
       tip_chord: 0.0366845587
       span: 0.05476748
-      sweep_length: 0.0762
+      sweep_length: 0.0571940663
       thickness: 0.003048
       edges: rounded
       density: 500.0
       position: 0.0544634615
       roughness: 2.0e-05
+      override:
+        cm: 0.046307
     launch_lugs:
     - length: 0.03175
       outer_diameter: 0.0043942

@@ -69,6 +69,8 @@ rocket:
       density: 680.0
       position: 0.0
       roughness: 6.0e-05
+      override:
+        cm: 0.054302
     point_masses:
     - name: Inner Tube
       mass: 0.001383243

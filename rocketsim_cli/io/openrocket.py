@@ -540,6 +540,7 @@ def _fins(s, rel, w, stage_name):
     count = int(_f(s, "fincount", None) or _f(s, "instancecount", 3) or 3)
     thickness = _f(s, "thickness", 0.002)
     density = _density(s)
+    free_cm = None  # free-form fins: the outline's centroid from the root's leading edge
     if s.tag == "trapezoidfinset":
         cr, ct, span, sweep = (_f(s, "rootchord", 0.05), _f(s, "tipchord", 0.0), _f(s, "height", 0.03),
                                _f(s, "sweeplength", 0.0))
@@ -555,16 +556,23 @@ def _fins(s, rel, w, stage_name):
         cr = max(x for x, y in pts if abs(y) < 1e-9) - min(x for x, y in pts if abs(y) < 1e-9)
         area = abs(sum(x1 * y2 - x2 * y1 for (x1, y1), (x2, y2) in zip(pts, pts[1:] + pts[:1]))) / 2
         ct = max(2 * area / span - cr, 0.0) if span > 0 else 0.0
-        top = [x for x, y in pts if abs(y - span) < 1e-6]
+        top = [x for x, y in pts if y >= span * (1 - 1e-3)]  # the tip, to a tenth of a per cent of the span
         sweep = (min(top) if top else 0.0) - min(xs)
         w.warn(f"{stage_name}: free-form fins are flown as trapezoids of the same span, root and area")
+        # their mass stays where the real outline puts it: the polygon's centroid, from the root's leading edge
+        cross = [x1 * y2 - x2 * y1 for (x1, y1), (x2, y2) in zip(pts, pts[1:] + pts[:1])]
+        signed = sum(cross) / 2
+        if abs(signed) > 1e-12:
+            cx = sum((x1 + x2) * c for ((x1, _), (x2, _)), c in zip(zip(pts, pts[1:] + pts[:1]), cross)) / (6 * signed)
+            free_cm = cx - min(x for x, y in pts if abs(y) < 1e-9)
     own = cr
     # a fin tab (the root extended into the body, glued to the motor tube) weighs like the fin: one per fin
     tab = density * thickness * (_f(s, "tabheight", 0.0) or 0.0) * (_f(s, "tablength", 0.0) or 0.0)
     return {"count": count, "root_chord": cr, "tip_chord": ct, "span": span, "sweep_length": sweep,
             "thickness": thickness, "edges": EDGES.get((s.findtext("crosssection") or "square").strip(), "square"),
             "density": density, "position": max(rel, 0.0) if own else rel,
-            "roughness": FINISH.get(s.findtext("finish") or "normal", 60e-6), "_tab": tab}
+            "roughness": FINISH.get(s.findtext("finish") or "normal", 60e-6), "_tab": tab,
+            **({"override": {"cm": round(free_cm, 6)}} if free_cm is not None else {})}
 
 
 def _tube_fins(s, rel, body_radius, w, stage_name):

@@ -95,8 +95,8 @@ def test_import_cli_writes_yaml_per_simulation(tmp_path):
 
 # OpenRocket's stored lift-off mass [kg] and CG [m from the tip] (first point of each stored time series, in
 # ../shared/reference/openrocket-examples/stored_results.json, "stored_initial"); the issue asks 1 %
-# stored initial mass [kg] and CG [m]; measured 2026-12-13 within 1 % on all but base-drag-hack (CG -3.3 %:
-# its free-form fins flown as trapezoids, their centroid with them) and parallel-booster-staging (CG -1.2 %)
+# stored initial mass [kg] and CG [m]; measured 2026-12-13 within 1 % on all but base-drag-hack (CG -5.2 %:
+# not found; its motor sits 8 mm forward by the motor model of eq. 4.21-4.29) and parallel boosters (CG -1.2 %)
 LIFTOFF = {"simple-model-rocket": (0.065, 0.248), "clustered-motors": (0.235, 0.440),
            "three-stage-low-power": (0.127, 0.364), "dual-parachute-deployment": (1.613, 0.963),
            "airstart-timing": (12.746, 1.255), "two-stage-high-power": (2.574, 1.330),
@@ -301,3 +301,22 @@ def test_fin_tabs_weigh_like_the_fins():
     planform = 0.5 * (fins["root_chord"] + fins["tip_chord"]) * fins["span"]
     tab = 0.0682625 * 0.2413
     assert fins["mass"] == pytest.approx(3 * 680.0 * fins["thickness"] * (planform + tab), rel=1e-6)
+
+
+def test_free_form_fins_keep_their_outline_centroid_and_tip():
+    from rocketsim_cli.io.openrocket import read_ork_xml
+
+    path = DATA / "base-drag-hack-boattail.ork"
+    el = next(read_ork_xml(path).iter("freeformfinset"))
+    pts = [(float(p.get("x")), float(p.get("y"))) for p in el.iter("point")]
+    # the polygon's centroid by triangles fanned from the first point (independent of the shoelace sums)
+    x0, y0 = pts[0]
+    a_sum = m_sum = 0.0
+    for (x1, y1), (x2, y2) in zip(pts[1:], pts[2:]):
+        a = ((x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)) / 2
+        a_sum += a
+        m_sum += a * (x0 + x1 + x2) / 3
+    fins = import_ork(path, 0).config["rocket"]["stages"][0]["fins"]
+    assert fins["override"]["cm"] == pytest.approx(m_sum / a_sum, abs=1e-6)
+    # the tip's leading edge at 5.83 cm, not the 7.62 cm of the one point exactly at the span
+    assert fins["sweep_length"] == pytest.approx(0.0583406, abs=1e-6)
