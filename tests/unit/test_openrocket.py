@@ -318,5 +318,8 @@ def test_free_form_fins_keep_their_outline_centroid_and_tip():
         m_sum += a * (x0 + x1 + x2) / 3
     fins = import_ork(path, 0).config["rocket"]["stages"][0]["fins"]
     assert fins["override"]["cm"] == pytest.approx(m_sum / a_sum, abs=1e-6)
-    # the tip's leading edge at 5.83 cm, not the 7.62 cm of the one point exactly at the span
-    assert fins["sweep_length"] == pytest.approx(0.0583406, abs=1e-6)
+    # the tip's leading edge where the rounded outline reaches the span (5.7 cm), not the 7.62 cm of the one
+    # point exactly at it
+    span = max(y for _, y in pts)
+    assert fins["sweep_length"] == pytest.approx(min(x for x, y in pts if y >= 0.999 * span), abs=1e-9)
+    assert fins["sweep_length"] < 0.06
