@@ -382,3 +382,16 @@ def test_a_tangent_nose_has_no_subsonic_forebody_pressure_drag_and_a_cone_has_it
         fric, press = (v[0] for v in dragmod._incompressible_parts(model, m, r)[:2])
         nose_p = press - 0.029 / math.sqrt(fric + dragmod.pressure_cd_forebody(joint))  # less eq. 4.57's base
         assert nose_p == pytest.approx(dragmod.pressure_cd_forebody(joint), abs=1e-12)
+
+
+def test_a_cd_override_replaces_the_parts_own_drag():
+    base, _ = load_config(CONFIGS / "examples" / "model-rocket.yaml", [])
+    over, _ = load_config(CONFIGS / "examples" / "model-rocket.yaml", ["rocket.stages[0].fins.override.cd=0.1"])
+    zero, _ = load_config(CONFIGS / "examples" / "model-rocket.yaml", ["rocket.stages[0].fins.override.cd=0"])
+    m, r = np.array([0.3]), np.array([2e6])
+    cd = {k: float(dragmod.cd_build_up(build_assembly(c).configurations[0].drag_model, m, r)[0])
+          for k, c in (("base", base), ("over", over), ("zero", zero))}
+    # the fins' friction, interference and edges go; 0.1 on the reference area comes instead (the base drag,
+    # which depends on the fore-body's drag only, is unchanged)
+    assert cd["over"] - cd["zero"] == pytest.approx(0.1, rel=1e-9)
+    assert cd["zero"] < cd["base"] - 0.05
