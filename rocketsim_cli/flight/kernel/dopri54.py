@@ -90,17 +90,8 @@ def step_ros2(P, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, 
     W = I - gamma h J with J the drag's velocity Jacobian -k (|u| I + u u^T / |u|) at the step's start
     (k = rho CdA / 2m, u the air speed); positions follow explicitly. k[0] = f(t, y) is given; fills ynew,
     k[6] = f(t + h, ynew) and the cubic Hermite dense coefficients. Returns the scaled error norm of the
-    embedded first-order solution. Only positions and velocities move under canopies: the attitude states are
-    carried over."""
-    n = IA
-    for i in range(n, NSTATE):
-        ytmp[i] = y[i]
-        ynew[i] = y[i]
-        cont[0, i] = y[i]
-        cont[1, i] = 0.0
-        cont[2, i] = 0.0
-        cont[3, i] = 0.0
-        cont[4, i] = 0.0
+    embedded first-order solution."""
+    n = NSTATE
     g = GAMMA_ROS2
     un = math.sqrt(ux * ux + uy * uy + uz * uz)
     c = 1.0 + g * h * kdrag * un
@@ -133,7 +124,9 @@ def step_ros2(P, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, 
 
 @njit
 def _w_solve(f, out, gh, c, d, ux, uy, uz):
-    """out = (I - gamma h J)^-1 f for J = [[0, I], [0, Jv]] on (position, velocity)."""
+    """out = (I - gamma h J)^-1 f for J = [[0, I], [0, Jv]] on (position, velocity); other components: f."""
+    for i in range(NSTATE):
+        out[i] = f[i]
     # velocity block: M = c I + d u u^T (Sherman-Morrison)
     fu = f[3] * ux + f[4] * uy + f[5] * uz
     u2 = ux * ux + uy * uy + uz * uz
