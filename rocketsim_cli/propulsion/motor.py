@@ -105,22 +105,30 @@ def motor_tables(data: MotorData, delay_s: float | None = None, grain: str = "en
     me = np.where(grid < tb + td, me0, 0.0) if ejecting else np.zeros_like(grid)
 
     le0 = me0 / (BLACK_POWDER_DENSITY_KGM3 * area)  # eq. 4.28
-    ld0 = md0 / (DELAY_DENSITY_KGM3 * area)  # eq. 4.27
-    ld = md / (DELAY_DENSITY_KGM3 * area)
+    rho_d = DELAY_DENSITY_KGM3
     le = me / (BLACK_POWDER_DENSITY_KGM3 * area)
-    top_p = lg + le0 + ld0
     if grain == "end":
         rho_p = BLACK_POWDER_DENSITY_KGM3 if model_motor else COMPOSITE_DENSITY_KGM3
+        lp0 = mp0 / (rho_p * area)
+        # eq. 4.29: the delay fills the casing between the ejection charge and the propellant, which sits on
+        # the nozzle; its density then follows from eq. 4.27 at t = 0. Without a delay the propellant still
+        # sits on the nozzle, under an empty top.
+        room = lm * (1 - NOZZLE_FRACTION) - lp0 - le0 - lg
+        if md0 > 0 and room > 0:
+            rho_d = md0 / (area * room)
+        top_p = max(lm * (1 - NOZZLE_FRACTION) - lp0, lg + le0 + md0 / (rho_d * area))
         lp = mp / (rho_p * area)  # eq. 4.26
-        x_p = top_p + lp / 2  # eq. 4.22
+        x_p = top_p + lp / 2  # eq. 4.22: the propellant burns from the nozzle end, its top stays
         i_p = hollow_cylinder_inertia(mp, r_int, 0.0, lp)
     else:
+        top_p = lg + le0 + md0 / (rho_d * area)
         lp0 = max(lm * (1 - NOZZLE_FRACTION) - top_p, 0.2 * lm)
         rho_p = mp0 / (math.pi * (r_int**2 - (CORE_BORE_FRACTION * r_int) ** 2) * lp0)
         bore = np.sqrt(np.clip(r_int**2 - mp / (rho_p * math.pi * lp0), 0, None))
         lp = np.full_like(grid, lp0)
         x_p = np.full_like(grid, top_p + lp0 / 2)  # core burner: length constant (4.29 note)
         i_p = hollow_cylinder_inertia(mp, r_int, bore, lp0)
+    ld = md / (rho_d * area)  # eq. 4.27
     x_d = lg + le0 + ld / 2  # eq. 4.23 (burns from its aft face)
     x_e = lg + le / 2  # eq. 4.24
     x_f = lm / 2

@@ -1,5 +1,7 @@
 """Motor files, designations, the motor model and the library."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -90,7 +92,26 @@ def test_mass_conservation(name, delay):
 def test_end_burner_cm_moves_towards_the_top_and_core_burner_cm_stays():
     entry, _ = LIB.find("Estes D12-0")
     mt = motor_tables(entry.data, 0, "end")
-    assert mt.cm_m[-1] > mt.cm_m[0]  # propellant near the nozzle burns first, CM moves to the casing middle
+    # the grain sits on the nozzle and burns from it: the CM starts aft of the middle and ends at the casing's
+    assert mt.cm_m[0] > mt.length_m / 2
+    assert mt.cm_m[-1] == pytest.approx(mt.length_m / 2, rel=1e-12)
+    # with a delay (eq. 4.29): ejection charge, delay and propellant fill the casing from the cap to the nozzle,
+    # so the propellant's aft face is at the nozzle at lift-off
+    from rocketsim_cli.propulsion import motor as motormod
+
+    entry, _ = LIB.find("Estes C6-5")
+    mt = motor_tables(entry.data, 5.0, "end")
+    r_int = motormod.CASE_INNER_RADIUS_FRACTION * entry.data.diameter_m / 2
+    lp0 = entry.data.propellant_mass_kg / (motormod.BLACK_POWDER_DENSITY_KGM3 * math.pi * r_int**2)
+    mf, md, me = mt.final_mass_kg, mt.delay_charge_kg, mt.ejection_charge_kg
+    lg = motormod.CAP_GAP_FRACTION * mt.length_m
+    le = me / (motormod.BLACK_POWDER_DENSITY_KGM3 * math.pi * r_int**2)
+    x_p = mt.length_m * (1 - motormod.NOZZLE_FRACTION) - lp0 / 2
+    ld = mt.length_m * (1 - motormod.NOZZLE_FRACTION) - lp0 - le - lg
+    x_d, x_e = lg + le + ld / 2, lg + le / 2
+    m0 = mt.mass_kg[0]
+    expected = (mf * mt.length_m / 2 + entry.data.propellant_mass_kg * x_p + md * x_d + me * x_e) / m0  # eq. 4.21
+    assert mt.cm_m[0] == pytest.approx(expected, rel=1e-9)
     entry, _ = LIB.find("AeroTech M1550R")
     mt = motor_tables(entry.data, None, "core")
     mp = mt.mass_kg - mt.final_mass_kg

@@ -95,11 +95,12 @@ def test_import_cli_writes_yaml_per_simulation(tmp_path):
 
 # OpenRocket's stored lift-off mass [kg] and CG [m from the tip] (first point of each stored time series, in
 # ../shared/reference/openrocket-examples/stored_results.json, "stored_initial"); the issue asks 1 %
-# stored initial mass [kg] and CG [m]; measured 2026-12-13 within 1 % on all but base-drag-hack (CG -5.2 %:
-# not found; its motor sits 8 mm forward by the motor model of eq. 4.21-4.29) and parallel boosters (CG -1.2 %)
+# stored initial mass [kg] and CG [m]; measured 2026-12-13 within 1 % on all but base-drag-hack (CG -1.8 %,
+# 1.5 mm on its 17 cm; -5.2 % while eq. 4.29's delay did not yet fill the motor and the grain sat forward)
 LIFTOFF = {"simple-model-rocket": (0.065, 0.248), "clustered-motors": (0.235, 0.440),
            "three-stage-low-power": (0.127, 0.364), "dual-parachute-deployment": (1.613, 0.963),
            "airstart-timing": (12.746, 1.255), "two-stage-high-power": (2.574, 1.330),
+           "parallel-booster-staging": (1.308, 0.840),
            "tube-fin-rocket": (0.076, 0.453)}
 
 
