@@ -336,15 +336,8 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
                 fin_sets.append(_fins(s, rel, w, stage_name))
             elif s.tag in ("launchlug", "railbutton"):
                 lugs.append(_lug(s, rel, body_radius))
-            elif s.tag in ("parachute", "streamer") and k > 0:
-                # it recovers a stage that separates, whose own descent is not flown: its mass leaves with it
-                dev = _recovery(s, configid, w)
-                point_masses.append({"name": dev["name"], "mass": dev["mass"], "position": max(rel + own / 2, 0.0)})
-                w.warn(f"{stage_name}: {dev['name']} recovers the separated {stage_name}, whose descent is not "
-                       f"flown: it is carried as {dev['mass'] * 1000:.1f} g of that stage until separation")
             elif s.tag in ("parachute", "streamer"):
-                recovery.append(_recovery(s, configid, w))
-                recovery[-1]["position"] = round(max(rel + own / 2, 0.0), 6)
+                _add_recovery(s, k, rel + own / 2, configid, w, stage_name, recovery, point_masses)
             elif s.tag in INTERNAL_MASS:
                 m = _internal_mass(s, tube_inner, mount_radius)
                 if m > 0:
@@ -369,13 +362,8 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
                         inner_prev = inner_front + inner_own
                         at = host_rel + inner_front
                         if inner.tag in ("parachute", "streamer"):
-                            if k > 0:
-                                dev = _recovery(inner, configid, w)
-                                point_masses.append({"name": dev["name"], "mass": dev["mass"],
-                                                     "position": max(at + inner_own / 2, 0.0)})
-                            else:
-                                recovery.append(_recovery(inner, configid, w))
-                                recovery[-1]["position"] = round(max(at + inner_own / 2, 0.0), 6)
+                            _add_recovery(inner, k, at + inner_own / 2, configid, w, stage_name, recovery,
+                                          point_masses)
                             continue
                         if inner.tag not in INTERNAL_MASS + ("shockcord",):
                             continue
@@ -415,10 +403,7 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
     motor = _pod_motors(st, configid, w, out, stage_name, body_radius, motor)
     if motor is not None:
         out["motor"] = motor
-    sep_event = (st.findtext("separationevent") or "").strip()
-    for sc in st.findall("separationconfiguration"):
-        if sc.get("configid") == configid:
-            sep_event = (sc.findtext("separationevent") or sep_event).strip()
+    sep_event = _separation_event(st, configid, "")
     if k > 0 and (sep_event == "never" or motor is None):
         # OpenRocket separates a stage at an event of its own motor (or never): without one, or switched off,
         # it stays on for the whole flight
@@ -487,6 +472,29 @@ def _with_nose_contents(c, length, mass, cm):
         moment += m * (front + own / 2)
         mass += m
     return mass, moment / mass
+
+
+def _add_recovery(el, k, center, configid, w, stage_name, recovery, point_masses):
+    """A parachute or streamer centred ``center`` below the stage body's top: a recovery device of the rocket
+    on the top stage (OpenRocket's k = 0); on a stage that separates it recovers that stage, whose own descent
+    is not flown, and its mass leaves with it."""
+    dev = _recovery(el, configid, w)
+    if k == 0:
+        dev["position"] = round(max(center, 0.0), 6)
+        recovery.append(dev)
+        return
+    point_masses.append({"name": dev["name"], "mass": dev["mass"], "position": max(center, 0.0)})
+    w.warn(f"{stage_name}: {dev['name']} recovers the separated {stage_name}, whose descent is not "
+           f"flown: it is carried as {dev['mass'] * 1000:.1f} g of that stage until separation")
+
+
+def _separation_event(el, configid, default):
+    """A stage's (or parallel stage's) separation event in configuration ``configid``."""
+    event = (el.findtext("separationevent") or default).strip()
+    for sc in el.findall("separationconfiguration"):
+        if sc.get("configid") == configid:
+            event = (sc.findtext("separationevent") or event).strip()
+    return event
 
 
 def _cd_override(el, part, w):
@@ -645,10 +653,7 @@ def _parallel_boosters(ps, rel, configid, core_radius, w, stage_name):
         cna += cna_f
         cp_moment += cna_f * (nose_len + f["position"] + finmod.barrowman_cp(g4))
         mass += (f["density"] * f["thickness"] * g4.area + f.get("_tab", 0.0)) * f["count"]
-    event = (ps.findtext("separationevent") or "burnout").strip()
-    for sc in ps.findall("separationconfiguration"):
-        if sc.get("configid") == configid:
-            event = (sc.findtext("separationevent") or event).strip()
+    event = _separation_event(ps, configid, "burnout")
     drop = _f(ps, "separationdelay", 0.0) or 0.0
     extra = {}
     if motor is None or event == "never":
