@@ -123,59 +123,47 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind,
         dy[IVZ] = -drag * az_ / mass - g + cz
         drag = drag * vair
         cd = cda / aref
-    elif model != ATT_PITCH:
-        # thrust along the air speed (eq. 3.31-3.34): T cos(alpha) with the thesis's oscillator, T once the
-        # axis has followed the air speed
+    else:
+        # Free flight: drag along the air speed (3.33) and the thrust's part along it, T cos(alpha) (3.32).
+        # With the pitch model the body axis b is state: it turns under the restoring moment of eq. 3.38 and
+        # the damping of 3.40 and 3.43 - for a fixed air-speed direction this is eq. 3.47, I alpha'' +
+        # (C_md + I') alpha' + C_ms alpha = 0, in vector form (torque C_ms sin(alpha) about b x u) - and the
+        # thrust's other part T sin(alpha) and the tilted body's normal force q A CNa sin(alpha) (eq. 4.29 ff.)
+        # act across the air speed, towards where the rocket points. With a fast rocket the axis settles on
+        # the air speed within a few oscillations and this is the thesis's model; off a slow rail, where the
+        # air-speed angle is large, the thrust keeps pushing where the rocket points. Once the axis has
+        # followed the air speed (model 0), the whole thrust acts along it.
         inv = 1.0 / vair if vair > 1e-9 else 0.0
         thrust = thrust_p * cos_a  # eq. 3.32
         dfac = 0.5 * rho * vair * aref * cd  # eq. 3.33
-        tx = thrust * inv
-        dy[IVX] = (tx - dfac) * ax_ / mass + cx
-        dy[IVY] = (tx - dfac) * ay_ / mass + cy
-        dy[IVZ] = (tx - dfac) * az_ / mass - g + cz
-        drag = dfac * vair
-        if model == ATT_THESIS:
-            inertia = prop[P_INERTIA]
-            xcm = prop[P_CM]
-            arm = prop[P_XNOZ] - xcm
-            c_md = 0.5 * rho * vair * aref * prop[P_DAMP] + prop[P_MDOT] * arm * arm  # eq. 3.40, 3.43
-            c_ms = 0.5 * rho * vair * vair * aref * prop[P_CNA] * (prop[P_CP] - xcm)  # eq. 3.38
-            dy[IA] = y[IAD]
-            dy[IAD] = -((c_md + prop[P_IDOT]) * y[IAD] + c_ms * alpha) / inertia  # eq. 3.47
-    else:
-        # The body axis b turns under the restoring moment of eq. 3.38 and the damping of 3.40 and 3.43; for
-        # a fixed air-speed direction this is eq. 3.47, I alpha'' + (C_md + I') alpha' + C_ms alpha = 0, in
-        # vector form (torque C_ms sin(alpha) about b x u). The thrust acts along b: T cos(alpha) along the
-        # air speed as eq. 3.32 and T sin(alpha) across it, with the normal force q A CNa sin(alpha) of the
-        # tilted body (eq. 4.29 ff.); drag along the air speed (3.33). With a fast rocket the axis settles on
-        # the air speed within a few oscillations and this is the thesis's model; off a slow rail, where the
-        # air-speed angle is large, the thrust keeps pushing where the rocket points.
-        inv = 1.0 / vair if vair > 1e-9 else 0.0
-        thrust = thrust_p * cos_a  # eq. 3.32: the part along the air speed
-        dfac = 0.5 * rho * vair * aref * cd  # eq. 3.33
-        fn = thrust_p + q * aref * prop[P_CNA]  # across the air speed, on the normal part (|n| = sin alpha)
+        fn = thrust_p + q * aref * prop[P_CNA] if model == ATT_PITCH else 0.0  # on n, |n| = sin(alpha)
         tx = thrust * inv
         dy[IVX] = (tx - dfac) * ax_ / mass + fn * nx / mass + cx
         dy[IVY] = (tx - dfac) * ay_ / mass + fn * ny / mass + cy
         dy[IVZ] = (tx - dfac) * az_ / mass + fn * nz / mass - g + cz
         drag = dfac * vair
-        inertia = prop[P_INERTIA]
-        xcm = prop[P_CM]
-        arm = prop[P_XNOZ] - xcm
-        c_md = 0.5 * rho * vair * aref * prop[P_DAMP] + prop[P_MDOT] * arm * arm  # eq. 3.40, 3.43
-        c_ms = 0.5 * rho * vair * vair * aref * prop[P_CNA] * (prop[P_CP] - xcm)  # eq. 3.38
-        # torque axis b x u/|u| (|.| = sin alpha): rotating b about it turns b towards the air speed
-        ux, uy, uz = ax_ * inv, ay_ * inv, az_ * inv
-        tqx, tqy, tqz = by * uz - bz * uy, bz * ux - bx * uz, bx * uy - by * ux
-        wx, wy, wz = y[IWX], y[IWY], y[IWZ]
-        damp = c_md + prop[P_IDOT]
-        dy[IWX] = (c_ms * tqx - damp * wx) / inertia
-        dy[IWY] = (c_ms * tqy - damp * wy) / inertia
-        dy[IWZ] = (c_ms * tqz - damp * wz) / inertia
-        # b' = w x b (on the unnormalised state: its length stays 1 to the integration error)
-        dy[IBX] = wy * y[IBZ] - wz * y[IBY]
-        dy[IBY] = wz * y[IBX] - wx * y[IBZ]
-        dy[IBZ] = wx * y[IBY] - wy * y[IBX]
+        if model != 0:
+            inertia = prop[P_INERTIA]
+            xcm = prop[P_CM]
+            arm = prop[P_XNOZ] - xcm
+            c_md = 0.5 * rho * vair * aref * prop[P_DAMP] + prop[P_MDOT] * arm * arm  # eq. 3.40, 3.43
+            c_ms = 0.5 * rho * vair * vair * aref * prop[P_CNA] * (prop[P_CP] - xcm)  # eq. 3.38
+            damp = c_md + prop[P_IDOT]
+            if model == ATT_THESIS:
+                dy[IA] = y[IAD]
+                dy[IAD] = -(damp * y[IAD] + c_ms * alpha) / inertia  # eq. 3.47
+            else:
+                # torque axis b x u/|u| (|.| = sin alpha): rotating b about it turns b towards the air speed
+                ux, uy, uz = ax_ * inv, ay_ * inv, az_ * inv
+                tqx, tqy, tqz = by * uz - bz * uy, bz * ux - bx * uz, bx * uy - by * ux
+                wx, wy, wz = y[IWX], y[IWY], y[IWZ]
+                dy[IWX] = (c_ms * tqx - damp * wx) / inertia
+                dy[IWY] = (c_ms * tqy - damp * wy) / inertia
+                dy[IWZ] = (c_ms * tqz - damp * wz) / inertia
+                # b' = w x b (on the unnormalised state: its length stays 1 to the integration error)
+                dy[IBX] = wy * y[IBZ] - wz * y[IBY]
+                dy[IBY] = wz * y[IBX] - wx * y[IBZ]
+                dy[IBZ] = wx * y[IBY] - wy * y[IBX]
     diag[D_MACH] = mach
     diag[D_Q] = q
     diag[D_CD] = cd
