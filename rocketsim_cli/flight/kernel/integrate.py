@@ -79,16 +79,20 @@ def _crossed(j, g0, g1):
 
 
 @njit
+def _angle(ax, ay, az, bx, by, bz):
+    """Angle between two vectors (0 if either vanishes)."""
+    na = math.sqrt(ax * ax + ay * ay + az * az)
+    nb = math.sqrt(bx * bx + by * by + bz * bz)
+    if na < 1e-12 or nb < 1e-12:
+        return 0.0
+    c = (ax * bx + ay * by + az * bz) / (na * nb)
+    return math.acos(min(1.0, max(-1.0, c)))
+
+
+@njit
 def _alpha_from(v, w_e, w_n):
     """eq. 2.2: angle between the velocity and the air speed v - w."""
-    vx, vy, vz = v[0], v[1], v[2]
-    tx, ty, tz = vx - w_e, vy - w_n, vz
-    nv = math.sqrt(vx * vx + vy * vy + vz * vz)
-    nt = math.sqrt(tx * tx + ty * ty + tz * tz)
-    if nv < 1e-12 or nt < 1e-12:
-        return 0.0
-    c = (vx * tx + vy * ty + vz * tz) / (nv * nt)
-    return math.acos(min(1.0, max(-1.0, c)))
+    return _angle(v[0], v[1], v[2], v[0] - w_e, v[1] - w_n, v[2])
 
 
 @njit
@@ -105,15 +109,19 @@ def _set_axis(y, dx, dy_, dz):
 @njit
 def _alpha_now(y, w_e, w_n):
     """Angle between the body axis and the air speed, and the axis rate's magnitude."""
-    ux, uy, uz = y[IVX] - w_e, y[IVY] - w_n, y[IVZ]
-    nu = math.sqrt(ux * ux + uy * uy + uz * uz)
-    bx, by, bz = y[IBX], y[IBY], y[IBZ]
-    nb = math.sqrt(bx * bx + by * by + bz * bz)
     w = math.sqrt(y[IWX] ** 2 + y[IWY] ** 2 + y[IWZ] ** 2)
-    if nu < 1e-12 or nb < 1e-12:
-        return 0.0, w
-    c = (ux * bx + uy * by + uz * bz) / (nu * nb)
-    return math.acos(min(1.0, max(-1.0, c))), w
+    return _angle(y[IVX] - w_e, y[IVY] - w_n, y[IVZ], y[IBX], y[IBY], y[IBZ]), w
+
+
+@njit
+def _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda):
+    """Write an output sample; returns the new count (the caller checks the capacity)."""
+    out_t[n_out] = t
+    out_y[n_out, :] = y
+    out_phase[n_out] = phase
+    out_seg[n_out] = seg
+    out_cda[n_out] = cda
+    return n_out + 1
 
 
 @njit
@@ -180,14 +188,8 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     while gi < GT.shape[0] and GT[gi] <= t:
         gi += 1
 
-    n_out = 0
     # first sample and the lift-off event
-    out_t[0] = t
-    out_y[0, :] = y
-    out_phase[0] = phase
-    out_seg[0] = seg
-    out_cda[0] = 0.0
-    n_out = 1
+    n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, 0, t, y, phase, seg, 0.0)
     n_ev = _log(ev_t, ev_kind, ev_info, ev_y, 0, t, EV_LIFTOFF, seg, y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
 
@@ -305,12 +307,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 return status, n_out, n_ev
             theta = (next_out - t) / hstep if hstep > 0 else 0.0
             dense(cont, min(max(theta, 0.0), 1.0), yev)
-            out_t[n_out] = next_out
-            out_y[n_out, :] = yev
-            out_phase[n_out] = phase
-            out_seg[n_out] = seg
-            out_cda[n_out] = cda
-            n_out += 1
+            n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, next_out, yev, phase, seg, cda)
             next_out += dt_out
         if best >= 0:
             dense(cont, best_theta, y)
@@ -398,12 +395,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 restart = True
         if restart or stop:
             if n_out < cap:
-                out_t[n_out] = t
-                out_y[n_out, :] = y
-                out_phase[n_out] = phase
-                out_seg[n_out] = seg
-                out_cda[n_out] = cda
-                n_out += 1
+                n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
         if stop:
             break
         if restart:
