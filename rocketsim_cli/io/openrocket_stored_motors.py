@@ -75,8 +75,9 @@ def _at(t, y, t_event, inside):
     return y[i] + (y[j] - y[i]) * (t_event - t[i]) / (t[j] - t[i])
 
 
-def _window(sim_el, mount, mounts, masses, ign, burn, sep):
-    """The motor of ``mount`` from this simulation, or None if it never burns alone here."""
+def _window(series, mount, mounts, masses, ign, burn, sep):
+    """The motor of ``mount`` from this simulation (``series()`` gives its stored columns), or None if it never
+    burns alone here."""
     ti, tb = ign.get(mount.id), burn.get(mount.id)
     if ti is None or tb is None or tb <= ti or sep.get(mount.stage, math.inf) <= ti + EPS:
         return None
@@ -95,7 +96,7 @@ def _window(sim_el, mount, mounts, masses, ign, burn, sep):
         prop, total = m
         lit_out = o.id in burn and burn[o.id] <= ti + EPS
         others += o.count * (total - prop if lit_out else total)
-    cols = stored_series(sim_el)
+    cols = series()
     if not cols or "Thrust" not in cols or "Motor mass" not in cols or "Time" not in cols:
         return None
     t, f, mm = cols["Time"], cols["Thrust"], cols["Motor mass"]
@@ -132,6 +133,13 @@ def recover_motors(sims, mounts_of: Callable[[str], list[Mount]], wanted: set[st
             return found[label].propellant_mass, found[label].total_mass
         return None if label in wanted else library_masses(label)
 
+    parsed: dict[int, dict | None] = {}
+
+    def series_of(j):  # each simulation's thousands of data points are parsed once, when first needed
+        if j not in parsed:
+            parsed[j] = stored_series(sims[j])
+        return parsed[j]
+
     progress = True
     while progress and wanted - found.keys():
         progress = False
@@ -143,7 +151,7 @@ def recover_motors(sims, mounts_of: Callable[[str], list[Mount]], wanted: set[st
             for mount in mounts:
                 if mount.label not in wanted or mount.label in found:
                     continue
-                got = _window(sims[j], mount, mounts, masses, ign, burn, sep)
+                got = _window(lambda j=j: series_of(j), mount, mounts, masses, ign, burn, sep)
                 if got is not None:
                     curve, prop, total, ti, tb = got
                     found[mount.label] = RecoveredMotor(mount.label, curve, prop, total, j, ti, tb)
