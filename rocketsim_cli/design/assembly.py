@@ -156,6 +156,10 @@ def _override(part_mass, part_cm_rel, part_inertia, ov):
             ov.inertia if ov.inertia is not None else part_inertia)
 
 
+def _cd_override(ov):
+    return ov.cd if ov is not None else None
+
+
 def nose_piece(nose, body_diameter: float, stage: int, ref_diameter: float) -> Piece:
     d = nose.diameter or body_diameter
     if abs(d - body_diameter) > DIAMETER_TOLERANCE * body_diameter:
@@ -175,7 +179,7 @@ def nose_piece(nose, body_diameter: float, stage: int, ref_diameter: float) -> P
     comp = dragmod.DragComponent("nose", "nose", length=L, wetted_area=nosemod.wetted_area(nose.shape, L, r),
                                  pressure_area=area, half_angle_deg=eps, roughness=nose.roughness,
                                  joint_angle_deg=eps if nose.shape == "conical" else 0.0,
-                                 cd_override=nose.override.cd if nose.override is not None else None)
+                                 cd_override=_cd_override(nose.override))
     return Piece("nose", stage, "nose", mass, xc, inertia, cna_area=nosemod.NOSE_CNA * area,  # eq. 4.42
                  cp=nosemod.barrowman_cp(nose.shape, L, r), drag=[comp], diameter=d, x_top=0.0, x_bottom=L, aft_diameter=d)
 
@@ -193,7 +197,7 @@ def transition_piece(tr, x_top: float, stage: int, name: str, group: str) -> Pie
     comp = dragmod.DragComponent(kind, name, length=L, wetted_area=trmod.wetted_area(L, df, da),
                                  pressure_area=max(math.pi / 4 * (da * da - df * df), 0.0),
                                  half_angle_deg=math.degrees(math.atan(abs(da - df) / 2 / L)), roughness=tr.roughness,
-                                 cd_override=tr.override.cd if tr.override is not None else None)
+                                 cd_override=_cd_override(tr.override))
     return Piece(name, stage, group, mass, x_top + xc, inertia, cna_area=cna_area, cp=x_top + cp, drag=[comp],
                  diameter=max(df, da), x_top=x_top, x_bottom=x_top + L, aft_diameter=da)
 
@@ -206,7 +210,7 @@ def body_piece(body, x_top: float, stage: int, name: str) -> Piece:
     inertia = mass * (3 * (ro**2 + ri**2) + L**2) / 12  # eq. 4.34
     mass, xc, inertia = _override(mass, L / 2, inertia, body.override)  # eq. 4.14
     comp = dragmod.DragComponent("body", name, length=L, wetted_area=2 * math.pi * ro * L, roughness=body.roughness,
-                                 cd_override=body.override.cd if body.override is not None else None)
+                                 cd_override=_cd_override(body.override))
     return Piece(name, stage, "structure", mass, x_top + xc, inertia, drag=[comp], diameter=2 * ro,
                  x_top=x_top, x_bottom=x_top + L, aft_diameter=2 * ro)
 
@@ -246,7 +250,7 @@ def fin_piece(fins, body, x_body_top: float, stage: int, name: str, ref_diameter
                                  count=g.count, roughness=fins.roughness, edges=fins.edges,
                                  frontal_area=g.count * fins.span * fins.thickness,
                                  sweep_cos2=fins.span**2 / (fins.span**2 + g.sweep**2),
-                                 cd_override=fins.override.cd if fins.override is not None else None)
+                                 cd_override=_cd_override(fins.override))
     return Piece(name, stage, "structure", mass, x_le + xbar, inertia,
                  cna_area=cna * math.pi * ref_diameter**2 / 4, cp=x_le + finmod.barrowman_cp(g), drag=[comp],
                  diameter=0.0, x_top=x_le, x_bottom=x_le + fins.root_chord)

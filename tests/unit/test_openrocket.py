@@ -324,3 +324,18 @@ def test_free_form_fins_keep_their_outline_centroid_and_tip():
     span = max(y for _, y in pts)
     assert fins["sweep_length"] == pytest.approx(min(x for x, y in pts if y >= 0.999 * span), abs=1e-9)
     assert fins["sweep_length"] < 0.06
+
+
+def test_engine_blocks_are_rings_and_rail_buttons_weigh_their_shape():
+    from rocketsim_cli.io.openrocket import _internal_mass, _lug, read_ork_xml
+
+    root = read_ork_xml(DATA / "base-drag-hack-boattail.ork")
+    block = next(root.iter("engineblock"))  # auto radius in a 24 mm tube: a 0.88 mm ring, 6.35 mm long
+    r_in_tube = 0.0123952 - 3.302e-4
+    t, length, rho = 8.782538461538446e-4, 0.00635, 657.0
+    assert _internal_mass(block, r_in_tube) == pytest.approx(
+        rho * math.pi * (r_in_tube**2 - (r_in_tube - t) ** 2) * length, rel=1e-9)
+    button = next(read_ork_xml(DATA / "two-stage-high-power.ork").iter("railbutton"))
+    # base and flange 2 mm each of 9.7 mm diameter around a 5.7 mm neck of 8 mm, Delrin 1420 kg/m^3
+    volume = math.pi * (0.00485**2 * 0.004 + 0.004**2 * (0.0097 - 0.004))
+    assert _lug(button, 0.0, 0.0508)["mass"] == pytest.approx(1420.0 * volume, rel=1e-9)

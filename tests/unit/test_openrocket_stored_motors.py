@@ -85,6 +85,9 @@ def test_the_two_stage_design_flies_with_recovered_motors(i):
     # measured 2026-12-13: apogee +4.8 % / +3.9 %, flight time +4.4 % / +3.3 %
     assert res.summary["apogee_m"] == pytest.approx(float(fd["maxaltitude"]), rel=0.07)
     assert res.summary["landing_time_s"] == pytest.approx(float(fd["flighttime"]), rel=0.07)
+    # OpenRocket's ground-hit velocity is the speed over the ground, drift included (measured +0.9 %)
+    assert res.summary["ground_hit_speed_mps"] == pytest.approx(float(fd["groundhitvelocity"]), rel=0.05)
+    assert res.summary["ground_hit_speed_mps"] > res.summary["descent_speed_mps"]
 
 
 def test_parts_nested_at_any_depth_count():
