@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: run test lint schema clean bench
+.PHONY: run test wheel-check lint schema clean bench
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -21,6 +21,11 @@ test: $(STAMP)
 	$(BIN)/lint-imports
 	$(BIN)/python -m pytest
 	$(BIN)/rocketsim check configs/
+	PYTHON=$(BIN)/python bash tools/check_wheel.sh
+
+# the built wheel in a fresh virtual environment, used from another directory
+wheel-check: $(STAMP)
+	PYTHON=$(BIN)/python bash tools/check_wheel.sh
 
 
 schema: $(STAMP)

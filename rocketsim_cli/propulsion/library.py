@@ -1,10 +1,11 @@
-"""The motor library: the shipped `motors/` folder plus user folders; forgiving lookup by name."""
+"""The motor library: the shipped `rocketsim_cli/data/motors/` folder plus user folders; forgiving lookup by name."""
 
 from __future__ import annotations
 
 import difflib
 import functools
 import os
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -26,7 +27,9 @@ def canonical_manufacturer(name: str) -> str:
 
 
 def shipped_folder() -> Path:
-    return Path(__file__).resolve().parents[2] / "motors"
+    from rocketsim_cli.data import data_path
+
+    return data_path("motors")
 
 
 @dataclass(frozen=True)
@@ -121,7 +124,13 @@ class MotorLibrary:
         raise MotorNotFoundError(name, close)
 
     def search(self, text: str) -> list[Entry]:
+        """Motors whose label or designation contains ``text``; a number (``54``, ``54mm``, ``54 mm``) finds
+        the motors of that diameter in millimetres (to within half a millimetre: catalogues round)."""
         t = text.strip().lower().replace(" ", "")
         if not t:
             return list(self.entries)
+        m = re.fullmatch(r"(\d+(?:\.\d+)?)(mm)?", t)
+        if m:
+            d = float(m[1])
+            return [e for e in self.entries if abs(e.data.diameter_m * 1000 - d) <= 0.5]
         return [e for e in self.entries if t in e.label.lower().replace(" ", "") or t in e.base.lower()]

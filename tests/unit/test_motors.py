@@ -14,7 +14,7 @@ from rocketsim_cli.propulsion.rse import parse_rse
 from tests.conftest import ROOT
 
 LIB = MotorLibrary()
-MOTOR_FILES = sorted((ROOT / "motors").glob("*.eng")) + sorted((ROOT / "motors").glob("*.rse"))
+MOTOR_FILES = sorted((ROOT / "rocketsim_cli" / "data" / "motors").glob("*.eng")) + sorted((ROOT / "rocketsim_cli" / "data" / "motors").glob("*.rse"))
 # the designation's average thrust against I / (time above 5 % of peak), within 25 %, except these curves,
 # whose designation number is not an average of the curve (checked one by one, see README "Motors"):
 # 1/4A2 (1.35), 1/2A6 (0.67), A10T (0.25: the '10' is near the peak), A8 Estes (0.44) and Quest (0.66),
@@ -152,7 +152,7 @@ def test_eng_reader_names_file_and_line_of_defects(text, line, words):
 
 
 def test_rse_reader_reads_mass_and_cg_columns():
-    text = (ROOT / "motors" / "Estes_C6.rse").read_text()
+    text = (ROOT / "rocketsim_cli" / "data" / "motors" / "Estes_C6.rse").read_text()
     m = parse_rse(text, "Estes_C6.rse")[0]
     assert m.propellant_mass_curve_kg is not None and m.propellant_mass_curve_kg[0] == pytest.approx(0.0108)
     assert m.cg_curve_m[0] == pytest.approx(0.035)

@@ -1,6 +1,6 @@
 """CIRA-86 zonal-mean tables in height coordinates (the corrected ASCII `twp.lsn` / `twp.dat`).
 
-No copy of the data can be shipped (see atmospheres/README.md); a user points `cira86_dir` at the folder
+No copy of the data can be shipped (see rocketsim_cli/data/atmospheres/README.md); a user points `cira86_dir` at the folder
 holding the official file. Format: 12 monthly blocks of 92 lines; in each block temperature (lines 7-31)
 and zonal wind (39-63) at 0, 5, ..., 120 km for 17 latitudes 80S..80N, and pressure (71-91) at
 20, ..., 120 km as mantissas with an exponent token. Thesis section 5.3 corrections: missing or 999.9 K

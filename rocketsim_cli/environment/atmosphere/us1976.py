@@ -3,14 +3,14 @@
 Below 86 km: the exact defining equations (seven geopotential layers, M0 = 28.9644 g/mol).
 Above 86 km: the report's temperature definition (isothermal 86-91 km, elliptical 91-110 km, linear
 110-120 km, exponential above) and pressure and density from the species number densities of its
-diffusion equations, tabulated by tools/generate_us1976_upper.py into atmospheres/us1976-upper.csv
+diffusion equations, tabulated by tools/generate_us1976_upper.py into rocketsim_cli/data/atmospheres/us1976-upper.csv
 (within 0.05 % of the report's tables from 86 to 1000 km).
 """
 
 from __future__ import annotations
 
 import functools
-from pathlib import Path
+from rocketsim_cli.data import data_path
 
 import numpy as np
 
@@ -67,7 +67,7 @@ def _upper_temperature(z_m):
 
 
 _Z86 = 86000.0
-UPPER_TABLE = Path(__file__).resolve().parents[3] / "atmospheres" / "us1976-upper.csv"
+UPPER_TABLE = data_path("atmospheres", "us1976-upper.csv")
 R_AIR_1976 = R_STAR / M0  # 287.053 J/(kg K)
 
 
