@@ -1,6 +1,6 @@
 # Imported from clustered-motors.ork (OpenRocket) by rocketsim import, simulation 2: Simulation 3 - too short delay
 # Approximations (check them before trusting the results):
-#   - Sustainer: the 4-motor cluster is flown as a core motor and 3 around it
+#   - Sustainer: the 4-motor cluster is flown as a core motor and 3 around it at 14.8 mm, the ring of its tubes
 #   - Sustainer: elliptical fins are flown as trapezoids of the same span and area
 #   - Sustainer: the fins reach past the tube's end and are moved up to it
 # rocket.drag: the boundary layer runs from the nose tip over the joints, turbulent from each leading
@@ -28,7 +28,7 @@ rocket:
         cm: 0.078397
     cluster:
       count: 3
-      radial_distance: 0.0209
+      radial_distance: 0.014779
     fins:
       count: 3
       root_chord: 0.06

@@ -202,6 +202,23 @@ def transition_piece(tr, x_top: float, stage: int, name: str, group: str) -> Pie
                  diameter=max(df, da), x_top=x_top, x_bottom=x_top + L, aft_diameter=da)
 
 
+MOUNT_TOLERANCE = 0.5e-3  # a motor may be this much wider than the bore it sits in (catalogue diameters round)
+
+
+def _check_motor_fits(stage: str, label: str, tables, body, warnings: list[str], radial: float = 0.0) -> None:
+    """A motor must fit inside its stage's body tube (its radius plus its offset within the tube's outer radius);
+    one wider than the bore but not the tube is taken as part of the airframe (the thesis's HPR), with a warning."""
+    ri = (body.inner_diameter / 2) if body.inner_diameter else body.outer_diameter / 2 - DEFAULT_WALL
+    need = radial + tables.diameter_m / 2
+    where = f" at {radial * 1000:.1f} mm from the axis" if radial else ""
+    if need > body.outer_diameter / 2 + MOUNT_TOLERANCE:
+        raise DesignError(f"{stage}: the motor {label} ({tables.diameter_m * 1000:.1f} mm){where} is wider than its "
+                          f"body tube ({body.outer_diameter * 1000:.1f} mm outer diameter)")
+    if need > ri + MOUNT_TOLERANCE:
+        warnings.append(f"{stage}: the motor {label} ({tables.diameter_m * 1000:.1f} mm){where} is wider than the "
+                        f"body tube's bore ({2 * ri * 1000:.1f} mm): its case is taken as part of the airframe")
+
+
 def body_piece(body, x_top: float, stage: int, name: str) -> Piece:
     ro = body.outer_diameter / 2
     ri = (body.inner_diameter / 2) if body.inner_diameter else ro - DEFAULT_WALL
@@ -293,6 +310,7 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
     """Build the timeline of a rocket. ``resolve_motor(motor_ref) -> (label, MotorTables)``."""
     stages = rocket.stages
     n = len(stages)
+    warnings: list[str] = []
     names = [st.name or (f"stage {i + 1}" if n > 1 else "rocket") for i, st in enumerate(stages)]
     for i, nm in enumerate(names):  # event names must tell stages apart
         if names.count(nm) > 1:
@@ -395,6 +413,7 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
         if pos < -1e-9:
             raise DesignError(f"{names[k]}: the motor {label} ({tables.length_m * 100:.1f} cm) is longer than its "
                               f"body ({st.body.length * 100:.1f} cm) and would reach into the stage above")
+        _check_motor_fits(names[k], label, tables, st.body, warnings)
         mp = MotorPlacement(label, k, 1, tables, body_tops[k] + pos, t_ign)
         motors.append(mp)
         events.append(Event(t_ign, f"{names[k]} ignition", "ignition", k))
@@ -404,6 +423,7 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
             cl = st.cluster
             c_label, c_tables = (label, tables) if cl.motor is None else resolve_motor(cl.motor)
             c_pos = pos if cl.motor is None or cl.motor.position is None else cl.motor.position
+            _check_motor_fits(names[k], c_label, c_tables, st.body, warnings, cl.radial_distance)
             mc = MotorPlacement(f"{c_label} x{cl.count}", k, cl.count, c_tables, body_tops[k] + c_pos,
                                 t_ign + cl.ignition_delay, cl.radial_distance)
             motors.append(mc)
@@ -503,7 +523,8 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
             f"{segments[0].cm[0] * 100:.1f} cm from the nose tip (static margin "
             f"{(segments[0].cp[0] - segments[0].cm[0]) / c.reference_diameter:.2f} cal); enlarge the fins, add nose "
             f"weight, or set rocket.allow_unstable: true")
-    return Assembly(configurations, segments, events, names, gross, motor_ejection, last_burnout, length)
+    return Assembly(configurations, segments, events, names, gross, motor_ejection, last_burnout, length,
+                    warnings=warnings)
 
 
 def _configuration(ps, ms, start, re_tr, stages, body_bottoms, drag_options=None) -> Configuration:

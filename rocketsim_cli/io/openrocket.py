@@ -781,8 +781,11 @@ def _motor(tube, mm, configid, rel, tube_len, w, stage_out, stage_name):
     if count > 1:
         r = _f(tube, "outerradius", 0.01) or 0.01
         scale = _f(tube, "clusterscale", 1.0) or 1.0
-        stage_out["cluster"] = {"count": count - 1, "radial_distance": 2 * r * scale}
-        w.warn(f"{stage_name}: the {count}-motor cluster is flown as a core motor and {count - 1} around it")
+        # the tubes of an n-ring touch at a scaled tube diameter: their axes sit on a ring of that chord
+        ring = 2 * r * scale / (2 * math.sin(math.pi / count))
+        stage_out["cluster"] = {"count": count - 1, "radial_distance": round(ring, 6)}
+        w.warn(f"{stage_name}: the {count}-motor cluster is flown as a core motor and {count - 1} around it "
+               f"at {ring * 1000:.1f} mm, the ring of its tubes")
     return ref
 
 

@@ -277,12 +277,18 @@ def test_roughness_acts_on_the_turbulent_part_only_and_keeps_eq_4_61_continuous(
     assert dragmod.skin_friction(3e5, 0.2, 0.0, k_over_l) == pytest.approx(max(smooth, rough), rel=1e-12)
 
 
+TUBE = "        outer_diameter: 2.5 cm\n        inner_diameter: 2.4 cm\n"  # the example's body tube
+
+
 def test_an_air_started_cluster_lights_after_its_delay(tmp_path):
     base = (CONFIGS / "examples" / "model-rocket.yaml").read_text()
     p = tmp_path / "air.yaml"
+    # a 6 cm tube of the same mass, so that the two 18 mm A8s fit beside the core motor
     p.write_text(base.replace("      motor: Estes C6-5\n", "      motor: Estes C6-5\n      cluster:\n        count: 2\n"
-                              "        radial_distance: 8 mm\n        motor: Estes A8-0\n"
-                              "        ignition_delay: 0.5 s\n"))
+                              "        radial_distance: 16 mm\n        motor: Estes A8-0\n"
+                              "        ignition_delay: 0.5 s\n")
+                 .replace(TUBE, "        outer_diameter: 6 cm\n        inner_diameter: 5.8 cm\n")
+                 .replace("  name: Sky Dart\n", "  name: Sky Dart\n  allow_unstable: true\n"))
     asm = build_assembly(load_config(p)[0])
     core, ring = (m for m in asm.configurations[0].motors)
     assert ring.count == 2 and ring.ignition_s == pytest.approx(0.5)
@@ -395,3 +401,21 @@ def test_a_cd_override_replaces_the_parts_own_drag():
     # which depends on the fore-body's drag only, is unchanged)
     assert cd["over"] - cd["zero"] == pytest.approx(0.1, rel=1e-9)
     assert cd["zero"] < cd["base"] - 0.05
+
+
+def test_a_motor_must_fit_its_body_tube(tmp_path):
+    base = (CONFIGS / "examples" / "model-rocket.yaml").read_text()
+    # an 18 mm C6 in a 1.85 cm tube with a 1.6 cm bore: wider than the bore, not the tube: flown, with a warning
+    p = tmp_path / "snug.yaml"
+    p.write_text(base.replace(TUBE, "        outer_diameter: 1.85 cm\n        inner_diameter: 1.6 cm\n"))
+    asm = build_assembly(load_config(p)[0])
+    assert any("wider than the body tube's bore (16.0 mm)" in w for w in asm.warnings)
+    # a 29 mm motor in the 25 mm tube cannot be built
+    p.write_text(base.replace("motor: Estes C6-5", "motor: AeroTech G40W"))
+    with pytest.raises(DesignError, match=r"G40W \(29.0 mm\) is wider than its body tube \(25.0 mm"):
+        build_assembly(load_config(p)[0])
+    # nor can a cluster whose motors reach out of the tube
+    p.write_text(base.replace("      motor: Estes C6-5\n", "      motor: Estes C6-5\n      cluster:\n        count: 2\n"
+                              "        radial_distance: 8 mm\n"))
+    with pytest.raises(DesignError, match=r"at 8.0 mm from the axis is wider than its body tube"):
+        build_assembly(load_config(p)[0])
