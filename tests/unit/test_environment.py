@@ -190,3 +190,18 @@ def test_geodesy_round_trip_within_a_millimetre():
 def test_potential_temperature_difference_eq_3_24():
     # T = 289.34 K at 300 m, 291.3 K at z0 = 7 cm: 289.34 - 291.3 + 0.0098 (300 - 0.07) = 0.9793 K
     assert abl.potential_temperature_difference(289.34, 291.3, 300.0, 0.07) == pytest.approx(0.979314, rel=1e-6)
+
+
+def test_the_bracketed_root_finder_agrees_with_brentq():
+    import math
+
+    from scipy.optimize import brentq
+
+    from rocketsim_cli.environment.wind.abl import bracketed_root
+
+    cases = [(lambda x: x**3 - 2 * x - 5, 2, 3), (lambda x: math.cos(x) - x, 0, 1),
+             (lambda x: math.exp(x) - 1e6, 0, 20), (lambda x: math.log(x) + 3, 1e-3, 1.0)]
+    for f, a, b in cases:
+        assert bracketed_root(f, a, b) == pytest.approx(brentq(f, a, b, xtol=1e-15, rtol=1e-15), rel=1e-11)
+    with pytest.raises(ValueError):
+        bracketed_root(lambda x: x * x + 1, -1, 1)

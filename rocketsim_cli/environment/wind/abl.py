@@ -6,7 +6,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from rocketsim_cli.constants import OMEGA_EARTH_RAD_S
 from rocketsim_cli.errors import EnvironmentModelError
@@ -150,12 +149,46 @@ def abl_profile(speed_mps: float, height_m: float, roughness_m: float, latitude_
     ustar0 = kappa * speed_mps / math.log(height_m / roughness_m)  # log law (3.11) as the first guess
     lo, hi = ustar0 * 0.2, ustar0 * 5.0
     try:
-        ustar = brentq(residual, lo, hi, xtol=1e-12, rtol=1e-12)
+        ustar = bracketed_root(residual, lo, hi, rtol=1e-12)
     except ValueError:
         raise EnvironmentModelError("no friction velocity makes the boundary-layer profile pass through the "
                                     f"measured {speed_mps:g} m/s at {height_m:g} m") from None
     h, lmbl = parts(ustar)
     return ABLProfile(stability, ustar, roughness_m, L, h, lmbl, kappa)
+
+
+def bracketed_root(f, lo: float, hi: float, rtol: float = 1e-12, max_iter: int = 200) -> float:
+    """A root of f between lo and hi, where f changes sign: regula falsi with the Illinois rule, falling back
+    to bisection when it stalls. (scipy.optimize.brentq does the same, but importing scipy.optimize costs
+    0.3 s at every start of the command line; this runs once per flight.)"""
+    f_lo, f_hi = f(lo), f(hi)
+    if f_lo == 0.0:
+        return lo
+    if f_hi == 0.0:
+        return hi
+    if (f_lo > 0) == (f_hi > 0):
+        raise ValueError("f does not change sign between lo and hi")
+    side = 0
+    for _ in range(max_iter):
+        x = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
+        if not lo < x < hi:
+            x = 0.5 * (lo + hi)
+        fx = f(x)
+        if fx == 0.0 or hi - lo <= rtol * abs(x):
+            return x
+        if (fx > 0) == (f_hi > 0):
+            hi, f_hi = x, fx
+            if side == -1:
+                f_lo *= 0.5  # Illinois: the end that stays has its value halved, so the secant moves on
+            side = -1
+        else:
+            lo, f_lo = x, fx
+            if side == 1:
+                f_hi *= 0.5
+            side = 1
+        if hi - lo <= rtol * abs(x):
+            return x
+    return 0.5 * (lo + hi)
 
 
 def obukhov_length(friction_velocity_mps, temperature_k, kinematic_heat_flux_kms, kappa=0.4, g=9.80665):

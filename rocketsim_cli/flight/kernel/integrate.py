@@ -12,9 +12,9 @@ import math
 import numpy as np
 
 from rocketsim_cli.flight.kernel.dopri54 import dense, step, step_ros2
-from rocketsim_cli.flight.kernel.forces import NDIAG, derivatives
+from rocketsim_cli.flight.kernel.forces import NDIAG, derivatives, derivatives_once
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, segment_rows
-from rocketsim_cli.flight.kernel.jit import njit, njit_inline
+from rocketsim_cli.flight.kernel.jit import njit
 from rocketsim_cli.flight.kernel.layout import (
     A_RHO, A_WE, A_WN, P_MASS, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT,
     ATT_PITCH, ATT_THESIS, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_ATTITUDE, PR_EL_X, PR_EL_Y,
@@ -32,7 +32,7 @@ STIFF_DESCENT = True  # ROS2 under canopies (dopri54.step_ros2) instead of the e
 DESCENT_TOL_FACTOR = 1000.0  # its tolerances relative to rtol/atol (order 2 needs them looser; see the tests)
 
 
-@njit_inline
+@njit
 def _dynamic_pressure(p, atm_t, y, atm):
     atmosphere_rows(atm_t, p[PR_H0], p[PR_DU], y[IZ], atm)
     ux = y[IVX] - atm[A_WE]
@@ -41,7 +41,7 @@ def _dynamic_pressure(p, atm_t, y, atm):
     return 0.5 * atm[A_RHO] * (ux * ux + uy * uy + uz * uz)
 
 
-@njit_inline
+@njit
 def _event_values(p, atm_t, dev_trigger, dev_value, y, r0, g, atm):
     """Values of every state-event function at state y (a crossing of zero, in the stated direction)."""
     ex, ey, ez = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
@@ -117,7 +117,8 @@ def _alpha_now(y, w_e, w_n):
 def _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda):
     """Write an output sample; returns the new count (the caller checks the capacity)."""
     out_t[n_out] = t
-    out_y[n_out, :] = y
+    for i in range(y.shape[0]):  # element by element: a slice assignment compiles a shape check with error
+        out_y[n_out, i] = y[i]  # formatting (4 s of the first compile)
     out_phase[n_out] = phase
     out_seg[n_out] = seg
     out_cda[n_out] = cda
@@ -131,7 +132,8 @@ def _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, kind, info, y):
         ev_t[n_ev] = t
         ev_kind[n_ev] = kind
         ev_info[n_ev] = info
-        ev_y[n_ev, :] = y
+        for i in range(y.shape[0]):
+            ev_y[n_ev, i] = y[i]
         return n_ev + 1
     return n_ev
 
@@ -189,20 +191,22 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         gi += 1
 
     # first sample and the lift-off event
-    n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, 0, t, y, phase, seg, 0.0)
-    n_ev = _log(ev_t, ev_kind, ev_info, ev_y, 0, t, EV_LIFTOFF, seg, y)
+    # (constants pass through np.int64: a literal argument would make numba compile one more specialization)
+    n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, np.int64(0), t, y, phase, seg, 0.0)
+    n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
 
-    derivatives(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+    derivatives_once(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
     h = hfix if hfix > 0 else min(1e-3, hmax)
     err_old = 1e-4  # PI step control (Gustafsson; Hairer's DOPRI5 uses beta = 0.04)
     order = 5.0
     rejected = False
+    g0_valid = False
     status = ST_MAX_TIME
     while True:
         if t >= tmax - 1e-12:
             status = ST_MAX_TIME
-            n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, EV_MAXTIME, 0, y)
+            n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_MAXTIME), np.int64(0), y)
             break
         t_evt = tmax
         if ST1[seg] < t_evt:
@@ -261,8 +265,10 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         if not finite:
             status = ST_NOT_FINITE
             break
-        # state events inside the accepted step
-        _event_values(p, AT, DT, DV, y, r0, g0, atm)
+        # state events inside the accepted step (the start values are the last step's end values unless an
+        # event changed the state)
+        if not g0_valid:
+            _event_values(p, AT, DT, DV, y, r0, g0, atm)
         _event_values(p, AT, DT, DV, ynew, r0, g1, atm)
         best = -1
         best_theta = 2.0
@@ -317,7 +323,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 y[i] = ynew[i]
             t = t + hstep
         ev_code = -1
-        ev_extra = 0
+        ev_extra = np.int64(0)
         stop = False
         restart = best >= 0
         if best == SE_RAIL_EXIT:
@@ -355,7 +361,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             if seg < nseg - 1 and t >= ST1[seg] - 1e-12:
                 seg += 1
                 cfg = SC[seg]
-                n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, EV_SEGMENT, seg, y)
+                n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_SEGMENT), seg, y)
             while gi < GT.shape[0] and GT[gi] <= t + 1e-12:
                 if phase == PH_FREE or phase == PH_ALIGNED:
                     atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
@@ -366,7 +372,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                     y[IA] = _alpha_from(y[IVX:IVZ + 1], atm[A_WE] + GE[gi], atm[A_WN] + GN[gi])
                     y[IAD] = 0.0
                     phase = PH_FREE
-                n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, EV_GUST, gi, y)
+                n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_GUST), gi, y)
                 gi += 1
         for d in range(ndev):
             if not dev_done[d] and dev_sched[d] <= t + 1e-12:
@@ -378,7 +384,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                     y[IAD] = 0.0
                     y[IWX] = y[IWY] = y[IWZ] = 0.0
                 restart = True
-                n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, EV_DEPLOY, d, y)
+                n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_DEPLOY), d, y)
         # once the angle-of-attack oscillation has died out the axis follows the air speed (eq. 3.47 is
         # homogeneous): stop integrating it, so that its frequency no longer bounds the step; a gust restarts it
         if phase == PH_FREE and not stop and p[PR_ATTITUDE] > 0.5:
@@ -399,10 +405,14 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         if stop:
             break
         if restart:
-            derivatives(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+            derivatives_once(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+            g0_valid = False
         else:
             for i in range(NSTATE):
                 k[0, i] = k[6, i]
+            for j in range(nse):
+                g0[j] = g1[j]
+            g0_valid = True
         if hfix <= 0.0 and hstep > 0.0:
             e = max(err, 1e-10)
             if order > 4.0:
@@ -433,4 +443,5 @@ def evaluate_outputs(m, out_t, out_y, out_phase, out_seg, out_cda, n, diag_out):
         seg = out_seg[i]
         derivatives(p, SO, SN, SD, PT, PR, AT, CD, KI, out_t[i], out_y[i], out_phase[i], seg, SC[seg], out_cda[i],
                     dy, diag, prop, atm)
-        diag_out[i, :] = diag
+        for j in range(diag.shape[0]):
+            diag_out[i, j] = diag[j]
