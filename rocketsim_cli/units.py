@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import functools
 import math
+import re
 
 DIMENSIONS = {
     "length": ("[length]", "m"),
@@ -58,6 +59,43 @@ def to_si(value, dimension: str) -> float:
     return _parse_cached(value.strip(), dimension)
 
 
+# The units files use most, with their SI factor (and offset, for temperatures): "30 cm" needs no pint, whose
+# import and registry cost 0.4 s at every start of the command line. Everything else goes to pint; a test
+# checks every entry here against pint.
+_COMMON = {
+    "length": {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "km": 1e3, "in": 0.0254, "inch": 0.0254, "ft": 0.3048,
+               "mi": 1609.344, "um": 1e-6, "µm": 1e-6},
+    "mass": {"kg": 1.0, "g": 1e-3, "mg": 1e-6, "t": 1e3, "lb": 0.45359237, "oz": 0.028349523125},
+    "time": {"s": 1.0, "ms": 1e-3, "min": 60.0, "h": 3600.0},
+    "speed": {"m/s": 1.0, "km/h": 1 / 3.6, "ft/s": 0.3048, "mph": 0.44704, "kn": 1852 / 3600, "knot": 1852 / 3600},
+    "acceleration": {"m/s^2": 1.0, "m/s**2": 1.0},
+    "force": {"N": 1.0, "kN": 1e3, "mN": 1e-3, "MN": 1e6, "lbf": 4.4482216152605},
+    "impulse": {"N*s": 1.0, "N s": 1.0, "kN*s": 1e3, "N·s": 1.0},
+    "pressure": {"Pa": 1.0, "hPa": 100.0, "kPa": 1e3, "MPa": 1e6, "mbar": 100.0, "bar": 1e5, "atm": 101325.0,
+                 "psi": 6894.757293168361},
+    "temperature": {"K": 1.0, "degC": 1.0, "°C": 1.0, "degF": 5 / 9, "°F": 5 / 9},
+    "density": {"kg/m^3": 1.0, "kg/m**3": 1.0, "g/cm^3": 1e3, "g/cm**3": 1e3},
+    "area": {"m^2": 1.0, "m**2": 1.0, "cm^2": 1e-4, "cm**2": 1e-4, "mm^2": 1e-6, "mm**2": 1e-6},
+    "inertia": {"kg*m^2": 1.0, "kg m^2": 1.0, "kg*m**2": 1.0, "kg m**2": 1.0, "g*cm^2": 1e-7, "g cm^2": 1e-7},
+    "angle": {"deg": math.pi / 180, "degree": math.pi / 180, "degrees": math.pi / 180, "°": math.pi / 180,
+              "rad": 1.0, "radian": 1.0},
+    "frequency": {"Hz": 1.0, "kHz": 1e3, "1/s": 1.0},
+}
+_OFFSET_K = {"degC": 273.15, "°C": 273.15, "degF": 273.15 - 32 * 5 / 9, "°F": 273.15 - 32 * 5 / 9}
+_NUMBER_UNIT = re.compile(r"([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*)")
+
+
+def _common(text: str, dimension: str) -> float | None:
+    """The SI value of 'number unit' for a unit of _COMMON, else None (pint decides)."""
+    m = _NUMBER_UNIT.fullmatch(text)
+    if m is None:
+        return None
+    factor = _COMMON.get(dimension, {}).get(m[2])
+    if factor is None:
+        return None
+    return float(m[1]) * factor + _OFFSET_K.get(m[2], 0.0)
+
+
 @functools.lru_cache(maxsize=65536)
 def _parse_cached(text: str, dimension: str) -> float:
     """Parsing with pint costs ~0.2 ms; configs and dispersion samples repeat the same strings."""
@@ -65,6 +103,11 @@ def _parse_cached(text: str, dimension: str) -> float:
         return float(text) if dimension != "angle" else math.radians(float(text))
     except ValueError:
         pass
+    fast = _common(text, dimension)
+    if fast is not None:
+        if not math.isfinite(fast):
+            raise UnitError(f"a finite {dimension}")
+        return fast
     ureg = _registry()
     try:
         q = ureg.Quantity(text)

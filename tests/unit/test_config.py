@@ -150,3 +150,18 @@ def test_every_field_of_every_model_has_a_description():
                for prop, v in d.get("properties", {}).items() if "description" not in v]
     missing += [f"Config.{p}" for p, v in schema["properties"].items() if "description" not in v]
     assert not missing
+
+
+def test_the_common_units_table_agrees_with_pint():
+    """units._COMMON answers without pint; every entry must mean what pint means."""
+    import math
+
+    from rocketsim_cli import units
+
+    ureg = units._registry()
+    for dimension, table in units._COMMON.items():
+        target = {"angle": "radian", "temperature": "kelvin"}.get(dimension, units.DIMENSIONS[dimension][1])
+        for unit in table:
+            fast = units._common(f"2.5 {unit}", dimension)
+            slow = ureg.Quantity(2.5, unit.replace("µ", "u")).to(target).magnitude
+            assert math.isclose(fast, slow, rel_tol=1e-12), (dimension, unit, fast, slow)
