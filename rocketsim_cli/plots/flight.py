@@ -2,55 +2,92 @@
 
 from __future__ import annotations
 
+import textwrap
+
 import numpy as np
 
-from rocketsim_cli.plots.style import finish, new_figure
+from rocketsim_cli.plots.style import (density_axis, file_stem, finish, fit, fit_equal, new_figure, pick_unit,
+                                      titled)
 
 G0 = 9.80665
-EVENT_KINDS_SHOWN = ("rail_exit", "burnout", "ignition", "apogee", "deployment", "drop_body", "drop_connector",
-                     "drop_boosters", "landing")
+EVENT_KINDS_SHOWN = ("liftoff", "rail_exit", "burnout", "ignition", "apogee", "deployment", "drop_body",
+                     "drop_connector", "drop_boosters", "landing")
+EVENT_KINDS_MARKED = ("burnout", "ignition", "apogee", "deployment", "drop_body", "drop_connector", "drop_boosters")
+CD_Q_SHARE = 0.02  # the CD axis is fitted to the samples above this share of the ascent's peak dynamic pressure
+MERGE_SHARE = 0.03  # 3-D event markers closer than this share of the box are one marker
 
 
-def _event_points(result):
-    """Events to mark, those at the same time merged into one label."""
+def _ascent(result):
+    """Samples up to 5 % past apogee: the panels of quantities that mean little under a canopy."""
+    t = result.series["time"]
+    return t <= (result.summary.get("apogee_time_s") or t[-1]) * 1.05
+
+
+def _event_groups(result, tol: float):
+    """Events to mark in space: (names, position, first time, last time), an event within `tol` metres of the
+    group before joining it."""
     s = result.series
     groups: list[list] = []
     for e in result.events:
         if e.kind not in EVENT_KINDS_SHOWN:
             continue
-        if groups and abs(groups[-1][0].time_s - e.time_s) < 1e-6:
-            groups[-1].append(e)
+        i = int(np.clip(np.searchsorted(s["time"], e.time_s), 0, len(s["time"]) - 1))
+        p = np.array([s["east"][i], s["north"][i], s["altitude"][i]])
+        if groups and np.linalg.norm(p - groups[-1][1]) <= tol:
+            groups[-1][0] += [] if e.name in groups[-1][0] else [e.name]
+            groups[-1][3] = e.time_s
         else:
-            groups.append([e])
-    pts = []
-    for g in groups:
-        i = int(np.clip(np.searchsorted(s["time"], g[0].time_s), 0, len(s["time"]) - 1))
-        pts.append((" / ".join(e.name for e in g), s["east"][i], s["north"][i], s["altitude"][i]))
-    return pts
+            groups.append([[e.name], p, e.time_s, e.time_s])
+    return groups
 
 
-def _mark_events(ax, result, ymin=None):
+def _event_label(n, names, t0, t1):
+    when = f"{t0:.2f} s" if t1 - t0 < 0.005 else f"{t0:.2f}-{t1:.2f} s"
+    return textwrap.fill(f"{n}  {' / '.join(names)} ({when})", 44, subsequent_indent="    ")
+
+
+def _mark_events(ax, result, t_max=np.inf):
     for e in result.events:
-        if e.kind in ("burnout", "ignition", "apogee", "deployment", "drop_body", "drop_connector", "drop_boosters"):
-            ax.axvline(e.time_s, color="0.7", lw=0.6, ls=":")
+        if e.kind in EVENT_KINDS_MARKED and e.time_s <= t_max:
+            ax.axvline(e.time_s, color="0.7", lw=0.6, ls=":", gid="event")
+
+
+def _cube(ax, pts):
+    """Equal scale on the three axes: each axis as long as its data (at least half the longest) about it."""
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    size = np.maximum(hi - lo, 0.5 * max(np.max(hi - lo), 1e-9)) * 1.04
+    mid = 0.5 * (lo + hi)
+    mid[2] = lo[2] + 0.5 * size[2]  # the lowest point (the ground) at the bottom of the box
+    for setter, m, w in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid, size):
+        setter(m - w / 2, m + w / 2)
+    ax.set_box_aspect(tuple(size / size.max()))
 
 
 def figure_trajectory_3d(result):
+    """The flight in space to scale, its events numbered and listed beside it (those at one place merged)."""
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator
 
     s = result.series
-    fig = plt.figure(figsize=(7, 6))
-    ax = fig.add_subplot(projection="3d")
-    ax.plot(s["east"], s["north"], s["altitude"], lw=1.5, label="trajectory")
+    unit, k = pick_unit(np.r_[s["east"], s["north"], s["altitude"]], "length")
+    pts = np.column_stack([s["east"], s["north"], s["altitude"]]) / k
+    fig = plt.figure(figsize=(10, 7))
+    ax = fig.add_axes((0.0, 0.07, 0.6, 0.85), projection="3d")
+    ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], lw=1.5, color="C0", label="trajectory")
     ax.scatter([0], [0], [0], color="k", marker="^", s=40, label="launch site")
-    for label, x, y, z in _event_points(result):
-        ax.scatter([x], [y], [z], s=18)
-        ax.text(x, y, z, f"  {label}", fontsize=7)
-    ax.set_xlabel("east [m]")
-    ax.set_ylabel("north [m]")
-    ax.set_zlabel("altitude [m]")
-    ax.set_title(f"trajectory: {result.name}")
-    ax.legend(loc="upper left", fontsize=8)
+    _cube(ax, np.vstack([pts, np.zeros(3)]))
+    box = np.ptp(np.vstack([pts, np.zeros(3)]), axis=0).max() * k
+    for n, (names, p, t0, t1) in enumerate(_event_groups(result, MERGE_SHARE * box), start=1):
+        ax.scatter(*(p[:, None] / k), s=22, color=f"C{n % 10}", depthshade=False, label=_event_label(n, names, t0, t1))
+        ax.text(*(p / k), f" {n}", fontsize=8, fontweight="bold")
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(MaxNLocator(5))
+    ax.set_xlabel(f"east [{unit}]")
+    ax.set_ylabel(f"north [{unit}]")
+    ax.set_zlabel(f"altitude [{unit}]")
+    fig.suptitle(titled("trajectory", result.name), x=0.5, y=0.97)
+    fig.legend(*ax.get_legend_handles_labels(), loc="center left", bbox_to_anchor=(0.6, 0.5), fontsize=8,
+               title="axes to scale; events", title_fontsize=8, labelspacing=0.8)
     return fig
 
 
@@ -63,91 +100,127 @@ def ground_track_distance(s):
     return e * u[0] + n * u[1]
 
 
-def figure_profile(result):
-    s = result.series
-    fig, ax = new_figure(figsize=(7, 4.5))
-    ax.plot(ground_track_distance(s), s["altitude"], lw=1.5, label=result.name)
+def _profiles(ax, results):
+    """Altitude against the ground track, each axis in the unit that fits it, limits fitted."""
+    tracks = [ground_track_distance(r.series) for r in results]
+    d_unit, d_k = pick_unit(np.concatenate(tracks), "length")
+    z_unit, z_k = pick_unit(np.concatenate([r.series["altitude"] for r in results]), "length")
+    for d, r in zip(tracks, results):
+        ax.plot(d / d_k, r.series["altitude"] / z_k, lw=1.4, label=r.name)
     ax.plot([0], [0], "k^", label="launch site")
-    ax.set_xlabel("ground track towards the landing point [m]")
-    ax.set_ylabel("altitude [m]")
-    ax.set_title("trajectory profile")
+    fit(ax, np.concatenate(tracks + [[0.0]]) / d_k,
+        np.concatenate([r.series["altitude"] for r in results] + [[0.0]]) / z_k)
+    ax.set_xlabel(f"ground track towards the landing point [{d_unit}]")
+    ax.set_ylabel(f"altitude [{z_unit}]")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+
+
+def figure_profile(result):
+    fig, ax = new_figure(figsize=(8, 5))
+    _profiles(ax, [result])
+    ax.lines[0].set_label("_trajectory")
+    ax.set_title(titled("trajectory profile", result.name))
+    ax.legend(fontsize=8, loc="best")
     return fig
 
 
 def figure_ground_track(result):
     s = result.series
-    fig, ax = new_figure(figsize=(6, 6))
-    ax.plot(s["east"], s["north"], lw=1.5, label="ground track")
+    unit, k = pick_unit(np.r_[s["east"], s["north"]], "length")
+    fig, ax = new_figure(figsize=(7, 7))
+    ax.plot(s["east"] / k, s["north"] / k, lw=1.5, label="_ground track")
     ax.plot([0], [0], "k^", label="launch site")
-    ax.plot([s["east"][-1]], [s["north"][-1]], "rx", ms=9, label="landing")
-    ax.set_xlabel("east [m]")
-    ax.set_ylabel("north [m]")
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.set_title("ground track")
+    ax.plot([s["east"][-1] / k], [s["north"][-1] / k], "rx", ms=9, label="landing")
+    fit_equal(ax, np.r_[s["east"], 0.0] / k, np.r_[s["north"], 0.0] / k)
+    ax.set_xlabel(f"east [{unit}]")
+    ax.set_ylabel(f"north [{unit}]")
+    ax.set_title(titled("ground track", result.name))
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="best")
     return fig
 
 
+def _cd_panel(ax, t, cd, significant):
+    """CD over the ascent, the axis fitted to where the dynamic pressure is significant (said in the panel)."""
+    share = f"{CD_Q_SHARE * 100:.0f} %"
+    ax.plot(t, np.where(significant, np.nan, cd), lw=0.8, color="0.6", label=f"q < {share} of max q", gid="context")
+    ax.plot(t, np.where(significant, cd, np.nan), lw=1.2, color="C0", label="CD")
+    fit(ax, t, cd[significant] if significant.any() else cd)
+    ax.set_title(f"axis fitted to q ≥ {share} of max q (grey: below)", loc="right", fontsize=8, color="0.35")
+
+
 def figure_flight_data(result):
-    """Fig. 6.4: altitude, vertical velocity, longitudinal acceleration, Mach, alpha, flight path, CD."""
+    """Fig. 6.4: altitude, vertical velocity, longitudinal acceleration, Mach, alpha, flight path, CD, q."""
     s = result.series
     t = s["time"]
-    apogee_t = result.summary.get("apogee_time_s") or t[-1]
-    up = t <= apogee_t * 1.05
+    up = _ascent(result)
     # CD only where it means something: the rocket's own, at more than 5 m/s air speed, before any canopy
     deploy = next((e.time_s for e in result.events if e.kind == "deployment"), np.inf)
     cd_ok = (s["air_speed"] > 5.0) & (t < deploy) & up
+    q_sig = s["dynamic_pressure"][cd_ok] >= CD_Q_SHARE * np.max(s["dynamic_pressure"][up])
     fpa = np.where(s["speed"] > 0.5, s["flight_path_angle"], np.nan)
+    z_unit, z_k = pick_unit(s["altitude"], "length")
+    q_unit, q_k = pick_unit(s["dynamic_pressure"][up], "pressure")
     fig, axes = new_figure(4, 2, figsize=(11, 12))
     panels = [
-        (t, s["altitude"], "altitude [m]", "(a) altitude"),
-        (t[up], s["velocity_up"][up], "vertical velocity [m/s]", "(b) vertical velocity"),
-        (t[up], s["longitudinal_acceleration"][up] / G0, "longitudinal acceleration [g]", "(c) acceleration"),
-        (t[up], s["mach"][up], "Mach number", "(d) Mach"),
-        (t[up], s["angle_of_attack"][up], "angle of attack [deg]", "(e) angle of attack"),
-        (t, fpa, "flight path angle [deg]", "(f) flight path angle"),
-        (t[cd_ok], s["cd"][cd_ok], "drag coefficient", "(g) CD until apogee"),
-        (t[up], s["dynamic_pressure"][up] / 1000, "dynamic pressure [kPa]", "(h) dynamic pressure"),
+        (t, s["altitude"] / z_k, f"altitude [{z_unit}]"),
+        (t[up], s["velocity_up"][up], "vertical velocity [m/s]"),
+        (t[up], s["longitudinal_acceleration"][up] / G0, "longitudinal acceleration [g]"),
+        (t[up], s["mach"][up], "Mach number"),
+        (t[up], s["angle_of_attack"][up], "angle of attack [deg]"),
+        (t, fpa, "flight path angle [deg]"),
+        (t[cd_ok], s["cd"][cd_ok], "drag coefficient"),
+        (t[up], s["dynamic_pressure"][up] / q_k, f"dynamic pressure [{q_unit}]"),
     ]
-    for ax, (x, y, ylabel, title) in zip(axes.flat, panels):
-        ax.plot(x, y, lw=1.2)
-        _mark_events(ax, result)
+    for n, (ax, (x, y, ylabel)) in enumerate(zip(axes.flat, panels)):
+        if n == 6:
+            _cd_panel(ax, x, y, q_sig)
+            fit(ax, t[up])
+        else:
+            ax.plot(x, y, lw=1.2)
+            fit(ax, x, y)
+        _mark_events(ax, result, ax.get_xlim()[1])
         ax.set_xlabel("time [s]")
         ax.set_ylabel(ylabel)
-        ax.set_title(title, fontsize=10)
+        ax.set_title(f"({'abcdefgh'[n]})", loc="left", fontsize=10)
         ax.grid(alpha=0.3)
-    fig.suptitle(f"flight data: {result.name}")
+    fig.suptitle(titled("flight data", result.name))
     return fig
 
 
 def figure_properties(result):
-    """Fig. 6.1 from the stored series: thrust, mass, CM and CP, inertia, reference area, static margin."""
+    """Fig. 6.1 from the stored series until apogee: thrust, mass, CM and CP, inertia, reference area, margin."""
     s = result.series
     t = s["time"]
     burn = t <= (result.summary.get("apogee_time_s") or t[-1])
-    fig, axes = new_figure(3, 2, figsize=(11, 9))
-    axes[0, 0].plot(t[burn], s["thrust"][burn])
-    axes[0, 0].set_ylabel("thrust [N]")
-    axes[0, 1].plot(t[burn], s["mass"][burn] * 1000)
-    axes[0, 1].set_ylabel("mass [g]")
-    axes[1, 0].plot(t[burn], s["cm"][burn] * 100, label="CM")
-    axes[1, 0].plot(t[burn], s["cp"][burn] * 100, "--", label="CP")
-    axes[1, 0].set_ylabel("from the nose tip [cm]")
-    axes[1, 0].legend(fontsize=8)
-    axes[1, 1].plot(t[burn], s["inertia"][burn] * 1000)
-    axes[1, 1].set_ylabel("transverse inertia [g m²]")
-    axes[2, 0].plot(t[burn], s["reference_area"][burn] * 1e4)
-    axes[2, 0].set_ylabel("reference area [cm²]")
-    axes[2, 1].plot(t[burn], s["static_margin"][burn])
-    axes[2, 1].set_ylabel("static margin [cal]")
+    tb = t[burn]
+    f_unit, f_k = pick_unit(s["thrust"][burn], "force")
+    m_unit, m_k = pick_unit(s["mass"][burn], "mass")
+    x_unit, x_k = pick_unit(np.r_[s["cm"][burn], s["cp"][burn]], "position")
+    i_unit, i_k = pick_unit(s["inertia"][burn], "inertia")
+    a_unit, a_k = pick_unit(s["reference_area"][burn], "area")
+    fig, axes = new_figure(3, 2, figsize=(11, 9), sharex=True)
+    panels = [(axes[0, 0], s["thrust"] / f_k, f"thrust [{f_unit}]"), (axes[0, 1], s["mass"] / m_k, f"mass [{m_unit}]"),
+              (axes[1, 1], s["inertia"] / i_k, f"transverse inertia [{i_unit}]"),
+              (axes[2, 0], s["reference_area"] / a_k, f"reference area [{a_unit}]"),
+              (axes[2, 1], s["static_margin"], "static margin [cal]")]
+    for ax, y, ylabel in panels:
+        ax.plot(tb, y[burn], lw=1.3)
+        fit(ax, None, y[burn])
+        ax.set_ylabel(ylabel)
+    ax = axes[1, 0]
+    ax.plot(tb, s["cm"][burn] / x_k, lw=1.3, label="CM")
+    ax.plot(tb, s["cp"][burn] / x_k, "--", lw=1.3, label="CP")
+    fit(ax, None, np.r_[s["cm"][burn], s["cp"][burn]] / x_k)
+    ax.set_ylabel(f"from the nose tip [{x_unit}]")
+    ax.legend(fontsize=8, loc="best")
     for ax in axes.flat:
-        _mark_events(ax, result)
+        fit(ax, tb)
+        _mark_events(ax, result, tb[-1])
         ax.grid(alpha=0.3)
+    for ax in axes[-1]:
         ax.set_xlabel("time [s]")
-    fig.suptitle(f"rocket properties: {result.name}")
+    fig.suptitle(titled("rocket properties until apogee", result.name))
     return fig
 
 
@@ -155,35 +228,36 @@ def figure_environment(result):
     """The air the rocket flew through: density and wind against altitude (Figs. 5.9-5.12 along the path)."""
     s = result.series
     order = np.argsort(s["altitude"])
-    z = s["altitude"][order]
-    fig, axes = new_figure(1, 3, figsize=(11, 4.5))
-    axes[0].semilogx(s["air_density"][order], z)
+    unit, k = pick_unit(s["altitude"], "length")
+    z = s["altitude"][order] / k
+    fig, axes = new_figure(1, 3, figsize=(11, 4.5), sharey=True)
+    rho = s["air_density"][order]
+    axes[0].plot(rho, z)
+    density_axis(axes[0], rho)
     axes[0].set_xlabel("air density [kg/m³]")
     speed = np.hypot(s["wind_east"], s["wind_north"])[order]
     axes[1].plot(speed, z)
+    fit(axes[1], speed, x_low=0.0)
     axes[1].set_xlabel("wind speed [m/s]")
     frm = (np.degrees(np.arctan2(-s["wind_east"], -s["wind_north"])) % 360)[order]
     axes[2].plot(np.where(speed > 1e-6, frm, np.nan), z, ".", ms=2)
     axes[2].set_xlabel("wind from [deg]")
     axes[2].set_xlim(0, 360)
+    axes[2].set_xticks(range(0, 361, 90))
+    fit(axes[0], None, z)
+    axes[0].set_ylabel(f"altitude [{unit}]")
     for ax in axes:
-        ax.set_ylabel("altitude [m]")
         ax.grid(alpha=0.3)
-    fig.suptitle(f"environment along the flight: {result.name}")
+    fig.suptitle(titled("environment along the flight", result.name))
     return fig
 
 
 def figure_compare(results):
     """Several flights' profiles on one figure (the stability series of Figs. 6.10 and 6.12)."""
-    fig, ax = new_figure(figsize=(8, 5))
-    for r in results:
-        ax.plot(ground_track_distance(r.series), r.series["altitude"], lw=1.3, label=r.name)
-    ax.plot([0], [0], "k^", label="launch site")
-    ax.set_xlabel("ground track towards the landing point [m]")
-    ax.set_ylabel("altitude [m]")
+    fig, ax = new_figure(figsize=(9, 5.5))
+    _profiles(ax, results)
     ax.set_title("trajectory profiles")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="best")
     return fig
 
 
@@ -192,11 +266,12 @@ FLIGHT_FIGURES = {"trajectory": figure_trajectory_3d, "profile": figure_profile,
                   "environment": figure_environment}
 
 
-def plot_flight(result, out_dir, fmt="png", only=None) -> list:
+def plot_flight(result, out_dir, fmt="png", only=None, stem: str | None = None) -> list:
+    """Write the flight figures as STEM-NAME.FORMAT (the stem from the flight's name unless given)."""
     from pathlib import Path
 
     written = []
-    stem = result.name.replace(" ", "_").replace("/", "_").replace(",", "")
+    stem = stem or file_stem(result.name)
     for name, fn in FLIGHT_FIGURES.items():
         if only and name not in only:
             continue

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from rocketsim_cli.plots.style import finish, new_figure
+from rocketsim_cli.plots.style import finish, fit, new_figure, pick_unit, titled
 
 
 def property_series(asm, t_end: float | None = None):
@@ -19,27 +19,44 @@ def property_series(asm, t_end: float | None = None):
         parts["cp"].append(seg.cp)
         parts["inertia"].append(seg.inertia)
         parts["aref"].append(seg.reference_area)
-    return {k: np.concatenate(v) for k, v in parts.items()}
+    s = {k: np.concatenate(v) for k, v in parts.items()}
+    s["margin"] = (s["cp"] - s["cm"]) / np.sqrt(4 * s["aref"] / np.pi)
+    return s
+
+
+def figure_properties(asm, label=""):
+    """Thrust, mass, CM with CP, static margin, inertia and reference area against time, events dotted."""
+    s = property_series(asm)
+    x_unit, x_k = pick_unit(np.r_[s["cm"], s["cp"]], "position")
+    scaled = {}
+    for key, quantity, name in (("thrust", "force", "thrust"), ("mass", "mass", "mass"),
+                                ("inertia", "inertia", "transverse inertia about the CM"),
+                                ("aref", "area", "reference area")):
+        unit, k = pick_unit(s[key], quantity)
+        scaled[key] = (s[key] / k, f"{name} [{unit}]")
+    scaled["margin"] = (s["margin"], "static margin [cal]")
+    fig, axes = new_figure(3, 2, figsize=(11, 9), sharex=True)
+    for ax, key in zip(axes.flat[[0, 1, 3, 4, 5]], ("thrust", "mass", "margin", "inertia", "aref")):
+        y, ylabel = scaled[key]
+        ax.plot(s["t"], y, lw=1.5)
+        fit(ax, s["t"], y)
+        ax.set_ylabel(ylabel)
+    ax = axes[1, 0]
+    ax.plot(s["t"], s["cm"] / x_k, lw=1.5, label="CM")
+    ax.plot(s["t"], s["cp"] / x_k, lw=1.2, ls="--", color="C3", label="CP")
+    fit(ax, s["t"], np.r_[s["cm"], s["cp"]] / x_k)
+    ax.set_ylabel(f"from the nose tip [{x_unit}]")
+    ax.legend(fontsize=8, loc="best")
+    for n, ax in enumerate(axes.flat):
+        for e in asm.events:
+            ax.axvline(e.time_s, color="0.6", lw=0.7, ls=":", gid="event")
+        ax.set_title(f"({'abcdef'[n]})", loc="left", fontsize=10)
+        ax.grid(alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("time after ignition [s]")
+    fig.suptitle(titled("rocket properties over time", label))
+    return fig
 
 
 def plot_properties(asm, path, label=""):
-    s = property_series(asm)
-    fig, axes = new_figure(3, 2, figsize=(11, 9), sharex=True)
-    panels = [("thrust", 1.0, "thrust [N]", "(a) thrust"), ("mass", 1000.0, "mass [g]", "(b) mass"),
-              ("cm", 100.0, "CM from the nose tip [cm]", "(c) centre of mass"),
-              ("cp", 100.0, "CP from the nose tip [cm]", "(d) centre of pressure"),
-              ("inertia", 1000.0, "transverse inertia [g m²]", "(e) inertia about the CM"),
-              ("aref", 1e4, "reference area [cm²]", "(f) reference area")]
-    for ax, (key, scale, ylabel, title) in zip(axes.flat, panels):
-        ax.plot(s["t"], s[key] * scale, lw=1.5, label=ylabel.split(" [")[0])
-        for e in asm.events:
-            ax.axvline(e.time_s, color="0.6", lw=0.7, ls=":")
-        ax.set_ylabel(ylabel)
-        ax.set_title(title, fontsize=10)
-        ax.grid(alpha=0.3)
-    axes[1, 0].plot(s["t"], s["cp"] * 100, lw=1, ls="--", color="C3", label="CP")
-    axes[1, 0].legend(fontsize=8)
-    for ax in axes[-1]:
-        ax.set_xlabel("time after ignition [s]")
-    fig.suptitle(f"rocket properties over time: {label}")
-    finish(fig, path, label)
+    finish(figure_properties(asm, label), path, label)

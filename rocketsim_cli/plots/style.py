@@ -1,13 +1,29 @@
-"""Common figure set-up: Agg backend, a corner note with the program version."""
+"""Common figure set-up: Agg backend, units and axis limits that fit the data, a corner note with the version."""
 
 from __future__ import annotations
 
+import re
+
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import ticker  # noqa: E402
 
-from rocketsim_cli import __version__  # noqa: E402
+from rocketsim_cli.version import __version__  # noqa: E402
+
+# quantity -> (unit, SI value of one unit), smallest first
+UNITS = {
+    "mass": (("g", 1e-3), ("kg", 1.0), ("t", 1e3)),
+    "force": (("N", 1.0), ("kN", 1e3), ("MN", 1e6)),
+    "length": (("m", 1.0), ("km", 1e3)),
+    "position": (("mm", 1e-3), ("cm", 1e-2), ("m", 1.0)),
+    "area": (("cm²", 1e-4), ("m²", 1.0)),
+    "inertia": (("g m²", 1e-3), ("kg m²", 1.0)),
+    "pressure": (("Pa", 1.0), ("kPa", 1e3), ("MPa", 1e6)),
+}
+FOOTER_PT = 12.0  # the height kept free for the corner note
 
 
 def new_figure(*args, **kwargs):
@@ -15,12 +31,113 @@ def new_figure(*args, **kwargs):
     return fig, ax
 
 
+def finite(values) -> np.ndarray:
+    v = np.asarray(values, dtype=float).ravel()
+    return v[np.isfinite(v)]
+
+
+def pick_unit(values, quantity: str) -> tuple[str, float]:
+    """(unit, scale) for SI `values`: the largest unit in which their largest magnitude reads at least 2."""
+    v = np.abs(finite(values))
+    peak = float(v.max()) if v.size else 0.0
+    units = UNITS[quantity]
+    return next(((n, s) for n, s in reversed(units) if peak / s >= 2.0), units[0])
+
+
+def span(values, margin: float = 0.04, low=None, high=None):
+    """(low, high) around the finite values with a margin; a flat series gets a band of 5 % about its value."""
+    v = finite(values)
+    if not v.size:
+        return None
+    lo, hi = float(v.min()), float(v.max())
+    width = hi - lo
+    if width <= 1e-9 * max(abs(lo), abs(hi)):
+        pad = 0.05 * abs(hi) or 1.0
+    else:
+        pad = margin * width
+    return (lo - pad if low is None else low), (hi + pad if high is None else high)
+
+
+def fit(ax, x=None, y=None, margin: float = 0.04, **kwargs):
+    """Set the axis limits to the data shown (x, y as drawn); kwargs x_low, x_high, y_low, y_high pin an end."""
+    for values, setter, axis in ((x, ax.set_xlim, "x"), (y, ax.set_ylim, "y")):
+        lim = None if values is None else span(values, margin, low=kwargs.get(f"{axis}_low"),
+                                                high=kwargs.get(f"{axis}_high"))
+        if lim is not None:
+            setter(*lim)
+
+
+def fit_equal(ax, x, y, margin: float = 0.04):
+    """Equal scale on both axes: limits about the data, as long as the longer of the two spans."""
+    (x0, x1), (y0, y1) = span(x, margin), span(y, margin)
+    half = 0.5 * max(x1 - x0, y1 - y0)
+    ax.set_xlim(0.5 * (x0 + x1) - half, 0.5 * (x0 + x1) + half)
+    ax.set_ylim(0.5 * (y0 + y1) - half, 0.5 * (y0 + y1) + half)
+    ax.set_aspect("equal", adjustable="box")
+
+
+def density_axis(ax, rho, axis: str = "x"):
+    """Log scale with powers of ten where the density spans more than a decade, plain ticks otherwise; limits
+    fitted."""
+    v = finite(rho)
+    v = v[v > 0]
+    target, set_lim = (ax.xaxis, ax.set_xlim) if axis == "x" else (ax.yaxis, ax.set_ylim)
+    if v.size and v.max() / v.min() > 10.0:
+        (ax.set_xscale if axis == "x" else ax.set_yscale)("log")
+        target.set_major_locator(ticker.LogLocator(numticks=8))
+        target.set_major_formatter(ticker.LogFormatterSciNotation())
+        target.set_minor_formatter(ticker.NullFormatter())
+        ratio = (v.max() / v.min()) ** 0.04
+        set_lim(v.min() / ratio, v.max() * ratio)
+    elif v.size:
+        target.set_major_locator(ticker.MaxNLocator(5))
+        set_lim(*span(v))
+
+
+def titled(what: str, name: str = "") -> str:
+    """`what: name`, or the name alone when it already says what the figure is."""
+    if not name:
+        return what
+    return name if what.lower() in name.lower() else f"{what}: {name}"
+
+
+def file_stem(name: str) -> str:
+    """A file name from a flight's or run's name: spaces to underscores, no characters a file system refuses."""
+    return re.sub(r'[<>:"\\|?*,]', "", name.replace(" ", "_").replace("/", "_"))
+
+
+def plain_ticks(fig):
+    """No offset text and no scientific multiplier on any linear axis (the unit carries the magnitude)."""
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis, getattr(ax, "zaxis", None)):
+            fmt = None if axis is None else axis.get_major_formatter()
+            if isinstance(fmt, ticker.ScalarFormatter):
+                fmt.set_useOffset(False)
+                fmt.set_scientific(False)
+
+
+def _titles(fig) -> str:
+    texts = [fig.get_suptitle()]
+    for ax in fig.axes:
+        texts += [ax.get_title(loc) for loc in ("left", "center", "right")]
+    return " ".join(texts)
+
+
+def prepare(fig, label: str = ""):
+    """The corner note (the label only when no title shows it), plain ticks and the layout, the footer kept free."""
+    note = "" if label and label in _titles(fig) else label
+    fig.text(0.995, 0.005, f"{note}  rocketsim {__version__}".strip(), ha="right", va="bottom", fontsize=7,
+             color="0.4")
+    plain_ticks(fig)
+    if all(ax.get_subplotspec() is not None for ax in fig.axes):  # a figure laid out by hand keeps its layout
+        fig.tight_layout(rect=(0, FOOTER_PT / 72 / fig.get_figheight(), 1, 1))
+    return fig
+
+
 def finish(fig, path, label: str = ""):
     from rocketsim_cli.io.atomic import atomic_path
 
-    fig.text(0.995, 0.005, f"{label}  rocketsim {__version__}".strip(), ha="right", va="bottom", fontsize=7,
-             color="0.4")
-    fig.tight_layout()
+    prepare(fig, label)
     with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=120, format=str(path).rsplit(".", 1)[-1])
     plt.close(fig)

@@ -1,38 +1,306 @@
-"""Figures checked through matplotlib objects, not pixels; KML validity and coordinate round trips."""
+"""Figures checked through matplotlib objects, not pixels: each panel shows its data within limits that fit it,
+units that fit the rocket, no offset text, no text drawn over other text; KML validity and coordinate round trips."""
 
+import itertools
+import re
 import xml.etree.ElementTree as ET
+from types import SimpleNamespace
 
 import matplotlib
+import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import PathCollection
+from matplotlib.patches import Rectangle
 
 from rocketsim_cli.config.issues import load_config
+from rocketsim_cli.dispersion.optimize import Evaluation, OptimizationResult
 from rocketsim_cli.flight.build import build_flight_model
 from rocketsim_cli.flight.solve import solve
-from rocketsim_cli.plots import flight as pf
 from rocketsim_cli.plots import dispersion as pd
-from rocketsim_cli.plots.style import finish
+from rocketsim_cli.plots import flight as pf
+from rocketsim_cli.plots.environment import figure_environment
+from rocketsim_cli.plots.motor import figure_thrust_curve
+from rocketsim_cli.plots.style import finish, new_figure, pick_unit, prepare
 from tests.conftest import CONFIGS
 
 matplotlib.use("Agg")
 
 
-@pytest.fixture(scope="module")
-def result():
-    cfg, _ = load_config(CONFIGS / "thesis" / "model-rocket.yaml", ["simulation.output_rate=10"])
+def _fly(path):
+    cfg, _ = load_config(CONFIGS / path, ["simulation.output_rate=10"])
     return solve(build_flight_model(cfg))
 
 
-@pytest.mark.parametrize("name", list(pf.FLIGHT_FIGURES))
-def test_each_flight_figure_has_labels_and_contains_the_data(result, name, tmp_path):
-    fig = pf.FLIGHT_FIGURES[name](result)
-    for ax in fig.axes:
-        if not ax.has_data():
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+@pytest.fixture(scope="module")
+def result():
+    return _fly("thesis/model-rocket.yaml")
+
+
+@pytest.fixture(scope="module")
+def dual():
+    return _fly("openrocket/dual-parachute-deployment-sim2.yaml")
+
+
+@pytest.fixture(scope="module")
+def sounding():
+    return _fly("thesis/sounding-rocket.yaml")
+
+
+@pytest.fixture(scope="module")
+def drawn(request):
+    """(flight, figure, renderer) of a flight figure laid out and drawn once for the module."""
+    cache = {}
+
+    def get(flight, name):
+        if (flight, name) not in cache:
+            r = request.getfixturevalue(flight)
+            fig = pf.FLIGHT_FIGURES[name](r)
+            cache[flight, name] = (r, fig, _finished(fig, r.name))
+        return cache[flight, name]
+
+    return get
+
+
+# ---------------------------------------------------------------------------------------------- helpers
+def _plot_axes(fig):
+    return [ax for ax in fig.axes if ax.get_label() != "<colorbar>"]
+
+
+def _data(ax):
+    """Finite (x, y) of what the axes draws in data coordinates: lines, scatter points, bars (a context line
+    counts for x only)."""
+    xs, ys = [np.empty(0)], [np.empty(0)]
+    for line in ax.get_lines():
+        if line.get_gid() == "event" or line.get_transform() is not ax.transData:
             continue
-        assert ax.get_xlabel() and ax.get_ylabel()
-    path = tmp_path / f"{name}.svg"
-    finish(fig, path, result.name)
-    assert path.stat().st_size > 1000
+        x, y = np.asarray(line.get_xdata(), float), np.asarray(line.get_ydata(), float)
+        ok = np.isfinite(x) & np.isfinite(y)
+        xs.append(x[ok])
+        ys.append(y[ok] if line.get_gid() != "context" else np.empty(0))
+    for c in ax.collections:
+        if isinstance(c, PathCollection) and c.get_offset_transform() is ax.transData:
+            xs.append(c.get_offsets()[:, 0])
+            ys.append(c.get_offsets()[:, 1])
+    for p in ax.patches:
+        if isinstance(p, Rectangle) and p.get_data_transform() is ax.transData:
+            xs.append(np.array([p.get_x(), p.get_x() + p.get_width()]))
+            ys.append(np.array([p.get_y(), p.get_y() + p.get_height()]))
+    return np.concatenate(xs), np.concatenate(ys)
+
+
+def _assert_fits(v, lim, what, log=False):
+    """The limits contain the values and are not much longer than their range (or their range with zero);
+    on a log axis in decades."""
+    v, lim = (np.log10(v), np.log10(lim)) if log else (np.asarray(v, float), lim)
+    lo, hi = sorted(lim)
+    tol = 1e-6 * max(np.abs(v).max(), 1e-12)
+    assert lo <= v.min() + tol and v.max() - tol <= hi, f"{what}: data {v.min():g}..{v.max():g} outside {lo:g}..{hi:g}"
+    width = v.max() - v.min()
+    if width == 0 and 0.0 in (lo, hi):  # a flat series on an axis pinned at zero
+        width = abs(v.max())
+    with_zero = max(v.max(), 0.0) - min(v.min(), 0.0)
+    allowed = 1.3 * max(width, with_zero) if width > 0 else max(0.11 * np.abs(v).max(), 2.01)
+    assert hi - lo <= allowed, f"{what}: limits {lo:g}..{hi:g} much wider than the data {v.min():g}..{v.max():g}"
+
+
+def _assert_panel_shows_its_data(ax, skip_x=False):
+    x, y = _data(ax)
+    assert x.size >= 2, f"panel {ax.get_ylabel()!r} is empty"
+    if ax.get_aspect() == 1.0:  # equal scale: the longer data range fills its axis, the other is centred
+        (x0, x1), (y0, y1) = sorted(ax.get_xlim()), sorted(ax.get_ylim())
+        assert x0 <= x.min() and x.max() <= x1 and y0 <= y.min() and y.max() <= y1
+        assert max(x1 - x0, y1 - y0) <= 1.3 * max(np.ptp(x), np.ptp(y))
+        return
+    if not skip_x:
+        _assert_fits(x, ax.get_xlim(), ax.get_xlabel(), ax.get_xscale() == "log")
+    _assert_fits(y, ax.get_ylim(), ax.get_ylabel(), ax.get_yscale() == "log")
+
+
+def _assert_3d_shows_its_data_to_scale(ax):
+    line = next(ln for ln in ax.get_lines() if ln.get_label() == "trajectory")
+    data = np.column_stack(line.get_data_3d())
+    lims = np.array([ax.get_xlim(), ax.get_ylim(), ax.get_zlim()])
+    spans = lims[:, 1] - lims[:, 0]
+    tol = 1e-9 * spans
+    assert np.all(lims[:, 0] <= data.min(axis=0) + tol) and np.all(data.max(axis=0) <= lims[:, 1] + tol)
+    scale = spans / np.asarray(ax.get_box_aspect())
+    assert np.allclose(scale, scale[0], rtol=1e-6), f"axes not to scale: {scale}"
+    assert spans.max() <= 1.3 * np.ptp(np.vstack([data, np.zeros(3)]), axis=0).max()
+
+
+def _renderer(fig):
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    return canvas.get_renderer()
+
+
+def _overlapping(texts, renderer):
+    boxes = [(t.get_text(), t.get_window_extent(renderer)) for t in texts if t.get_visible() and t.get_text()]
+    return [(a, b) for (a, ba), (b, bb) in itertools.combinations(boxes, 2)
+            if min(ba.x1, bb.x1) - max(ba.x0, bb.x0) > 1 and min(ba.y1, bb.y1) - max(ba.y0, bb.y0) > 1]
+
+
+def _assert_readable(fig, renderer):
+    """No offset text or multiplier, no tick labels over each other, the footer over no label."""
+    footer = fig.texts[-1]
+    assert "rocketsim" in footer.get_text()
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis, getattr(ax, "zaxis", None)):
+            if axis is not None:
+                assert axis.get_offset_text().get_text() == "", f"{axis.get_label_text()}: offset text"
+        if ax.name == "3d":
+            continue
+        for axis in (ax.xaxis, ax.yaxis):
+            ticks = [t for t in axis.get_ticklabels() if _inside(ax, axis, t)]
+            assert not _overlapping(ticks, renderer), f"{axis.get_label_text()}: tick labels overlap"
+        labels = [t for t in ax.get_xticklabels() if _inside(ax, ax.xaxis, t)]
+        _assert_clear_below(footer, [ax.xaxis.label, *labels], renderer)
+
+
+def _assert_clear_below(footer, texts, renderer):
+    """The footer under the texts it spans, by at least half its height (not touching their descenders)."""
+    f = footer.get_window_extent(renderer)
+    for t in texts:
+        b = t.get_window_extent(renderer)
+        if t.get_text() and t.get_visible() and min(f.x1, b.x1) > max(f.x0, b.x0):
+            assert b.y0 - f.y1 >= 0.5 * f.height, f"footer {footer.get_text()!r} against {t.get_text()!r}"
+
+
+def _inside(ax, axis, tick):
+    lo, hi = sorted(ax.get_xlim() if axis is ax.xaxis else ax.get_ylim())
+    pos = tick.get_position()[0 if axis is ax.xaxis else 1]
+    return lo - 1e-9 * abs(hi - lo) <= pos <= hi + 1e-9 * abs(hi - lo)
+
+
+def _finished(fig, label="a rocket"):
+    """Laid out as `finish` does, drawn once (no file: drawing is what takes the time)."""
+    prepare(fig, label)
+    plt.close(fig)
+    return _renderer(fig)
+
+
+# ---------------------------------------------------------------------------------------------- flight figures
+@pytest.mark.parametrize("name", list(pf.FLIGHT_FIGURES))
+@pytest.mark.parametrize("flight", ["dual", "sounding"])
+def test_each_flight_figure_shows_its_data_in_limits_that_fit(name, flight, drawn):
+    r, fig, renderer = drawn(flight, name)
+    for ax in _plot_axes(fig):
+        spec = ax.get_subplotspec()  # a shared axis is labelled once, below or on the left
+        assert (ax.get_xlabel() or not spec.is_last_row()) and (ax.get_ylabel() or not spec.is_first_col())
+        if ax.name == "3d":
+            assert ax.get_zlabel()
+            _assert_3d_shows_its_data_to_scale(ax)
+        else:
+            _assert_panel_shows_its_data(ax, skip_x=ax.get_xlabel().startswith("wind from"))
+    _assert_readable(fig, renderer)
+
+
+def test_ascent_panels_end_at_apogee_not_at_the_last_event(drawn):
+    dual, fig, _ = drawn("dual", "flight_data")
+    apogee_t = dual.summary["apogee_time_s"]
+    assert dual.events[-1].time_s > 5 * apogee_t  # the second canopy and the landing come long after apogee
+    ascent = [ax for ax in fig.axes if not ax.get_ylabel().startswith(("altitude", "flight path"))]
+    assert len(ascent) == 6
+    for ax in ascent + list(drawn("dual", "properties")[1].axes):
+        assert apogee_t <= ax.get_xlim()[1] <= 1.1 * apogee_t, ax.get_ylabel()
+
+
+def test_flight_data_panel_has_the_eight_quantities_of_fig_6_4(drawn):
+    fig = drawn("dual", "flight_data")[1]
+    labels = [ax.get_ylabel().split(" [")[0] for ax in fig.axes]
+    assert labels == ["altitude", "vertical velocity", "longitudinal acceleration", "Mach number", "angle of attack",
+                      "flight path angle", "drag coefficient", "dynamic pressure"]
+    assert [ax.get_title(loc="left") for ax in fig.axes] == [f"({c})" for c in "abcdefgh"]
+
+
+@pytest.mark.parametrize("flight", ["dual", "sounding"])
+def test_titles_do_not_repeat_the_axis_labels_or_the_figure_title(flight, drawn):
+    for fig in [drawn(flight, name)[1] for name in pf.FLIGHT_FIGURES]:
+        sup = fig.get_suptitle()
+        for ax in fig.axes:
+            title = ax.get_title().lower()
+            for label in (ax.get_xlabel(), ax.get_ylabel()):
+                assert not label or label.split(" [")[0].lower() not in title, (title, label)
+            assert not sup or not title or sup.lower() not in title
+
+
+def test_footer_names_the_flight_only_when_no_title_does(result, tmp_path):
+    fig = pf.figure_profile(result)
+    finish(fig, tmp_path / "a.svg", result.name)
+    assert result.name in fig.axes[0].get_title() and fig.texts[-1].get_text().startswith("rocketsim")
+    fig, _ = new_figure()
+    finish(fig, tmp_path / "b.svg", "a flight")
+    assert fig.texts[-1].get_text().startswith("a flight")
+
+
+def test_cd_axis_is_fitted_where_the_dynamic_pressure_matters_and_says_so(drawn):
+    sounding, fig, _ = drawn("sounding", "flight_data")
+    s = sounding.series
+    up = s["time"] <= sounding.summary["apogee_time_s"]
+    assert s["cd"][up & (s["air_speed"] > 5)].max() > 5  # the thin air near apogee
+    ax = next(ax for ax in fig.axes if ax.get_ylabel() == "drag coefficient")
+    q = s["dynamic_pressure"]
+    matters = up & (s["air_speed"] > 5) & (q >= pf.CD_Q_SHARE * q[up].max())
+    _assert_fits(s["cd"][matters], ax.get_ylim(), "CD where q matters")
+    assert ax.get_ylim()[1] < 1.5
+    assert "q ≥" in ax.get_title(loc="right")
+
+
+@pytest.mark.parametrize("flight, mass, force", [("result", "g", "N"), ("sounding", ("kg", "t"), "kN")])
+def test_units_fit_the_rocket(flight, mass, force, request):
+    r = request.getfixturevalue(flight)
+    labels = [ax.get_ylabel() for ax in pf.figure_properties(r).axes]
+    assert any(re.fullmatch(rf"mass \[({'|'.join(np.atleast_1d(mass))})\]", lab) for lab in labels), labels
+    assert f"thrust [{force}]" in labels
+    traj = pf.figure_trajectory_3d(r).axes[0]
+    assert traj.get_zlabel() == f"altitude [{'km' if flight == 'sounding' else 'm'}]"
+
+
+def test_pick_unit_follows_the_magnitude():
+    assert pick_unit([0.03, 0.02], "mass") == ("g", 1e-3)
+    assert pick_unit([1171.5, 271.0], "mass")[0] in ("kg", "t")
+    assert pick_unit([9.6], "mass")[0] == "kg"
+    assert pick_unit([14.0], "force")[0] == "N"
+    assert pick_unit([217000.0], "force")[0] == "kN"
+    assert pick_unit([3e7], "force")[0] == "MN"
+    assert pick_unit([335.0, -20.0], "length")[0] == "m"
+    assert pick_unit([-50000.0, 88500.0], "length")[0] == "km"
+    assert pick_unit([np.nan, 0.416], "position")[0] == "cm"
+    assert pick_unit([], "mass")[0] == "g"
+
+
+def test_footer_keeps_clear_of_the_x_label():
+    fig, ax = new_figure(figsize=(7, 4.5))
+    ax.plot([0.0, 1.0], [0.0, 1.0])
+    ax.set_xlabel("ground track towards the landing point [m]")
+    renderer = _finished(fig, "a long label that no title shows, as long as a flight's name")
+    _assert_clear_below(fig.texts[-1], [ax.xaxis.label, *ax.get_xticklabels()], renderer)
+
+
+def test_no_offset_text_even_for_data_that_would_get_one():
+    fig, ax = new_figure()
+    ax.plot([0.0, 1.0], [1e6, 1e6 + 5.0])
+    _finished(fig)
+    assert ax.yaxis.get_offset_text().get_text() == ""
+
+
+@pytest.mark.parametrize("flight", ["dual", "sounding"])
+def test_3d_event_labels_are_merged_where_events_coincide_and_do_not_collide(flight, drawn):
+    r, fig, renderer = drawn(flight, "trajectory")
+    ax = fig.axes[0]
+    assert not _overlapping(ax.texts, renderer)
+    entries = [t.get_text() for t in fig.legends[0].get_texts()]
+    first = next(e for e in entries if e.startswith("1 "))
+    assert "lift-off" in first and "rail exit" in first and "ignition" in first
+    assert len(ax.texts) < sum(e.kind in pf.EVENT_KINDS_SHOWN for e in r.events)
 
 
 def test_profile_axis_limits_contain_the_apogee(result):
@@ -42,30 +310,145 @@ def test_profile_axis_limits_contain_the_apogee(result):
     assert ax.get_legend() is not None
 
 
-def test_flight_data_panel_has_the_eight_quantities_of_fig_6_4(result):
-    fig = pf.figure_flight_data(result)
-    titles = [ax.get_title() for ax in fig.axes]
-    assert len(titles) == 8 and "(e) angle of attack" in titles and "(g) CD until apogee" in titles
+def test_compare_overlays_one_line_per_flight(result, sounding):
+    fig = pf.figure_compare([result, sounding])
+    ax = fig.axes[0]
+    assert len(ax.get_lines()) == 3  # two flights and the launch site marker
+    assert ax.get_ylabel() == "altitude [km]"
+    _assert_panel_shows_its_data(ax)
 
 
-def test_compare_overlays_one_line_per_flight(result):
-    fig = pf.figure_compare([result, result])
-    assert len(fig.axes[0].get_lines()) == 3  # two flights and the launch site marker
+def test_environment_density_axis_is_plain_for_a_narrow_range_and_log_for_a_wide_one():
+    for top, scale in ((1000.0, "linear"), (80000.0, "log")):
+        h = np.linspace(0.0, top, 200)
+        records = [{"altitude_m": z, "temperature_k": 288.15 - 0.0065 * min(z, 11000), "density_kgm3":
+                    1.225 * np.exp(-z / 8500), "wind_speed_mps": 5.0, "wind_from_deg": 270.0} for z in h]
+        fig = figure_environment(records, "site")
+        renderer = _finished(fig)
+        assert fig.axes[1].get_xscale() == scale
+        _assert_readable(fig, renderer)
+        for ax in fig.axes[:3]:
+            _assert_fits(_data(ax)[1], ax.get_ylim(), "height")
+        assert fig.axes[0].get_ylabel().endswith("[km]" if top > 2000 else "[m]")
 
 
-def test_dispersion_figures(tmp_path):
+@pytest.mark.parametrize("peak, unit", [(14.0, "N"), (2125.0, "kN")])
+def test_thrust_curve_fits_and_is_in_the_motors_unit(peak, unit):
+    t = np.array([0.0, 0.1, 1.0, 1.8, 1.9])
+    data = SimpleNamespace(time_s=t, thrust_n=peak * np.array([0.0, 1.0, 0.4, 0.4, 0.0]), total_impulse_ns=1.0,
+                           burn_time_s=1.9)
+    fig = figure_thrust_curve(SimpleNamespace(label="test motor", data=data))
+    renderer = _finished(fig, "test motor")
+    ax = fig.axes[0]
+    assert ax.get_ylabel() == f"thrust [{unit}]"
+    _assert_panel_shows_its_data(ax)
+    _assert_readable(fig, renderer)
+
+
+# ---------------------------------------------------------------------------------------------- dispersion
+@pytest.fixture(scope="module")
+def landings():
     from rocketsim_cli.dispersion.stats import landing_statistics
 
     rng = np.random.default_rng(1)
     e, n = rng.normal(5000, 1000, 300), rng.normal(5000, 500, 300)
-    st = {"landing": landing_statistics(e, n)}
+    return e, n, {"landing": landing_statistics(e, n)}, rng.normal(5000, 50, 300)
+
+
+def test_dispersion_figures(landings, tmp_path):
+    e, n, st, apogee = landings
     fig = pd.figure_landing(e, n, st)
     assert len(fig.axes[0].get_lines()) == 5  # points, three ellipses, the site
-    assert fig.axes[0].get_aspect() == 1.0
-    written = pd.plot_dispersion(e, n, rng.normal(5000, 50, 300), np.hypot(e, n), st, tmp_path, "test", "pdf")
-    assert len(written) == 3 and all(p.stat().st_size > 1000 for p in written)
+    assert fig.axes[0].get_aspect() == 1.0 and fig.axes[0].get_xlabel() == "east [km]"
+    written = pd.plot_dispersion(e, n, apogee, np.hypot(e, n), st, tmp_path, "a: b", "svg")
+    assert [p.name for p in written] == [f"a_b-{k}.svg" for k in ("landing", "density", "histograms")]
+    assert all(p.stat().st_size > 1000 for p in written) and list(pd.DISPERSION_FIGURES) == ["landing", "density",
+                                                                                           "histograms"]
+    written = pd.plot_dispersion(e, n, apogee, np.hypot(e, n), st, tmp_path, "test", "pdf", ["density"], stem="x")
+    assert [p.name for p in written] == ["x-density.pdf"] and written[0].stat().st_size > 1000
 
 
+@pytest.mark.parametrize("name", ["landing", "histograms"])
+def test_dispersion_panels_show_their_data(landings, name):
+    e, n, st, apogee = landings
+    fig = pd.figure_landing(e, n, st) if name == "landing" else pd.figure_histograms(apogee, np.hypot(e, n))
+    renderer = _finished(fig)
+    for ax in _plot_axes(fig):
+        _assert_panel_shows_its_data(ax)
+    _assert_readable(fig, renderer)
+
+
+def test_histogram_mean_has_a_unit(landings):
+    e, n, _, apogee = landings
+    fig = pd.figure_histograms(apogee, np.hypot(e, n))
+    for ax in fig.axes:
+        unit = ax.get_xlabel().split("[")[1].rstrip("]")
+        mean = ax.get_legend().get_texts()[0].get_text()
+        assert re.fullmatch(rf"mean [\d.]+ {unit}", mean), mean
+
+
+def test_density_fills_its_axes_without_bands(landings):
+    from rocketsim_cli.dispersion.stats import landing_density
+
+    e, n, _, _ = landings
+    fig = pd.figure_density(e, n)
+    renderer = _finished(fig)
+    ax = _plot_axes(fig)[0]
+    ge, gn, _ = landing_density(e, n)
+    k = 1000.0 if ax.get_xlabel().endswith("[km]") else 1.0
+    assert np.allclose(ax.get_xlim(), (ge[0] / k, ge[-1] / k)) and np.allclose(ax.get_ylim(), (gn[0] / k, gn[-1] / k))
+    assert ax.get_adjustable() == "box"  # equal scale by the box, never by widening the limits past the grid
+    _assert_readable(fig, renderer)
+
+
+def test_sensitivity_bars_fit():
+    shares = [{"parameter": "environment.wind.speed", "share_landing_distance_m": 0.7},
+              {"parameter": "launch.elevation", "share_landing_distance_m": 0.2}]
+    fig = pd.figure_sensitivity(shares)
+    renderer = _finished(fig)
+    _assert_panel_shows_its_data(fig.axes[0])
+    _assert_readable(fig, renderer)
+
+
+def _optimization(parameters):
+    t = np.linspace(0.0, 100.0, 50)
+    evs = []
+    for i, x in enumerate(([1.0, 7.5], [2.0, 7.5], [1.0, 13.0], [2.0, 13.0])):
+        if i == 3:
+            evs.append(Evaluation(x[:parameters], np.nan, np.nan, 1e30, "DesignError: unstable"))
+        else:
+            apo = 6000.0 - 1000.0 * i
+            evs.append(Evaluation(x[:parameters], apo, 10.0, -apo, "ok", t, apo * np.sin(np.pi * t / 100.0)))
+    params = [("rocket.stages[0].body.length", "m", 1.0, 2.0), ("rocket.stages[0].body.outer_diameter", "cm", 7.5,
+                                                                 13.0)][:parameters]
+    return OptimizationResult(params, evs, evs[0], "maximize_apogee")
+
+
+@pytest.mark.parametrize("parameters", [1, 2])
+def test_optimization_shows_failed_designs_and_marks_the_best(parameters):
+    res = _optimization(parameters)
+    fig = pd.figure_optimization(res, "test")
+    renderer = _finished(fig, "test")
+    traces, space = _plot_axes(fig)
+    _assert_panel_shows_its_data(traces)
+    legend = " | ".join(t.get_text() for t in traces.get_legend().get_texts())
+    assert "best: length 1 m" in legend and "failed designs (1)" in legend
+    best = next(ln for ln in traces.get_lines() if ln.get_label().startswith("best"))
+    assert best.get_linewidth() > max(ln.get_linewidth() for ln in traces.get_lines() if ln is not best)
+    marks = {c.get_label(): c for c in space.collections if isinstance(c, PathCollection)}
+    assert set(marks) == {"flown (3)", "failed (1)", "best"}
+    assert marks["failed (1)"].get_offsets()[0, 0] == 2.0
+    assert marks["best"].get_offsets()[0, 0] == 1.0
+    if parameters == 2:
+        assert marks["failed (1)"].get_offsets()[0, 1] == 13.0 and space.get_ylabel() == "body.outer_diameter [cm]"
+        _assert_panel_shows_its_data(space)
+    else:
+        assert space.get_ylabel() == "apogee [km]"
+        _assert_fits(marks["flown (3)"].get_offsets()[:, 1], space.get_ylim(), "apogee")
+    _assert_readable(fig, renderer)
+
+
+# ---------------------------------------------------------------------------------------------- KML
 def test_flight_kml_is_valid_and_round_trips_to_enu_within_1_cm(result):
     from rocketsim_cli.environment.earth import geodetic_to_enu
     from rocketsim_cli.io.kml import NS, flight_kml
