@@ -6,33 +6,30 @@ import functools
 import os
 
 import typer
-from rich.console import Console
 
 from rocketsim_cli import errors
 from rocketsim_cli.cli.exit_codes import ExitStatus
+from rocketsim_cli.cli.render import err_console
 
-err_console = Console(stderr=True, highlight=False, soft_wrap=True)
+_KINDS = {errors.DesignError: "design", errors.MotorFileError: "motor file", errors.MotorNotFoundError: "motor",
+          errors.EnvironmentModelError: "environment", errors.OutputError: "output"}
 
 
 def report(exc: BaseException) -> ExitStatus:
     if isinstance(exc, errors.ConfigError):
         n = len(exc.issues)
         for issue in exc.issues:
-            err_console.print(f"[red]error:[/red] {issue.format()}", markup=True, highlight=False)
-        err_console.print(f"{n} problem{'s' if n != 1 else ''} found.")
+            err_console().print(f"[red]error:[/red] {issue.format()}", markup=True, highlight=False)
+        err_console().print(f"{n} problem{'s' if n != 1 else ''} found.")
         return ExitStatus.BAD_INPUT
-    if isinstance(exc, (errors.DesignError, errors.MotorFileError, errors.MotorNotFoundError,
-                        errors.EnvironmentModelError, errors.OutputError)):
-        kind = {errors.DesignError: "design", errors.MotorFileError: "motor file",
-                errors.MotorNotFoundError: "motor", errors.EnvironmentModelError: "environment",
-                errors.OutputError: "output"}[type(exc)]
-        err_console.print(f"[red]{kind} error:[/red] {exc}")
+    if type(exc) in _KINDS:
+        err_console().print(f"[red]{_KINDS[type(exc)]} error:[/red] {exc}")
         return ExitStatus.BAD_INPUT
     if isinstance(exc, (errors.IntegrationError, errors.TableRangeError)):
-        err_console.print(f"[red]flight failed:[/red] {exc}")
+        err_console().print(f"[red]flight failed:[/red] {exc}")
         return ExitStatus.SIMULATION_FAILED
     if isinstance(exc, KeyboardInterrupt):
-        err_console.print("interrupted")
+        err_console().print("interrupted")
         return ExitStatus.INTERRUPTED
     raise exc
 
@@ -55,5 +52,5 @@ def guarded(func):
 
 
 def fail(message: str, status: ExitStatus = ExitStatus.BAD_INPUT):
-    err_console.print(f"[red]error:[/red] {message}")
+    err_console().print(f"[red]error:[/red] {message}")
     raise typer.Exit(int(status))

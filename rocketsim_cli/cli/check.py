@@ -6,22 +6,29 @@ import json
 from pathlib import Path
 
 import typer
-from rich.table import Table
 
 from rocketsim_cli.cli.exit_codes import ExitStatus
-from rocketsim_cli.cli.render import make_console
 
-console = make_console()
+EXAMPLE = "Example: rocketsim check configs/ --junit check.xml"
 
 
-def check_command(paths: list[Path] = typer.Argument(..., help="configs or folders to search"),
-                  k: str = typer.Option(None, "-k", help="only configs whose path matches this regular expression"),
-                  junit: Path = typer.Option(None, "--junit", help="write JUnit XML here"),
+def check_command(paths: list[Path] = typer.Argument(..., metavar="PATH...", show_default=False,
+                                                     help="configs or folders to search"),
+                  k: str = typer.Option(None, "-k", metavar="PATTERN", show_default=False,
+                                        help="only configs whose path matches this regular expression"),
+                  junit: Path = typer.Option(None, "--junit", metavar="FILE", show_default=False,
+                                             help="write JUnit XML here"),
                   as_json: bool = typer.Option(False, "--json", help="print the results as JSON"),
                   update: bool = typer.Option(False, "--update", help="rewrite the expected values from the results"),
-                  jobs: int = typer.Option(None, "--jobs", "-j", help="parallel processes (default: all cores)")):
+                  jobs: int = typer.Option(None, "--jobs", "-j", metavar="N", show_default=False,
+                                           help="parallel processes [default: all cores]")):
     """Run every config with expectations and compare; exit 0 if all hold, 1 if any fails, 2 on bad input."""
+    from rich.table import Table
+
     from rocketsim_cli import check
+    from rocketsim_cli.cli.render import console as _console
+
+    console = _console()
 
     cases, skipped = check.find_cases(paths, k)
     outcomes = check.run_cases(cases, jobs)

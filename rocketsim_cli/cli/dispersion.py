@@ -2,53 +2,56 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import typer
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-from rich.table import Table
 
-from rocketsim_cli.cli.render import make_console
+from rocketsim_cli.cli import options as opt
 
-console = make_console()
+EXAMPLE = "Example: rocketsim dispersion configs/thesis/hpr-dispersion.yaml --runs 2000 --plot --kml"
 
 
-def dispersion_command(file: Path = typer.Argument(..., help="config file with a dispersion: section"),
-                       runs: int = typer.Option(None, "--runs", help="number of samples (default: the config's)"),
-                       seed: int = typer.Option(None, "--seed", help="master seed (default: the config's)"),
-                       workers: int = typer.Option(None, "--workers", help="local processes (default: all cores)"),
-                       serial: bool = typer.Option(False, "--serial", help="run in this process"),
-                       scheduler: str = typer.Option(None, "--scheduler", help="Dask scheduler, tcp://host:8786"),
-                       dask_local: bool = typer.Option(False, "--dask-local", help="start a Dask LocalCluster"),
-                       out: Path = typer.Option(Path("out"), "--out", help="folder for the result files"),
+def dispersion_command(file: Path = opt.config_file("config file with a dispersion: section"),
+                       runs: int = typer.Option(None, "--runs", metavar="N", show_default=False,
+                                                help="number of samples [default: dispersion.runs]"),
+                       seed: int = opt.seed(),
+                       workers: int = opt.workers(),
+                       serial: bool = opt.serial(),
+                       scheduler: str = typer.Option(None, "--scheduler", metavar="ADDRESS", show_default=False,
+                                                     help="run on a Dask cluster, e.g. tcp://host:8786"),
+                       dask_local: bool = typer.Option(False, "--dask-local",
+                                                       help="start a Dask LocalCluster on this machine"),
+                       out: Path = opt.out_dir(),
                        resume: bool = typer.Option(False, "--resume", help="continue from the checkpoint in --out"),
-                       as_json: bool = typer.Option(False, "--json", help="print the results as one JSON object"),
-                       set_: list[str] = typer.Option([], "--set", help="override a field: path=value"),
-                       motors: list[Path] = typer.Option([], "--motors", help="extra motor folder or file"),
-                       plot: bool = typer.Option(False, "--plot", help="draw the dispersion figures into --out"),
-                       kml: bool = typer.Option(False, "--kml", help="write the ellipses as KML into --out"),
-                       keep_trajectories: int = typer.Option(0, "--keep-trajectories",
+                       as_json: bool = opt.as_json("the results"),
+                       set_: list[str] = opt.overrides(),
+                       motors: list[Path] = opt.motor_folders(),
+                       plot: bool = opt.plot("the dispersion figures"),
+                       fmt: str = opt.figure_format(),
+                       kml: bool = opt.kml("the landing ellipses"),
+                       keep_trajectories: int = typer.Option(0, "--keep-trajectories", metavar="N",
                                                              help="store the full trajectories of the first N "
                                                                   "samples in the HDF5 file")):
-    """Fly the samples of FILE's dispersion: landing mean, ellipses, apogee statistics; HDF5 and CSV."""
-    import yaml
+    """Fly the samples of FILE's dispersion: landing mean, ellipses, apogee statistics; STEM.dispersion.h5 and
+    STEM.dispersion.csv in --out."""
+    import time
 
-    from rocketsim_cli.config.issues import load_config
-    from rocketsim_cli.config.loader import apply_overrides, load_document
-    from rocketsim_cli.dispersion.batch import run_dispersion
-    from rocketsim_cli.io.dispersion_files import write_dispersion_csv, write_dispersion_hdf5
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+    from rich.table import Table
 
-    cfg, doc = load_config(file, set_)
-    if set_:
-        doc = apply_overrides(load_document(file), set_)
+    from rocketsim_cli.api import load
+    from rocketsim_cli.cli.render import console as _console
+    from rocketsim_cli.io.json_summary import summary_json
+
+    opt.check_format(fmt)
+    console = _console()
+    case = load(file, set_, motors, origin="--set")
+    cfg = case.config
     executor = "serial" if serial else ("dask" if (scheduler or dask_local) else "processes")
-    stem = file.name.rsplit(".", 1)[0]
+    stem = case.stem
     checkpoint = out / f"{stem}.dispersion.checkpoint.h5"
     progress = Progress(TextColumn("flights"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[rate]}"),
                         TimeRemainingColumn(), console=console, disable=as_json, transient=True)
-    import time
-
     t0 = time.perf_counter()
     with progress:
         task = progress.add_task("fly", total=runs or (cfg.dispersion.runs if cfg.dispersion else 0), rate="")
@@ -57,45 +60,21 @@ def dispersion_command(file: Path = typer.Argument(..., help="config file with a
             rate = done / max(time.perf_counter() - t0, 1e-9)
             progress.update(task, completed=done, total=total, rate=f"{rate:,.0f} flights/s")
 
-        result = run_dispersion(doc, cfg, runs, seed, executor, workers, scheduler, checkpoint, resume, report,
-                                [str(m) for m in motors])
-    site = {"latitude_deg": cfg.site.latitude, "longitude_deg": cfg.site.longitude, "altitude_m": cfg.site.altitude}
-    trajectories = []
-    if keep_trajectories > 0:
-        from rocketsim_cli.dispersion.batch import sample_trajectories
-
-        trajectories = sample_trajectories(doc, cfg, result, keep_trajectories, [str(m) for m in motors])
-    write_dispersion_hdf5(result, out / f"{stem}.dispersion.h5", yaml.safe_dump(doc.data, sort_keys=False), site,
-                          trajectories)
+        disp = case.dispersion(runs, seed, executor, workers, scheduler, checkpoint, resume, report)
+    result = disp.result
+    trajectories = disp.sample_flights(keep_trajectories) if keep_trajectories > 0 else []
+    disp.write_hdf5(out / f"{stem}.dispersion.h5", trajectories)
+    written = [out / f"{stem}.dispersion.h5", disp.write_csv(out / f"{stem}.dispersion.csv")]
     if plot:
-        from rocketsim_cli.plots.dispersion import plot_dispersion
-
-        plot_dispersion(result.column("landing_east_m"), result.column("landing_north_m"),
-                        result.column("apogee_m"), result.column("landing_distance_m"), result.statistics, out,
-                        result.name)
+        written += disp.plot(out, fmt)
     if kml:
-        from rocketsim_cli.io.kml import dispersion_kml, write_kml
-
-        write_kml(dispersion_kml(result.name, result.statistics, site), out / f"{stem}.dispersion.kml")
-    write_dispersion_csv(result, out / f"{stem}.dispersion.csv")
+        written.append(disp.write_kml(out / f"{stem}.dispersion.kml"))
     checkpoint.unlink(missing_ok=True)
     st = result.statistics
     land = st["landing"]
-    apo = st["summary"].get("apogee_m", {})
-    summary = {"name": result.name, "runs": result.runs, "failures": len(result.failures),
-               "failure_reasons": sorted({s for _, s in result.failures}),
-               "landing_mean_east_m": land.get("mean_east_m"), "landing_mean_north_m": land.get("mean_north_m"),
-               "landing_std_east_m": land.get("std_east_m"), "landing_std_north_m": land.get("std_north_m"),
-               "ellipses": land.get("ellipses", []), "max_landing_distance_m": land.get("max_distance_m"),
-               "apogee_mean_m": apo.get("mean"), "apogee_std_m": apo.get("std"),
-               "apogee_p05_m": apo.get("p05"), "apogee_p95_m": apo.get("p95"),
-               "outside_recovery_area": st.get("outside_recovery_area"),
-               "elapsed_s": result.elapsed_s, "flights_per_s": result.runs / max(result.elapsed_s, 1e-9),
-               "executor": executor, "seed": result.seed}
-    for e in summary["ellipses"]:
-        summary[f"ellipse{int(round(e['level'] * 100))}_semi_major_m"] = e["semi_major_m"]
+    summary = disp.summary
     if as_json:
-        typer.echo(json.dumps(summary, indent=2))
+        typer.echo(summary_json(summary))
         return
     t = Table(title=f"{result.name}: {result.runs} flights in {result.elapsed_s:.1f} s "
                     f"({summary['flights_per_s']:,.0f}/s, {executor})", header_style="bold", show_header=False)
@@ -117,4 +96,5 @@ def dispersion_command(file: Path = typer.Argument(..., help="config file with a
     console.print(t)
     for r in summary["failure_reasons"][:5]:
         console.print(f"[yellow]failure:[/yellow] {r}")
-    console.print(f"wrote {out / (stem + '.dispersion.h5')} and {out / (stem + '.dispersion.csv')}")
+    for w in written:
+        console.print(f"wrote {w}")

@@ -1,66 +1,74 @@
-"""`rocketsim environment FILE [--altitudes ...] [--plot PNG] [--json]`"""
+"""`rocketsim environment FILE [--altitudes ...] [--plot] [--json]`"""
 
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
-import numpy as np
 import typer
-from rich.table import Table
 
+from rocketsim_cli.cli import options as opt
 from rocketsim_cli.cli.boundary import fail
-from rocketsim_cli.cli.render import make_console
 
-console = make_console()
-DEFAULT_ALTITUDES = "0,2,6,10,50,100,200,500,1000,2000,5000,10000,20000,50000,80000"
+DEFAULT_ALTITUDES = "0,2,6,10,50,100,200,500,1 km,2 km,5 km,10 km,20 km,50 km,80 km"
+EXAMPLE = 'Example: rocketsim environment configs/thesis/model-rocket.yaml --altitudes "0,10 m,500 m,2 km" --plot'
 
 
-def environment_records(cfg, heights):
-    from rocketsim_cli.flight.build_environment import profiles_at, wind_model
+def parse_altitudes(text: str) -> list[float]:
+    """'0,500 m,2 km' -> metres; plain numbers are metres."""
+    from rocketsim_cli.units import UnitError, to_si
 
-    prof = profiles_at(cfg, heights)
-    _, abl = wind_model(cfg)
     out = []
-    for i, h in enumerate(prof["height_m"]):
-        e, n = float(prof["wind_east_mps"][i]), float(prof["wind_north_mps"][i])
-        speed = math.hypot(e, n)
-        rec = {"altitude_m": float(h), "temperature_k": float(prof["temperature_k"][i]),
-               "pressure_pa": float(prof["pressure_pa"][i]), "density_kgm3": float(prof["density_kgm3"][i]),
-               "speed_of_sound_mps": float(prof["speed_of_sound_mps"][i]), "wind_east_mps": e, "wind_north_mps": n,
-               "wind_speed_mps": speed, "wind_from_deg": (math.degrees(math.atan2(-e, -n)) % 360) if speed > 0 else 0.0}
-        if abl is not None:
-            from rocketsim_cli.environment.wind.abl import stability_class
-
-            rec.update({"stability": abl.stability if abl.stability == "neutral" else stability_class(abl.obukhov_length_m),
-                        "obukhov_length_m": abl.obukhov_length_m if math.isfinite(abl.obukhov_length_m) else None,
-                        "friction_velocity_mps": abl.friction_velocity_mps, "abl_depth_m": abl.depth_m})
-        out.append(rec)
+    for item in (a.strip() for a in text.split(",")):
+        if not item:
+            continue
+        try:
+            out.append(to_si(float(item) if _is_number(item) else item, "length"))
+        except UnitError:
+            fail(f"--altitudes: expected heights such as 0,500 m,2 km separated by commas, found {item!r}")
+    if not out:
+        fail(f"--altitudes: expected at least one height, found {text!r}")
     return out
 
 
-def environment_command(file: Path = typer.Argument(..., help="config file"),
-                        altitudes: str = typer.Option(DEFAULT_ALTITUDES, "--altitudes",
-                                                      help="heights above the site [m], comma separated"),
-                        set_: list[str] = typer.Option([], "--set", help="override a field: path=value"),
-                        plot: Path = typer.Option(None, "--plot", help="write the profiles to this image"),
-                        as_json: bool = typer.Option(False, "--json", help="print a JSON list")):
-    """Atmosphere and wind profiles above the launch site."""
-    from rocketsim_cli.config.issues import load_config
-
-    cfg, _ = load_config(file, set_)
+def _is_number(text: str) -> bool:
     try:
-        heights = [float(a) for a in altitudes.split(",") if a.strip()]
+        float(text)
+        return True
     except ValueError:
-        fail(f"--altitudes: expected numbers separated by commas, found {altitudes!r}")
-    recs = environment_records(cfg, heights)
-    if plot is not None:
+        return False
+
+
+def environment_command(file: Path = opt.config_file(),
+                        altitudes: str = typer.Option(DEFAULT_ALTITUDES, "--altitudes", metavar="HEIGHTS",
+                                                      help="heights above the site, comma separated, with units "
+                                                           "(plain numbers are metres)"),
+                        set_: list[str] = opt.overrides(),
+                        plot: bool = opt.plot("the profiles"),
+                        fmt: str = opt.figure_format(),
+                        out: Path = opt.out_dir(),
+                        as_json: bool = opt.as_json("the profile (a list)")):
+    """Atmosphere and wind profiles above the launch site."""
+    import numpy as np
+    from rich.table import Table
+
+    from rocketsim_cli.api import load
+    from rocketsim_cli.cli.render import console as _console
+
+    opt.check_format(fmt)
+    console = _console()
+    heights = parse_altitudes(altitudes)
+    case = load(file, set_, origin="--set")
+    cfg = case.config
+    recs = case.environment(heights)
+    if plot:
         from rocketsim_cli.plots.environment import plot_environment
 
         top = max(max(heights), 1000.0)
-        plot_environment(environment_records(cfg, np.unique(np.r_[np.geomspace(0.5, top, 300), 0.0])), plot,
-                         cfg.name or "")
+        path = out / f"{case.stem}-environment.{fmt}"
+        plot_environment(case.environment(np.unique(np.r_[np.geomspace(0.5, top, 300), 0.0])), path, case.name)
+        if not as_json:
+            console.print(f"wrote {path}")
     if as_json:
         typer.echo(json.dumps(recs, indent=2))
         return

@@ -5,12 +5,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import typer
-from rich.table import Table
 
+from rocketsim_cli.cli import options as opt
 from rocketsim_cli.cli.exit_codes import ExitStatus
-from rocketsim_cli.cli.render import make_console
 
-console = make_console()
+EXAMPLE = "Example: rocketsim fly configs/examples/model-rocket.yaml --out out/ --plot"
 
 
 def _fmt(v, unit="", scale=1.0, digits=2):
@@ -20,6 +19,10 @@ def _fmt(v, unit="", scale=1.0, digits=2):
 
 
 def print_summary(s: dict, events) -> None:
+    from rich.table import Table
+
+    from rocketsim_cli.cli.render import console
+
     t = Table(title=s["name"], header_style="bold", show_header=False)
     t.add_column("quantity")
     t.add_column("value", justify="right")
@@ -43,68 +46,53 @@ def print_summary(s: dict, events) -> None:
     ]
     for r in rows:
         t.add_row(*r)
-    console.print(t)
+    console().print(t)
     e = Table(header_style="bold", title="events")
     e.add_column("t s", justify="right")
     e.add_column("event")
     e.add_column("altitude m", justify="right")
     for ev in events:
-        e.add_row(f"{ev.time_s:.3f}", ev.name, f"{ev.altitude_m:.1f}")
-    console.print(e)
+        e.add_row(f"{ev['time_s']:.3f}", ev["name"], f"{ev['altitude_m']:.1f}")
+    console().print(e)
 
 
-def fly_command(file: Path = typer.Argument(..., help="config file"),
-                out: Path = typer.Option(Path("out"), "--out", help="folder for the result files"),
-                hdf5: bool = typer.Option(None, "--hdf5/--no-hdf5", help="write RESULT.h5 (default: config)"),
-                csv: bool = typer.Option(None, "--csv/--no-csv", help="write RESULT.csv (default: config)"),
-                as_json: bool = typer.Option(False, "--json", help="print the summary as one JSON object"),
-                set_: list[str] = typer.Option([], "--set", help="override a field: path=value"),
-                motors: list[Path] = typer.Option([], "--motors", help="extra motor folder or file"),
-                plot: bool = typer.Option(False, "--plot", help="draw the flight figures into --out"),
-                kml: bool = typer.Option(False, "--kml", help="write NAME.kml for Google Earth into --out")):
-    """Fly the rocket of FILE: summary table, HDF5 and CSV files; exit 3 if the flight cannot complete."""
-    from rocketsim_cli.config.issues import load_config
-    from rocketsim_cli.flight.build import build_flight_model
-    from rocketsim_cli.flight.solve import solve
+def fly_command(file: Path = opt.config_file(),
+                out: Path = opt.out_dir(),
+                hdf5: bool = typer.Option(None, "--hdf5/--no-hdf5", show_default=False,
+                                          help="write STEM.h5 [default: simulation.outputs.hdf5, true]"),
+                csv: bool = typer.Option(None, "--csv/--no-csv", show_default=False,
+                                         help="write STEM.csv [default: simulation.outputs.csv, true]"),
+                as_json: bool = opt.as_json("the summary"),
+                set_: list[str] = opt.overrides(),
+                motors: list[Path] = opt.motor_folders(),
+                plot: bool = opt.plot("the flight figures"),
+                fmt: str = opt.figure_format(),
+                kml: bool = opt.kml("the trajectory and events"),
+                overwrite: bool = opt.overwrite()):
+    """Fly the rocket of FILE: a summary table, STEM.h5 and STEM.csv in --out (STEM: the config file's
+    name); exit 3 if the flight cannot complete."""
+    from rocketsim_cli.api import load
+    from rocketsim_cli.cli.render import console, err_console, print_warnings
     from rocketsim_cli.io.json_summary import summary_json
 
-    cfg, doc = load_config(file, set_)
-    from rocketsim_cli.flight.build_rocket import motor_library
-
-    model = build_flight_model(cfg, motor_library(cfg, [str(m) for m in motors]))
-    import yaml
-
-    result = solve(model, yaml.safe_dump(doc.data, sort_keys=False))
-    stem = file.name.rsplit(".", 1)[0]
-    written = []
-    if hdf5 if hdf5 is not None else cfg.simulation.outputs.hdf5:
-        from rocketsim_cli.io.hdf5 import write_hdf5
-
-        write_hdf5(result, out / f"{stem}.h5")
-        written.append(out / f"{stem}.h5")
-    if csv if csv is not None else cfg.simulation.outputs.csv:
-        from rocketsim_cli.io.csv_writer import write_csv
-
-        write_csv(result, out / f"{stem}.csv")
-        written.append(out / f"{stem}.csv")
+    opt.check_format(fmt)
+    case = load(file, set_, motors, origin="--set")
+    flight = case.fly()
+    outputs = case.config.simulation.outputs
+    written = flight.save(out, hdf5=outputs.hdf5 if hdf5 is None else hdf5,
+                          csv=outputs.csv if csv is None else csv, overwrite=overwrite)
     if plot:
-        from rocketsim_cli.plots.flight import plot_flight
-
-        written += plot_flight(result, out)
+        written += flight.plot(out, fmt)
     if kml:
-        from rocketsim_cli.io.kml import flight_kml, write_kml
-
-        write_kml(flight_kml(result), out / f"{stem}.kml")
-        written.append(out / f"{stem}.kml")
+        written.append(flight.write_kml(out / f"{flight.stem}.kml"))
+    print_warnings(flight.warnings)
     if as_json:
-        typer.echo(summary_json(result.summary))
+        typer.echo(summary_json(flight.summary))
     else:
-        print_summary(result.summary, result.events)
+        print_summary(flight.summary, flight.events)
         for w in written:
-            console.print(f"wrote {w}")
-    if not result.complete:
-        from rocketsim_cli.cli.boundary import err_console
-
-        err_console.print(f"[red]flight incomplete:[/red] {result.reason} (t = {result.series['time'][-1]:.2f} s); "
-                          "the files written are marked incomplete")
+            console().print(f"wrote {w}")
+    if not flight.complete:
+        err_console().print(f"[red]flight incomplete:[/red] {flight.reason} "
+                            f"(t = {flight.series['time'][-1]:.2f} s); the files written are marked incomplete")
         raise typer.Exit(int(ExitStatus.SIMULATION_FAILED))

@@ -6,11 +6,10 @@ from pathlib import Path
 
 import typer
 
-from rocketsim_cli.cli.boundary import err_console
 from rocketsim_cli.cli.exit_codes import ExitStatus
-from rocketsim_cli.cli.render import make_console
+from rocketsim_cli.cli.render import console, err_console
 
-console = make_console()
+EXAMPLE = "Example: rocketsim import design.ork -o rocket.yaml; rocketsim import design.ork --all -o configs/"
 
 
 def _rounded(node):
@@ -38,9 +37,11 @@ def _yaml_text(imp, source: Path, index) -> str:
     return "\n".join(head) + "\n" + yaml.safe_dump(_rounded(imp.config), sort_keys=False, allow_unicode=True)
 
 
-def import_command(design: Path = typer.Argument(..., help="an OpenRocket .ork file"),
-                   output: Path = typer.Option(None, "-o", "--output", help="the YAML to write (with --all: a folder)"),
-                   simulation: int = typer.Option(None, "--simulation", help="which stored simulation (from 0)"),
+def import_command(design: Path = typer.Argument(..., metavar="DESIGN.ork", help="an OpenRocket .ork file"),
+                   output: Path = typer.Option(None, "-o", "--output", metavar="PATH", show_default=False,
+                                               help="the YAML to write (with --all: a folder) [default: print it]"),
+                   simulation: int = typer.Option(None, "--simulation", metavar="N", show_default=False,
+                                                  help="which stored simulation, from 0 [default: 0]"),
                    all_: bool = typer.Option(False, "--all", help="one config per stored simulation")):
     """Bring an OpenRocket design: a rocketsim config, OpenRocket's stored results as expectations."""
     from rocketsim_cli.io.atomic import atomic_write_text
@@ -57,16 +58,16 @@ def import_command(design: Path = typer.Argument(..., help="an OpenRocket .ork f
             try:
                 imp = import_ork(design, i if sims else None)
             except RocketsimError as exc:  # one simulation we cannot represent: say so, write the others
-                err_console.print(f"simulation {i} ({sims[i] if sims else ''}) not written:")
+                err_console().print(f"simulation {i} ({sims[i] if sims else ''}) not written:")
                 report(exc)
                 failed += 1
                 continue
             target = folder / f"{design.stem}-sim{i}.yaml"
             atomic_write_text(target, _yaml_text(imp, design, i if sims else None))
-            console.print(f"wrote {target}")
+            console().print(f"wrote {target}")
             warnings += [w for w in imp.warnings if w not in warnings]
         for w in warnings:
-            console.print(f"[yellow]approximated:[/yellow] {w}")
+            console().print(f"[yellow]approximated:[/yellow] {w}")
         if failed:
             raise typer.Exit(int(ExitStatus.BAD_INPUT))
         return
@@ -76,6 +77,6 @@ def import_command(design: Path = typer.Argument(..., help="an OpenRocket .ork f
         typer.echo(text, nl=False)
         return
     atomic_write_text(output, text)
-    console.print(f"wrote {output}")
+    console().print(f"wrote {output}")
     for w in first.warnings:
-        console.print(f"[yellow]approximated:[/yellow] {w}")
+        console().print(f"[yellow]approximated:[/yellow] {w}")

@@ -6,13 +6,13 @@ import json
 from pathlib import Path
 
 import typer
-from rocketsim_cli.cli.render import make_console
-from rich.table import Table
 
+from rocketsim_cli.cli import options as opt
 from rocketsim_cli.cli.boundary import guarded
+from rocketsim_cli.cli.render import console
 
-app = typer.Typer(help="The motor library: search and show thrust curves.", no_args_is_help=True)
-console = make_console()
+app = typer.Typer(help="The motor library: search and show thrust curves.", no_args_is_help=True,
+                  rich_markup_mode=None)
 
 
 def motor_record(entry) -> dict:
@@ -35,7 +35,9 @@ def _library(motors: list[Path]):
     return MotorLibrary([str(m) for m in motors])
 
 
-def _table(records: list[dict]) -> Table:
+def _table(records: list[dict]):
+    from rich.table import Table
+
     t = Table(show_header=True, header_style="bold")
     for col in ("manufacturer", "designation", "class", "I tot N s", "F avg N", "t burn s", "dia mm", "len mm",
                 "prop g", "total g", "delays s"):
@@ -48,18 +50,20 @@ def _table(records: list[dict]) -> Table:
     return t
 
 
-@app.command("search")
+@app.command("search", epilog='Examples: rocketsim motors search D12; rocketsim motors search 54 (54 mm motors)')
 @guarded
-def search(text: str = typer.Argument("", help="part of a name; \"\" lists the whole library"),
-           motors: list[Path] = typer.Option([], "--motors", help="extra motor folder or file"),
-           as_json: bool = typer.Option(False, "--json", help="print a JSON list")):
-    """Find motors by name, manufacturer or class."""
+def search(text: str = typer.Argument("", metavar="TEXT",
+                                      help="part of a name or an impulse class (D, M1550); a number, or a "
+                                           "number with mm, is a diameter in millimetres; empty lists all"),
+           motors: list[Path] = opt.motor_folders(),
+           as_json: bool = opt.as_json("the motors (a list)")):
+    """Find motors by name, manufacturer, class or diameter."""
     records = [motor_record(e) for e in _library(motors).search(text)]
     if as_json:
         typer.echo(json.dumps(records, indent=2))
         return
-    console.print(_table(records))
-    console.print(f"{len(records)} motor{'s' if len(records) != 1 else ''}")
+    console().print(_table(records))
+    console().print(f"{len(records)} motor{'s' if len(records) != 1 else ''}")
 
 
 def text_plot(t, f, width: int = 60, height: int = 12) -> str:
@@ -78,12 +82,14 @@ def text_plot(t, f, width: int = 60, height: int = 12) -> str:
     return "\n".join(rows)
 
 
-@app.command("show")
+@app.command("show", epilog='Example: rocketsim motors show "AeroTech M1550R" --plot --out out/')
 @guarded
-def show(name: str = typer.Argument(..., help="designation, e.g. 'Estes D12-5' or 'M1550R'"),
-         motors: list[Path] = typer.Option([], "--motors", help="extra motor folder or file"),
-         plot: Path = typer.Option(None, "--plot", help="write the thrust curve to this PNG"),
-         as_json: bool = typer.Option(False, "--json", help="print one JSON object")):
+def show(name: str = typer.Argument(..., metavar="NAME", help="designation, e.g. 'Estes D12-5' or 'M1550R'"),
+         motors: list[Path] = opt.motor_folders(),
+         plot: bool = opt.plot("the thrust curve"),
+         fmt: str = opt.figure_format(),
+         out: Path = opt.out_dir(),
+         as_json: bool = opt.as_json("the motor and its curve")):
     """One motor: its data and thrust curve."""
     entry, _ = _library(motors).find(name)
     rec = motor_record(entry)
@@ -91,12 +97,16 @@ def show(name: str = typer.Argument(..., help="designation, e.g. 'Estes D12-5' o
     if as_json:
         typer.echo(json.dumps(rec, indent=2))
     else:
-        console.print(_table([rec]))
-        console.print(text_plot(entry.data.time_s, entry.data.thrust_n), markup=False)
-        console.print(f"source: {rec['source']}")
-    if plot is not None:
+        console().print(_table([rec]))
+        console().print(text_plot(entry.data.time_s, entry.data.thrust_n), markup=False)
+        console().print(f"source: {rec['source']}")
+    if plot:
+        import re
+
         from rocketsim_cli.plots.motor import plot_thrust_curve
 
-        plot_thrust_curve(entry, plot)
+        opt.check_format(fmt)
+        path = out / (re.sub(r"[^A-Za-z0-9_-]+", "-", entry.label).strip("-") + f"-thrust.{fmt}")
+        plot_thrust_curve(entry, path)
         if not as_json:
-            console.print(f"wrote {plot}")
+            console().print(f"wrote {path}")

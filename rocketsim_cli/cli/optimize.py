@@ -2,45 +2,60 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import typer
-from rich.table import Table
 
+from rocketsim_cli.cli import options as opt
 from rocketsim_cli.cli.boundary import fail
-from rocketsim_cli.cli.render import make_console
 
-console = make_console()
+EXAMPLE = "Example: rocketsim optimize configs/thesis/hpr-optimize.yaml --budget 100 --plot"
 
 
-def optimize_command(file: Path = typer.Argument(..., help="config file with an optimize: section"),
-                     as_json: bool = typer.Option(False, "--json", help="print JSON"),
-                     plot: Path = typer.Option(None, "--plot", help="write the altitude traces (Fig. 7.4) here"),
-                     set_: list[str] = typer.Option([], "--set", help="override a field: path=value")):
+def optimize_command(file: Path = opt.config_file("config file with an optimize: section"),
+                     budget: int = typer.Option(None, "--budget", metavar="N", show_default=False,
+                                                help="most flights the optimizer may fly "
+                                                     "[default: optimize.max_evaluations, 200]"),
+                     seed: int = opt.seed("optimize.seed, for differential evolution"),
+                     as_json: bool = opt.as_json("every evaluation and the best design"),
+                     plot: bool = opt.plot("the altitude traces (thesis Fig. 7.4)"),
+                     fmt: str = opt.figure_format(),
+                     out: Path = opt.out_dir(),
+                     set_: list[str] = opt.overrides(),
+                     motors: list[Path] = opt.motor_folders()):
     """Vary the optimize: parameters within their bounds; print every evaluation and the best design."""
-    from rocketsim_cli.config.issues import load_config
-    from rocketsim_cli.config.loader import apply_overrides, load_document
-    from rocketsim_cli.dispersion.optimize import optimize_design
+    from rich.table import Table
 
-    cfg, doc = load_config(file, set_)
-    if cfg.optimize is None:
+    from rocketsim_cli.api import load
+    from rocketsim_cli.cli.render import console as _console
+    from rocketsim_cli.dispersion.optimize import optimize_design
+    from rocketsim_cli.io.json_summary import summary_json
+
+    opt.check_format(fmt)
+    console = _console()
+    case = load(file, set_, motors, origin="--set")
+    if case.config.optimize is None:
         fail(f"{file}: expected an optimize: section (parameters with bounds and an objective)")
-    if set_:
-        doc = apply_overrides(load_document(file), set_)
-    res = optimize_design(doc, cfg, keep_series=plot is not None)
-    names = [f"{p[0]} ({p[1] or 'config units'})" for p in res.parameters]
-    if plot is not None:
+    extra = {k: v for k, v in (("optimize.max_evaluations", budget), ("optimize.seed", seed)) if v is not None}
+    if extra:
+        case = case.with_overrides(extra, origin="--budget/--seed")
+    res = optimize_design(case.document, case.config, keep_series=plot, motors=case.motors)
+    names = [f"{p[0]} ({p[1] or 'as in the config'})" for p in res.parameters]
+    if plot:
         from rocketsim_cli.plots.dispersion import plot_optimization
 
-        plot_optimization(res, plot, cfg.name or "")
+        path = out / f"{case.stem}-optimization.{fmt}"
+        plot_optimization(res, path, case.name)
+        if not as_json:
+            console.print(f"wrote {path}")
     if as_json:
-        typer.echo(json.dumps({"objective": res.objective, "parameters": names,
-                               "evaluations": [{"x": e.x, "apogee_m": e.apogee_m, "landing_distance_m":
-                                                e.landing_distance_m, "status": e.status} for e in res.evaluations],
-                               "best": None if res.best is None else {"x": res.best.x, "apogee_m": res.best.apogee_m,
-                                                                      "landing_distance_m":
-                                                                          res.best.landing_distance_m}}, indent=2))
+        typer.echo(summary_json({"objective": res.objective, "parameters": names,
+                                 "evaluations": [{"x": e.x, "apogee_m": e.apogee_m,
+                                                  "landing_distance_m": e.landing_distance_m, "status": e.status}
+                                                 for e in res.evaluations],
+                                 "best": None if res.best is None else {
+                                     "x": res.best.x, "apogee_m": res.best.apogee_m,
+                                     "landing_distance_m": res.best.landing_distance_m}}))
         return
     t = Table(title=f"{len(res.evaluations)} evaluations, objective {res.objective}", header_style="bold")
     for n in names:

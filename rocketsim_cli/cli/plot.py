@@ -6,10 +6,12 @@ from pathlib import Path
 
 import typer
 
+from rocketsim_cli.cli import options as opt
 from rocketsim_cli.cli.boundary import fail
-from rocketsim_cli.cli.render import make_console
+from rocketsim_cli.cli.render import console
 
-console = make_console()
+EXAMPLE = "Example: rocketsim plot out/model-rocket.h5 out/hpr.h5 --out figures/ --only trajectory,compare"
+EXPORT_EXAMPLE = "Example: rocketsim export out/model-rocket.h5 --kml"
 
 
 def _kind(path: Path) -> str:
@@ -22,24 +24,37 @@ def _kind(path: Path) -> str:
         return "unknown"
 
 
+def figure_names() -> list[str]:
+    from rocketsim_cli.plots.dispersion import DISPERSION_FIGURES
+    from rocketsim_cli.plots.flight import FLIGHT_FIGURES
+
+    return list(FLIGHT_FIGURES) + list(DISPERSION_FIGURES) + ["compare"]
+
+
+def _stem(path: Path) -> str:
+    return path.name.removesuffix(".h5").removesuffix(".dispersion")
+
+
 def make_plots(paths: list[Path], out: Path, fmt: str, only: list[str] | None) -> list[Path]:
+    from rocketsim_cli.api import read
     from rocketsim_cli.io.dispersion_files import read_dispersion_hdf5
-    from rocketsim_cli.io.hdf5 import read_hdf5
-    from rocketsim_cli.plots.dispersion import plot_dispersion
-    from rocketsim_cli.plots.flight import figure_compare, plot_flight
+    from rocketsim_cli.plots.dispersion import DISPERSION_FIGURES, plot_dispersion
+    from rocketsim_cli.plots.flight import FLIGHT_FIGURES, figure_compare
     from rocketsim_cli.plots.style import finish
 
     written, flights = [], []
     for p in paths:
         kind = _kind(p)
         if kind == "flight":
-            r = read_hdf5(p)
-            flights.append(r)
-            written += plot_flight(r, out, fmt, only)
+            flight = read(p)
+            flights.append(flight.result)
+            if not only or set(only) & set(FLIGHT_FIGURES):
+                written += flight.plot(out, fmt, [n for n in only if n in FLIGHT_FIGURES] if only else None)
         elif kind == "dispersion":
             d = read_dispersion_hdf5(p)
-            written += plot_dispersion(d["east"], d["north"], d["apogee"], d["distance"], d["statistics"], out,
-                                       d["name"], fmt, only)
+            if not only or set(only) & set(DISPERSION_FIGURES):
+                written += plot_dispersion(d["east"], d["north"], d["apogee"], d["distance"], d["statistics"], out,
+                                           d["name"], fmt, only, stem=_stem(p))
         else:
             fail(f"{p}: not a rocketsim result file (HDF5 with /flight or /dispersion)")
     if len(flights) > 1 and (not only or "compare" in only):
@@ -49,31 +64,44 @@ def make_plots(paths: list[Path], out: Path, fmt: str, only: list[str] | None) -
     return written
 
 
-def plot_command(results: list[Path] = typer.Argument(..., help="result files (.h5) of fly or dispersion"),
-                 out: Path = typer.Option(Path("out"), "--out", help="folder for the figures"),
-                 fmt: str = typer.Option("png", "--format", help="png, svg or pdf"),
-                 only: str = typer.Option(None, "--only", help="comma-separated figure names (trajectory, profile, "
-                                                               "ground_track, flight_data, properties, environment, "
-                                                               "landing, density, histograms, compare)")):
+def plot_command(results: list[Path] = typer.Argument(..., metavar="RESULT.h5...", show_default=False,
+                                                      help="result files of fly or dispersion"),
+                 out: Path = opt.out_dir(),
+                 fmt: str = opt.figure_format(),
+                 only: str = typer.Option(None, "--only", metavar="NAMES", show_default=False,
+                                          help="comma-separated figure names: trajectory, profile, ground_track, "
+                                               "flight_data, properties, environment, landing, density, "
+                                               "histograms, compare [default: all]")):
     """Figures from stored results; several flights are also overlaid in one comparison figure."""
-    if fmt not in ("png", "svg", "pdf"):
-        fail(f"--format: expected png, svg or pdf, found {fmt!r}")
+    opt.check_format(fmt)
+    names = [n.strip() for n in only.split(",") if n.strip()] if only else None
+    if names is not None:
+        known = figure_names()
+        bad = [n for n in names if n not in known]
+        if bad or not names:
+            fail(f"--only: expected names from {', '.join(known)}, found {', '.join(map(repr, bad)) or 'none'}")
     for p in results:
         if not p.exists():
             fail(f"{p}: no such file")
-    written = make_plots(results, out, fmt, only.split(",") if only else None)
+    written = make_plots(results, out, fmt, names)
     for w in written:
-        console.print(f"wrote {w}")
+        console().print(f"wrote {w}")
 
 
-def export_command(result: Path = typer.Argument(..., help="a result file (.h5) of fly or dispersion"),
-                   kml: Path = typer.Option(None, "--kml", help="write KML for Google Earth here"),
-                   out: Path = typer.Option(None, "--out", help="folder (default: next to the result)")):
-    """Export a stored result: KML with the trajectory, events and landing ellipses."""
+def export_command(result: Path = typer.Argument(..., metavar="RESULT.h5", help="a result file of fly or dispersion"),
+                   kml: bool = typer.Option(False, "--kml", help="write KML for Google Earth: the trajectory and "
+                                                                 "events, or the landing ellipses"),
+                   out: Path = typer.Option(None, "--out", metavar="DIR", show_default=False,
+                                            help="folder [default: next to the result]")):
+    """Export a stored result as STEM.kml (the format is the flag)."""
     from rocketsim_cli.io.kml import dispersion_kml, flight_kml, write_kml
 
+    if not kml:
+        fail("export: expected a format, --kml")
+    if not result.exists():
+        fail(f"{result}: no such file")
     kind = _kind(result)
-    target = kml or (out or result.parent) / (result.name.rsplit(".", 1)[0] + ".kml")
+    target = (out or result.parent) / (result.name.removesuffix(".h5") + ".kml")
     if kind == "flight":
         from rocketsim_cli.io.hdf5 import read_hdf5
 
@@ -85,4 +113,4 @@ def export_command(result: Path = typer.Argument(..., help="a result file (.h5) 
         write_kml(dispersion_kml(d["name"], d["statistics"], d["site"]), target)
     else:
         fail(f"{result}: not a rocketsim result file")
-    console.print(f"wrote {target}")
+    console().print(f"wrote {target}")

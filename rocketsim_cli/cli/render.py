@@ -1,11 +1,25 @@
-"""Console helpers: rich output that stays readable when piped."""
+"""Console helpers: rich output that stays readable when piped; made on first use (rich costs start-up time)."""
 
 from __future__ import annotations
 
+import functools
 import sys
 
-from rich.console import Console
 
+@functools.lru_cache(maxsize=1)
+def console():
+    from rich.console import Console
 
-def make_console() -> Console:
     return Console(highlight=False, width=None if sys.stdout.isatty() else 140)
+
+
+@functools.lru_cache(maxsize=1)
+def err_console():
+    from rich.console import Console
+
+    return Console(stderr=True, highlight=False, soft_wrap=True)
+
+
+def print_warnings(warnings) -> None:
+    for w in dict.fromkeys(warnings):
+        err_console().print(f"[yellow]warning:[/yellow] {w}", markup=True, highlight=False)

@@ -17,7 +17,11 @@ def schema_json() -> str:
     return json.dumps(schema, indent=2, sort_keys=True) + "\n"
 
 
-def schema_command(out: Path = typer.Option(None, "--out", help="folder to write rocketsim.schema.json into")):
+EXAMPLE = "Example: rocketsim schema --out schemas/"
+
+
+def schema_command(out: Path = typer.Option(None, "--out", metavar="DIR", show_default=False,
+                                            help="folder to write rocketsim.schema.json into [default: print it]")):
     """Print (or write) the JSON Schema of the config files, for editors."""
     text = schema_json()
     if out is None:

@@ -2,44 +2,58 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import typer
-from rich.table import Table
 
-from rocketsim_cli.cli.render import make_console
+from rocketsim_cli.cli import options as opt
 
-console = make_console()
+EXAMPLE = "Example: rocketsim sensitivity configs/thesis/hpr-dispersion.yaml --runs 1000 --plot"
 
 
-def sensitivity_command(file: Path = typer.Argument(..., help="config file with a dispersion: section"),
-                        runs: int = typer.Option(None, "--runs", help="samples of the full run for the shares"),
-                        workers: int = typer.Option(None, "--workers", help="local processes"),
-                        serial: bool = typer.Option(False, "--serial", help="run in this process"),
-                        as_json: bool = typer.Option(False, "--json", help="print JSON"),
-                        plot: Path = typer.Option(None, "--plot", help="write the variance-share bar chart here"),
-                        set_: list[str] = typer.Option([], "--set", help="override a field: path=value")):
-    """Landing mean and spread per parameter, each varied alone, and each one's share of the full variance."""
-    from rocketsim_cli.config.issues import load_config
-    from rocketsim_cli.config.loader import apply_overrides, load_document
-    from rocketsim_cli.dispersion.batch import run_dispersion
+def sensitivity_command(file: Path = opt.config_file("config file with a dispersion: section"),
+                        runs: int = typer.Option(None, "--runs", metavar="N", show_default=False,
+                                                 help="samples of the full run for the variance shares "
+                                                      "[default: dispersion.runs]"),
+                        seed: int = opt.seed(),
+                        workers: int = opt.workers(),
+                        serial: bool = opt.serial(),
+                        as_json: bool = opt.as_json("both tables"),
+                        plot: bool = opt.plot("the variance-share bar chart"),
+                        fmt: str = opt.figure_format(),
+                        out: Path = opt.out_dir(),
+                        set_: list[str] = opt.overrides(),
+                        motors: list[Path] = opt.motor_folders()):
+    """Landing mean and spread per parameter, each varied alone, and each one's share of the full variance.
+
+    One at a time, each parameter is drawn dispersion.one_at_a_time_samples times (default 20) with the others
+    held at their means; the shares come from a full run of --runs samples."""
+    from rich.table import Table
+
+    from rocketsim_cli.api import load
+    from rocketsim_cli.cli.render import console as _console
     from rocketsim_cli.dispersion.sensitivity import one_at_a_time, variance_shares
+    from rocketsim_cli.io.json_summary import summary_json
 
-    cfg, doc = load_config(file, set_)
-    if set_:
-        doc = apply_overrides(load_document(file), set_)
+    opt.check_format(fmt)
+    console = _console()
+    case = load(file, set_, motors, origin="--set")
+    if seed is not None:
+        case = case.with_overrides({"dispersion.seed": seed}, origin="--seed")
     executor = "serial" if serial else "processes"
-    oat = one_at_a_time(doc, cfg, executor, workers)
-    full = run_dispersion(doc, cfg, runs, executor=executor, workers=workers)
+    oat = one_at_a_time(case.document, case.config, executor, workers, motors=case.motors)
+    full = case.dispersion(runs, executor=executor, workers=workers).result
     shares = variance_shares(full)
-    if plot is not None:
+    if plot:
         from rocketsim_cli.plots.dispersion import figure_sensitivity
         from rocketsim_cli.plots.style import finish
 
-        finish(figure_sensitivity(shares), plot, cfg.name or "")
+        path = out / f"{case.stem}-sensitivity.{fmt}"
+        finish(figure_sensitivity(shares), path, case.name)
+        if not as_json:
+            console.print(f"wrote {path}")
     if as_json:
-        typer.echo(json.dumps({"one_at_a_time": oat, "variance_shares": shares, "runs": full.runs}, indent=2))
+        typer.echo(summary_json({"one_at_a_time": oat, "variance_shares": shares, "runs": full.runs}))
         return
     t = Table(title="one parameter at a time (thesis Table 7.3; east/north, not the thesis's south/east)",
               header_style="bold")

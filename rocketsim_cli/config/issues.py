@@ -150,16 +150,30 @@ def issues_from_validation(exc: ValidationError, doc: RawDocument, model: type[B
             if close:
                 expected = "a known key"
         elif etype == "missing":
-            expected = "this required field"
-            found = "nothing"
+            field = err["loc"][-1] if err["loc"] and isinstance(err["loc"][-1], str) else None
+            if field is not None and (not key or key[-1] != field):
+                expected, found = f"the required field {field!r}", "none"
+            else:
+                expected, found = "this required field", "nothing"
         elif etype == "literal_error" or etype == "union_tag_invalid":
             expected = "one of " + msg.split("Input should be ")[-1].replace("Input tag", "")
+            found = _found(err.get("input"))
             if etype == "union_tag_invalid":
                 expected = "one of " + (msg.split("expected tags: ")[-1] if "expected tags" in msg else msg)
-            found = _found(err.get("input"))
+                node = _raw_value(doc.data, key)
+                disc = next((d for d in ("type", "model") if isinstance(node, dict) and d in node), None)
+                if disc is not None:  # point at the key that names the kind, with what it says
+                    key, found = key + (disc,), _found(node[disc])
         elif etype == "union_tag_not_found":
             expected = "a 'model:' key naming the kind"
             found = "none"
+        elif etype in ("too_short", "too_long"):
+            ctx = err.get("ctx", {})
+            bound = ctx.get("min_length") if etype == "too_short" else ctx.get("max_length")
+            word = "at least" if etype == "too_short" else "at most"
+            expected = f"{word} {bound} entr{'y' if bound == 1 else 'ies'}"
+            n = ctx.get("actual_length")
+            found = f"{n} entr{'y' if n == 1 else 'ies'}" if n is not None else _found(err.get("input"))
         elif etype in ("greater_than", "greater_than_equal", "less_than", "less_than_equal"):
             expected = "a value " + msg.replace("Input should be ", "")
             found = _found(err.get("input"))

@@ -210,25 +210,43 @@ def _scalar(text: str):
         return yaml.safe_load(text) if text.strip() else ""
 
 
-def apply_overrides(doc: RawDocument, overrides: list[str]) -> RawDocument:
-    """Apply ``path=value`` strings (values parsed as YAML scalars) before validation."""
+def apply_overrides(doc: RawDocument, overrides, origin: str = "--set") -> RawDocument:
+    """Apply overrides before validation: ``path=value`` strings (values parsed as YAML scalars, as on the
+    command line) or a mapping ``{path: value}`` (values taken as given, as from Python). Problems, and every
+    problem of an overridden field later, name ``origin`` (the command line or the API), not the file."""
+    items = list(overrides.items()) if isinstance(overrides, dict) else list(overrides)
     data = copy.deepcopy(doc.data)
     issues = []
-    for text in overrides:
-        m = _SET_RE.match(text.strip())
-        if not m:
-            issues.append(ConfigIssue("--set", None, None, text, "path=value, e.g. site.rail.length=2m", text))
+    keys = []
+    for item in items:
+        if isinstance(item, str):
+            m = _SET_RE.match(item.strip())
+            if not m:
+                issues.append(ConfigIssue(origin, None, None, item, "path=value, e.g. site.rail.length=2m", item))
+                continue
+            path_text, value_text, parse = m[1], m[2], True
+        else:
+            path_text, value_text, parse = str(item[0]), item[1], False
+        try:
+            key = parse_set_path(path_text)
+        except ValueError:
+            issues.append(ConfigIssue(origin, None, None, path_text, "a config path such as rocket.stages[0].body.length",
+                                      path_text))
             continue
         try:
-            key = parse_set_path(m[1])
-            value = _scalar(m[2])
+            value = _scalar(value_text) if parse else value_text
             set_path(data, key, value)
-        except (KeyError, ValueError, yaml.YAMLError) as exc:
-            issues.append(ConfigIssue("--set", None, None, m[1], "an existing config path", str(exc)))
+        except yaml.YAMLError as exc:
+            issues.append(ConfigIssue(origin, None, None, path_text, "a value", f"{value_text!r} ({exc.problem})"))
+            continue
+        except KeyError as exc:
+            issues.append(ConfigIssue(origin, None, None, path_text, "an existing list entry",
+                                      f"no entry {exc.args[0]}"))
+            continue
+        keys.append(key)
     if issues:
         raise ConfigError(issues)
-    source = dict(doc.source)
-    for text in overrides:
-        key = parse_set_path(_SET_RE.match(text.strip())[1])
-        source[key] = ("--set", None, None)
+    source = {k: v for k, v in doc.source.items() if not any(k[:len(key)] == key for key in keys)}
+    for key in keys:
+        source[key] = (origin, None, None)
     return RawDocument(data, source, doc.path)

@@ -70,10 +70,10 @@ class ModelFactory:
             try:
                 wind = _wind_adapter().validate_python(wind_data)
             except ValidationError:
-                return validate(apply_overrides(self.doc, overrides))  # names the problem with its path
+                return validate(apply_overrides(self.doc, overrides, origin="dispersion sample"))  # names the problem with its path
             env = self.base_cfg.environment.model_copy(update={"wind": wind})
             return self.base_cfg.model_copy(update={"environment": env})
-        return validate(apply_overrides(self.doc, overrides))
+        return validate(apply_overrides(self.doc, overrides, origin="dispersion sample"))
 
     def model_for(self, overrides: list[str], paths: list[str]):
         from rocketsim_cli.flight.build import _gust_arrays, _liftoff_time, build_flight_model

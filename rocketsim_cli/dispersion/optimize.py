@@ -50,10 +50,12 @@ def _format(unit, x):
     return Parameter("", "uniform", (x, x), unit).format(x)
 
 
-def optimize_design(doc, cfg, keep_series: bool = True) -> OptimizationResult:
+def optimize_design(doc, cfg, keep_series: bool = True, motors=()) -> OptimizationResult:
+    """Evaluate designs within the bounds of ``cfg.optimize``; ``motors``: extra motor folders."""
     from rocketsim_cli.config.issues import validate
     from rocketsim_cli.config.loader import apply_overrides
     from rocketsim_cli.flight.build import build_flight_model
+    from rocketsim_cli.flight.build_rocket import motor_library
     from rocketsim_cli.flight.solve import solve
 
     spec = cfg.optimize
@@ -68,8 +70,8 @@ def optimize_design(doc, cfg, keep_series: bool = True) -> OptimizationResult:
     def evaluate(x):
         overrides = [f"{path}={_format(unit, float(v))!r}" for (path, unit, _, _), v in zip(params, x)]
         try:
-            c = validate(apply_overrides(doc, overrides + ["simulation.output_rate=10"]))
-            r = solve(build_flight_model(c))
+            c = validate(apply_overrides(doc, overrides + ["simulation.output_rate=10"], origin="design"))
+            r = solve(build_flight_model(c, motor_library(c, list(motors))))
             apo = r.summary["apogee_m"]
             dist = r.summary["landing_distance_m"] or math.nan
             status = "ok" if r.complete else r.status

@@ -26,7 +26,7 @@ def _doc_with(doc, fixed: dict, keep: str, spec_data: dict):
     return RawDocument(data, doc.source, doc.path)
 
 
-def one_at_a_time(doc, cfg, executor="processes", workers=None, progress=None) -> list[dict]:
+def one_at_a_time(doc, cfg, executor="processes", workers=None, progress=None, motors=()) -> list[dict]:
     from rocketsim_cli.config.issues import validate
     from rocketsim_cli.dispersion.sampling import parameters_of
 
@@ -38,7 +38,7 @@ def one_at_a_time(doc, cfg, executor="processes", workers=None, progress=None) -
         fixed = {q: v for q, v in means.items() if q != p.path}
         d = _doc_with(doc, fixed, p.path, spec_data)
         c = validate(d)
-        r = run_dispersion(d, c, executor=executor, workers=workers, chunk=5)
+        r = run_dispersion(d, c, executor=executor, workers=workers, chunk=5, motors=motors)
         e, n = r.column("landing_east_m"), r.column("landing_north_m")
         ok = np.isfinite(e)
         rows.append({"parameter": p.path, "distribution": f"{p.kind}{tuple(round(a, 6) for a in p.args)} {p.unit}",

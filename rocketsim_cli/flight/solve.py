@@ -44,8 +44,22 @@ def run_kernel(model):
             ev_t[:ne], ev_kind[:ne], ev_info[:ne], ev_y[:ne])
 
 
+def strictly_increasing(t: np.ndarray) -> np.ndarray:
+    """Indices of the samples to keep so that time strictly increases: where an event falls on an output
+    instant (or a round-off before it), the later sample (the event's, after any phase switch) is kept."""
+    tol = 1e-9 * np.maximum(1.0, np.abs(t[1:]))
+    keep = np.ones(len(t), bool)
+    keep[:-1] = t[1:] - t[:-1] > tol
+    idx = np.flatnonzero(keep)
+    # a later sample can still lie behind an earlier kept one only through round-off; drop such stragglers
+    return idx[np.r_[True, np.diff(t[idx]) > 0]] if len(idx) > 1 else idx
+
+
 def solve(model, config_text: str = "") -> FlightResult:
     status, t, y, phase, diag, ev_t, ev_kind, ev_info, ev_y = run_kernel(model)
+    keep = strictly_increasing(t)
+    if len(keep) < len(t):
+        t, y, phase, diag = t[keep], y[keep], phase[keep], diag[keep]
     asm = model.assembly
     site = model.site
     lat, lon, h_msl = enu_to_geodetic(y[:, L.IX], y[:, L.IY], y[:, L.IZ], site["latitude_deg"],
@@ -119,6 +133,8 @@ def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
         "name": model.name,
         "complete": status == L.ST_LANDED,
         "status": STATUS_WORDS[status],
+        # why values are null: a flight that did not land has no landing point, time or speed
+        "reason": L.STATUS_TEXT[status],
         "liftoff_time_s": model.liftoff_s,
         "apogee_m": float(y_apo[L.IZ]) if y_apo is not None else float(np.max(s["altitude"])),
         "apogee_time_s": t_apo,

@@ -1,20 +1,35 @@
-"""CSV: one row per output sample, a header with units, the same series names as HDF5."""
+"""CSV: one row per output sample, a header with units, the same series names as HDF5.
+
+Line 1 names the program and the config (``# rocketsim 0.1.0; config: PATH``), an incomplete flight says so
+on line 2, then the header ``name [unit],...`` and the rows.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
+from rocketsim_cli.version import __version__
 from rocketsim_cli.flight.result import SERIES_UNITS
 from rocketsim_cli.io.atomic import atomic_path
+from rocketsim_cli.io.ownership import csv_first_line
 
 
-def write_csv(result, path) -> None:
+def format_rows(data: np.ndarray) -> str:
+    """Rows of numbers as CSV text with 10 significant digits (one format call for the whole table)."""
+    if data.size == 0:
+        return ""
+    row = ",".join(["%.10g"] * data.shape[1]) + "\n"
+    return (row * data.shape[0]) % tuple(data.ravel().tolist())
+
+
+def write_csv(result, path, config_path: str | None = None) -> None:
     names = [n for n in SERIES_UNITS if n in result.series]
-    data = np.column_stack([result.series[n] for n in names])
+    data = np.column_stack([np.asarray(result.series[n], float) for n in names])
     header = ",".join(f"{n} [{SERIES_UNITS[n]}]" for n in names)
     with atomic_path(path) as tmp:
         with open(tmp, "w", newline="") as fh:
+            fh.write(csv_first_line(__version__, config_path))
             if not result.complete:
                 fh.write(f"# INCOMPLETE flight: {result.reason}\n")
             fh.write(header + "\n")
-            np.savetxt(fh, data, delimiter=",", fmt="%.10g")
+            fh.write(format_rows(data))

@@ -6,11 +6,29 @@ import json
 
 import numpy as np
 
-from rocketsim_cli import __version__
+from rocketsim_cli.version import __version__
 from rocketsim_cli.io.atomic import atomic_path
 
 
-def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None = None, trajectories=()) -> None:
+def field_unit(name: str) -> str:
+    """The unit of a per-sample result from its key's suffix (apogee_m, landing_time_s, max_speed_mps)."""
+    for suffix, unit in (("_mps", "m/s"), ("_m", "m"), ("_s", "s")):
+        if name.endswith(suffix):
+            return unit
+    return "1"
+
+
+def column_units(result) -> tuple[list[str], list[str]]:
+    """Column names and units of the per-sample table: the drawn parameters, then the results."""
+    from rocketsim_cli.dispersion.run import FIELDS
+
+    names = [p.path for p in result.parameters] + list(FIELDS)
+    units = [p.unit or "as in the config" for p in result.parameters] + [field_unit(f) for f in FIELDS]
+    return names, units
+
+
+def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None = None, trajectories=(),
+                          config_path: str | None = None) -> None:
     import h5py
 
     from rocketsim_cli.dispersion.run import FIELDS
@@ -20,16 +38,17 @@ def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None
             f.attrs.update({"program": "rocketsim", "version": __version__, "name": result.name,
                             "runs": result.runs, "seed": result.seed, "executor": result.executor,
                             "elapsed_s": result.elapsed_s, "config": config_text,
-                            "statistics_json": json.dumps(result.statistics), "site_json": json.dumps(site or {})})
+                            "statistics_json": json.dumps(result.statistics), "site_json": json.dumps(site or {}),
+                            "config_path": config_path or ""})
             g = f.create_group("dispersion")
             s = g.create_group("samples")
             for j, p in enumerate(result.parameters):
                 ds = s.create_dataset(p.path, data=result.drawn[:, j])
-                ds.attrs["units"] = p.unit or "config units"
+                ds.attrs["units"] = p.unit or "as in the config"
                 ds.attrs["distribution"] = f"{p.kind}{p.args}"
             per = g.create_group("per_sample")
             for j, name in enumerate(FIELDS):
-                per.create_dataset(name, data=result.values[:, j])
+                per.create_dataset(name, data=result.values[:, j]).attrs["units"] = field_unit(name)
             g.create_dataset("landing", data=np.column_stack([result.column("landing_east_m"),
                                                              result.column("landing_north_m")])).attrs["units"] = "m"
             g.create_dataset("apogee", data=result.column("apogee_m")).attrs["units"] = "m"
@@ -48,15 +67,18 @@ def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None
 
 
 def write_dispersion_csv(result, path) -> None:
-    from rocketsim_cli.dispersion.run import FIELDS
+    """One row per sample: ``sample``, the drawn parameters and the results, each header ``name [unit]``,
+    and the sample's status (``ok`` or the reason it failed)."""
+    from rocketsim_cli.io.csv_writer import format_rows
 
-    header = ["sample"] + [p.path for p in result.parameters] + list(FIELDS) + ["status"]
+    names, units = column_units(result)
+    header = ["sample"] + [f"{n} [{u}]" for n, u in zip(names, units)] + ["status"]
+    data = np.column_stack([np.arange(result.runs), result.drawn, result.values])
+    lines = format_rows(data).splitlines()
     with atomic_path(path) as tmp:
         with open(tmp, "w", newline="") as fh:
             fh.write(",".join(header) + "\n")
-            for i in range(result.runs):
-                row = [str(i)] + [f"{x:.10g}" for x in result.drawn[i]] + [f"{x:.10g}" for x in result.values[i]]
-                fh.write(",".join(row) + "," + json.dumps(result.status[i]) + "\n")
+            fh.writelines(f"{line},{json.dumps(s)}\n" for line, s in zip(lines, result.status))
 
 
 def read_dispersion_hdf5(path) -> dict:

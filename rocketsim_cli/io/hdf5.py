@@ -6,7 +6,7 @@ import json
 
 import numpy as np
 
-from rocketsim_cli import __version__
+from rocketsim_cli.version import __version__
 from rocketsim_cli.flight.result import SERIES_UNITS
 from rocketsim_cli.io.atomic import atomic_path
 
@@ -19,7 +19,7 @@ def _attr(value):
     return value
 
 
-def write_hdf5(result, path) -> None:
+def write_hdf5(result, path, config_path: str | None = None) -> None:
     import h5py
 
     with atomic_path(path) as tmp:
@@ -31,11 +31,12 @@ def write_hdf5(result, path) -> None:
             f.attrs["status"] = result.status
             f.attrs["reason"] = result.reason
             f.attrs["config"] = result.config_text
+            f.attrs["config_path"] = config_path or ""
             grp = f.create_group("flight")
             for n, unit in SERIES_UNITS.items():
                 if n in result.series:
                     ds = grp.create_dataset(n, data=np.asarray(result.series[n], float), compression="gzip",
-                                            compression_opts=4)
+                                            compression_opts=1, shuffle=True)
                     ds.attrs["units"] = unit
             ev = f.create_group("events")
             ev.create_dataset("name", data=np.array([e.name for e in result.events], dtype=h5py.string_dtype()))
@@ -69,3 +70,19 @@ def read_hdf5(path):
                                 str(f.attrs["status"]), str(f.attrs["reason"]), str(f.attrs["config"]))
     except (OSError, KeyError) as exc:
         raise OutputError(f"{path} is not a rocketsim flight file: {exc}") from None
+
+
+def stored_config_path(path) -> str | None:
+    """The path of the config a stored flight or dispersion came from (None if it names none)."""
+    import h5py
+
+    from rocketsim_cli.errors import OutputError
+
+    try:
+        with h5py.File(path, "r") as f:
+            if f.attrs.get("program") != "rocketsim":
+                raise OutputError(f"{path} is not a rocketsim result file")
+            text = f.attrs.get("config_path", "")
+            return str(text) or None
+    except OSError as exc:
+        raise OutputError(f"{path} is not a rocketsim result file: {exc}") from None

@@ -54,7 +54,8 @@ def test_fly_writes_files_and_prints_the_summary_contract(tmp_path):
         assert f["flight/altitude"].attrs["units"] == "m"
         assert "rocket:" in f.attrs["config"] and f.attrs["version"]
         assert len(f["events/time"]) == len(s["events"])
-    header = (tmp_path / "model-rocket.csv").read_text().splitlines()[0]
+    first, header = (tmp_path / "model-rocket.csv").read_text().splitlines()[:2]
+    assert first.startswith("# rocketsim ") and first.endswith("model-rocket.yaml")  # the config it came from
     assert header.startswith("time [s],east [m],north [m],altitude [m]")
     assert not list(tmp_path.glob(".*part"))  # atomic writes leave no temporary files
 
@@ -70,7 +71,7 @@ def test_fly_that_hits_max_time_is_marked_incomplete(tmp_path):
             "--set", "simulation.max_time=5")
     assert r.returncode == 3 and "maximum simulation time" in r.stderr
     assert json.loads(r.stdout)["complete"] is False
-    assert (tmp_path / "model-rocket.csv").read_text().startswith("# INCOMPLETE")
+    assert (tmp_path / "model-rocket.csv").read_text().splitlines()[1].startswith("# INCOMPLETE")
 
 
 def test_motors_search_and_show_json():
@@ -132,6 +133,8 @@ def test_plot_and_export_from_stored_results(tmp_path):
     r = run("plot", str(tmp_path / "model-rocket.h5"), str(tmp_path / "model-rocket.h5"), "--out", str(tmp_path),
             "--only", "profile,compare", "--format", "svg")
     assert r.returncode == 0, r.stderr
-    assert (tmp_path / "compare.svg").exists() and (tmp_path / "example_model_rocket-profile.svg").exists()
-    r = run("export", str(tmp_path / "model-rocket.h5"), "--kml", str(tmp_path / "f.kml"))
-    assert r.returncode == 0 and (tmp_path / "f.kml").read_text().startswith("<?xml")
+    assert (tmp_path / "compare.svg").exists() and (tmp_path / "model-rocket-profile.svg").exists()
+    r = run("plot", str(tmp_path / "model-rocket.h5"), "--out", str(tmp_path), "--only", "profil")
+    assert r.returncode == 2 and "--only: expected names from trajectory" in r.stderr and "'profil'" in r.stderr
+    r = run("export", str(tmp_path / "model-rocket.h5"), "--kml", "--out", str(tmp_path / "kml"))
+    assert r.returncode == 0 and (tmp_path / "kml" / "model-rocket.kml").read_text().startswith("<?xml")

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal, Union
 
-from pydantic import field_validator, model_validator
+from pydantic import Discriminator, Tag, WithJsonSchema, field_validator, model_validator
 
 from rocketsim_cli.units import UnitError, to_si
 from rocketsim_cli.config.models.base import (
@@ -15,6 +15,9 @@ ROUGHNESS_DOC = ("surface roughness height [m]; 0 (default) is the thesis's fric
                  "a height adds OpenRocket's roughness-limited floor 0.032 (k/L)^0.2 (60e-6 = its 'regular paint')")
 
 NoseShape = Literal["conical", "ogive", "parabolic", "elliptical", "haack", "von_karman"]
+
+
+_DEPLOY_VALUE_SCHEMA = {"anyOf": [{"type": "number", "minimum": 0}, {"type": "string"}, {"type": "null"}]}
 
 
 class MassOverride(Model):
@@ -270,8 +273,9 @@ class Deployment(Model):
     at: Literal["apogee", "altitude", "dynamic_pressure", "time", "motor_delay"] = Field(
         "apogee", description="trigger: apogee, altitude on descent, dynamic pressure on descent, time after "
                               "lift-off, or the last stage's motor delay after burnout")
-    value: float | None = Field(None, ge=0, description="altitude above ground [m], dynamic pressure [Pa] or "
-                                                        "time after lift-off [s]; units accepted")
+    value: Annotated[float | None, WithJsonSchema(_DEPLOY_VALUE_SCHEMA)] = Field(
+        None, ge=0, description="altitude above ground [m], dynamic pressure [Pa] or time after lift-off [s]; "
+                                "units accepted")
     delay: Time = Field(0.0, ge=0, description="extra delay after the trigger [s]")
 
     @model_validator(mode="before")
@@ -355,12 +359,24 @@ class Drag(Model):
         return self
 
 
+def _device_kind(value) -> str:
+    """The recovery device's `type` picks its schema (a parachute when none is given), so a mistake in one
+    device is reported against that device's fields only."""
+    if isinstance(value, dict):
+        return value.get("type", "parachute")
+    return getattr(value, "type", "parachute")
+
+
+RecoveryDevice = Annotated[Union[Annotated[Parachute, Tag("parachute")], Annotated[Streamer, Tag("streamer")]],
+                           Discriminator(_device_kind)]
+
+
 class Rocket(Model):
     name: str = Field("rocket", description="name shown in outputs")
     stages: list[Stage] = Field(min_length=1, description="stages in firing order: the first stage (bottom) first, "
                                                            "the last stage carries the nose")
     boosters: Boosters | None = Field(None, description="external boosters on the first stage")
-    recovery: list[Parachute | Streamer] = Field(default_factory=list, description="recovery devices of the last "
+    recovery: list[RecoveryDevice] = Field(default_factory=list, description="recovery devices of the last "
                                                                                    "stage, in any order")
     drag: Drag = Field(default_factory=Drag, description="drag model: build-up, constant or table")
     allow_unstable: bool = Field(False, description="fly even if the CP is ahead of the CM at lift-off")

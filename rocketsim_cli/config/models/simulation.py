@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal
 
-from pydantic import field_validator
+from pydantic import WithJsonSchema, field_validator
 
 from rocketsim_cli.config.models.base import Field, Frequency, Model, Time
 
@@ -24,7 +24,8 @@ class Simulation(Model):
     earth_rotation: bool = Field(True, description="Coriolis and centripetal terms of eq. 3.29")
     gravity: Literal["inverse_square", "constant"] = Field("inverse_square", description="mu/(R0+z)^2 (eq. 3.34) "
                                                                                          "or constant g0")
-    attitude: Literal["pitch", "thesis", "none"] = Field(
+    attitude: Annotated[Literal["pitch", "thesis", "none"], WithJsonSchema(
+        {"anyOf": [{"enum": ["pitch", "thesis", "none"]}, {"type": "boolean"}]})] = Field(
         "pitch", description="pitch: the body axis turns under the restoring and damping moments (eq. 3.38-3.47 in "
         "vector form) and the thrust and normal force act along and across it; thesis: the oscillator of eq. "
         "3.47 with the thrust T cos(alpha) along the air speed (eq. 3.32); none: thrust along the air speed "

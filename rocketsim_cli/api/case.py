@@ -1,0 +1,130 @@
+"""A Case: one validated config (file or mapping) with its overrides and motor folders, and what it can do."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from rocketsim_cli.config.issues import validate
+from rocketsim_cli.config.loader import RawDocument, apply_overrides, load_document
+
+
+def _stem_of(text: str) -> str:
+    """A short, safe file stem: letters, digits, '-' and '_' only, at most 40 characters."""
+    stem = re.sub(r"[^A-Za-z0-9_-]+", "-", text).strip("-_").lower()
+    return stem[:40].rstrip("-_") or "rocket"
+
+
+class Case:
+    """A config that validated. ``overrides`` are applied before validation, as ``--set`` does."""
+
+    def __init__(self, document: RawDocument, motors=(), origin: str = "override"):
+        self.document = document
+        self.config = validate(document)
+        self.motors = [str(m) for m in motors]
+        self._origin = origin
+
+    # ------------------------------------------------------------------ identity
+    @property
+    def path(self) -> Path | None:
+        return self.document.path
+
+    @property
+    def name(self) -> str:
+        return self.config.name or self.config.rocket.name or (self.path.stem if self.path else "rocket")
+
+    @property
+    def stem(self) -> str:
+        """The stem of the result files: the config file's, or the name's for a mapping."""
+        return _stem_of(self.path.name.rsplit(".", 1)[0] if self.path else self.name)
+
+    def config_text(self) -> str:
+        """The resolved config as YAML (stored in every result file)."""
+        import yaml
+
+        return yaml.safe_dump(self.document.data, sort_keys=False)
+
+    def with_overrides(self, overrides, origin: str | None = None) -> "Case":
+        """A new case with ``overrides`` applied: ``{"path": value}`` or ``["path=value", ...]``."""
+        origin = origin or self._origin
+        return Case(apply_overrides(self.document, overrides, origin), self.motors, self._origin)
+
+    # ------------------------------------------------------------------ models
+    def motor_library(self):
+        from rocketsim_cli.flight.build_rocket import motor_library
+
+        return motor_library(self.config, self.motors)
+
+    def assembly(self):
+        """The rocket's timeline of configurations (mass, CM, CP, drag tables), no environment."""
+        from rocketsim_cli.flight.build_rocket import build_assembly
+
+        return build_assembly(self.config, self.motor_library())
+
+    def build(self):
+        """The flight model: everything `fly` checks before it integrates (motors found and fitting their
+        mounts, the rocket leaving the rail, the environment built). Raises the library's typed errors."""
+        from rocketsim_cli.flight.build import build_flight_model
+
+        return build_flight_model(self.config, self.motor_library())
+
+    def warnings(self) -> list[str]:
+        model = self.build()
+        return list(dict.fromkeys(list(model.warnings) + list(model.assembly.warnings)))
+
+    # ------------------------------------------------------------------ what it does
+    def fly(self):
+        """One flight from the rail to the ground, as :class:`~rocketsim_cli.api.Flight`."""
+        from rocketsim_cli.api.flight import Flight
+        from rocketsim_cli.flight.solve import solve
+
+        result = solve(self.build(), self.config_text())
+        return Flight(result, self.stem, str(self.path) if self.path else None)
+
+    def inspect(self) -> dict:
+        """Mass, CM, CP, CNa, static margin and CD per configuration and component (`rocketsim inspect`)."""
+        from rocketsim_cli.api.reports import inspection
+
+        return inspection(self.config, self.assembly())
+
+    def environment(self, altitudes_m) -> list[dict]:
+        """Atmosphere and wind at heights above the site (`rocketsim environment`)."""
+        from rocketsim_cli.api.reports import environment_records
+
+        return environment_records(self.config, altitudes_m)
+
+    def dispersion(self, runs: int | None = None, seed: int | None = None, executor: str = "processes",
+                   workers: int | None = None, scheduler: str | None = None, checkpoint=None, resume: bool = False,
+                   progress=None):
+        """The Monte Carlo dispersion of the config's ``dispersion:`` section (`rocketsim dispersion`).
+        ``executor``: "serial", "processes" or "dask" (``scheduler`` an address, or None for a local cluster)."""
+        from rocketsim_cli.api.dispersion import Dispersion
+        from rocketsim_cli.dispersion.batch import run_dispersion
+
+        result = run_dispersion(self.document, self.config, runs, seed, executor, workers, scheduler,
+                                Path(checkpoint) if checkpoint is not None else None, resume, progress, self.motors)
+        site = {"latitude_deg": self.config.site.latitude, "longitude_deg": self.config.site.longitude,
+                "altitude_m": self.config.site.altitude}
+        return Dispersion(result, self, site)
+
+
+def load(source, overrides=None, motors=(), origin: str = "override") -> Case:
+    """Load a config: a file path (YAML or TOML, ``extends:`` followed) or a mapping of the same content.
+
+    ``overrides``: ``{"environment.wind.speed": "5 m/s"}`` or ``["environment.wind.speed=5 m/s"]``.
+    ``motors``: extra motor folders or files. Raises :class:`rocketsim_cli.errors.ConfigError` listing every
+    problem (file, line, field path, expected, found)."""
+    if isinstance(source, dict):
+        import copy
+
+        doc = RawDocument(copy.deepcopy(source), {(): ("<mapping>", None, None)}, None)
+    else:
+        doc = load_document(source)
+    if overrides:
+        doc = apply_overrides(doc, overrides, origin)
+    return Case(doc, motors, origin)
+
+
+def fly(source, overrides=None, motors=()):
+    """Load and fly in one call: ``rs.fly("rocket.yaml", {"site.rail.length": "2 m"})``."""
+    return load(source, overrides, motors).fly()

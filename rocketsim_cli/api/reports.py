@@ -1,0 +1,64 @@
+"""Reports on a config without flying it: the rocket's properties (`inspect`) and the air above the site
+(`environment`), as plain dicts and lists."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+RE_MACH03_PER_M = 1.225 * 0.3 * 340.294 / 1.7894e-5  # Reynolds number per metre at Mach 0.3, sea level (US 1976)
+
+
+def inspection(cfg, asm) -> dict:
+    from rocketsim_cli.design import drag as dragmod
+
+    out = {"name": cfg.rocket.name, "gross_mass_kg": asm.gross_mass, "length_m": asm.length, "configurations": [],
+           "events": [{"name": e.name, "time_s": e.time_s} for e in asm.events]}
+    for i, conf in enumerate(asm.configurations):
+        seg = next(s for s in asm.segments if s.configuration == i)
+        cd03 = float(dragmod.cd_build_up(conf.drag_model, 0.3, RE_MACH03_PER_M)) if cfg.rocket.drag.model == "buildup" \
+            else float(np.interp(0.3, dragmod.MACH_GRID, conf.cd_table[:, 0]))
+        comps = []
+        for p in conf.pieces:
+            comps.append({"name": p.name, "mass_kg": p.mass, "cm_m": p.cm, "cp_m": p.cp if p.cna_area else None,
+                          "cna": p.cna_area / conf.reference_area, "inertia_kgm2": p.inertia})
+        for m in conf.motors:
+            mm, xc, ii, _, _ = m.state(np.array([seg.t0 + 1e-9]))
+            comps.append({"name": f"motor {m.name}", "mass_kg": float(mm[0]), "cm_m": float(xc[0]), "cp_m": None,
+                          "cna": 0.0, "inertia_kgm2": float(ii[0])})
+        out["configurations"].append({
+            "name": conf.name, "start_event": conf.start_event, "start_time_s": seg.t0, "mass_kg": float(seg.mass[0]),
+            "cm_m": float(seg.cm[0]), "cp_m": conf.cp, "cna": conf.cna,
+            "static_margin_cal": float((conf.cp - seg.cm[0]) / conf.reference_diameter),
+            "inertia_kgm2": float(seg.inertia[0]), "reference_area_m2": conf.reference_area,
+            "reference_diameter_m": conf.reference_diameter, "length_m": conf.length, "cd_mach03": cd03,
+            "components": comps})
+    margins = [(s.t0, float(np.min((s.cp - s.cm) / math.sqrt(4 * s.reference_area[0] / math.pi))))
+               for s in asm.segments]
+    out["min_static_margin_cal"] = min(m for _, m in margins)
+    out["static_margin_over_time"] = [{"time_s": t, "static_margin_cal": m} for t, m in margins]
+    return out
+
+
+def environment_records(cfg, heights):
+    from rocketsim_cli.flight.build_environment import profiles_at, wind_model
+
+    prof = profiles_at(cfg, heights)
+    _, abl = wind_model(cfg)
+    out = []
+    for i, h in enumerate(prof["height_m"]):
+        e, n = float(prof["wind_east_mps"][i]), float(prof["wind_north_mps"][i])
+        speed = math.hypot(e, n)
+        rec = {"altitude_m": float(h), "temperature_k": float(prof["temperature_k"][i]),
+               "pressure_pa": float(prof["pressure_pa"][i]), "density_kgm3": float(prof["density_kgm3"][i]),
+               "speed_of_sound_mps": float(prof["speed_of_sound_mps"][i]), "wind_east_mps": e, "wind_north_mps": n,
+               "wind_speed_mps": speed, "wind_from_deg": (math.degrees(math.atan2(-e, -n)) % 360) if speed > 0 else 0.0}
+        if abl is not None:
+            from rocketsim_cli.environment.wind.abl import stability_class
+
+            rec.update({"stability": abl.stability if abl.stability == "neutral" else stability_class(abl.obukhov_length_m),
+                        "obukhov_length_m": abl.obukhov_length_m if math.isfinite(abl.obukhov_length_m) else None,
+                        "friction_velocity_mps": abl.friction_velocity_mps, "abl_depth_m": abl.depth_m})
+        out.append(rec)
+    return out
