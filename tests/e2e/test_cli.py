@@ -138,3 +138,70 @@ def test_plot_and_export_from_stored_results(tmp_path):
     assert r.returncode == 2 and "--only: expected names from trajectory" in r.stderr and "'profil'" in r.stderr
     r = run("export", str(tmp_path / "model-rocket.h5"), "--kml", "--out", str(tmp_path / "kml"))
     assert r.returncode == 0 and (tmp_path / "kml" / "model-rocket.kml").read_text().startswith("<?xml")
+
+
+def test_validate_checks_what_fly_checks_before_integrating(tmp_path):
+    base = (CONFIGS / "examples" / "model-rocket.yaml").read_text()
+    typo = tmp_path / "typo.yaml"
+    typo.write_text(base.replace("motor: Estes C6-5", "motor: Estes C66-5"))
+    wide = tmp_path / "wide.yaml"
+    wide.write_text(base.replace("motor: Estes C6-5", "motor: AeroTech G40W"))
+    r = run("validate", str(typo), str(wide))
+    assert r.returncode == 2 and "Traceback" not in r.stderr and "OK" not in r.stdout
+    assert "motor error" in r.stderr and "C66-5" in r.stderr
+    assert "G40W (29.0 mm) is wider than its body tube (25.0 mm outer diameter)" in r.stderr
+    r = run("validate", "--schema-only", str(typo))
+    assert r.returncode == 0 and "OK" in r.stdout
+
+
+def test_error_messages_name_the_missing_field_and_the_device_type(tmp_path):
+    base = (CONFIGS / "examples" / "model-rocket.yaml").read_text()
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(base.replace("      body:\n        length: 40 cm\n        outer_diameter: 2.5 cm\n"
+                                "        inner_diameter: 2.4 cm\n        mass: 18 g\n", "")
+                   .replace("type: parachute", "type: parashute"))
+    r = run("validate", str(bad))
+    lines = [ln for ln in r.stderr.splitlines() if ln.startswith("error:")]
+    assert r.returncode == 2 and len(lines) == 2, r.stderr
+    assert "rocket.stages[0]: expected the required field 'body', found none" in lines[0]
+    assert "rocket.recovery[0].type: expected one of 'parachute', 'streamer', found 'parashute'" in lines[1]
+    r = run("validate", str(CONFIGS / "examples" / "model-rocket.yaml"), "--set", "site.rail.length=-1m")
+    assert r.returncode == 2 and "error: --set site.rail.length: expected a value greater than 0" in r.stderr
+
+
+def test_fly_plot_flag_and_files_named_after_the_config(tmp_path):
+    r = run("fly", str(CONFIGS / "examples" / "model-rocket.yaml"), "--out", str(tmp_path), "--plot", "--kml")
+    assert r.returncode == 0, r.stderr
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert "model-rocket-trajectory.png" in names and "model-rocket.kml" in names and "model-rocket.h5" in names
+    # another config of the same file name does not overwrite these files
+    r = run("fly", str(CONFIGS / "thesis" / "model-rocket.yaml"), "--out", str(tmp_path))
+    assert r.returncode == 2 and "holds the result of" in r.stderr and "--overwrite" in r.stderr
+    r = run("fly", str(CONFIGS / "thesis" / "model-rocket.yaml"), "--out", str(tmp_path), "--overwrite", "--json")
+    assert r.returncode == 0
+
+
+def test_json_has_nulls_with_the_reason_never_nan(tmp_path):
+    r = run("fly", str(CONFIGS / "examples" / "model-rocket.yaml"), "--out", str(tmp_path), "--json",
+            "--set", "simulation.max_time=5")
+    assert r.returncode == 3 and "NaN" not in r.stdout
+    s = json.loads(r.stdout)
+    assert s["landing_time_s"] is None and "maximum simulation time" in s["reason"]
+
+
+def test_environment_altitudes_take_units_and_motors_search_takes_a_diameter():
+    r = run("environment", str(CONFIGS / "examples" / "model-rocket.yaml"), "--altitudes", "0,500 m,2 km", "--json")
+    assert r.returncode == 0
+    assert [rec["altitude_m"] for rec in json.loads(r.stdout)] == [0.0, 500.0, 2000.0]
+    r = run("environment", str(CONFIGS / "examples" / "model-rocket.yaml"), "--altitudes", "0,2 kg")
+    assert r.returncode == 2 and "--altitudes" in r.stderr and "'2 kg'" in r.stderr
+    r = run("motors", "search", "54", "--json")
+    recs = json.loads(r.stdout)
+    assert recs and all(abs(m["diameter_m"] - 0.054) < 0.0006 for m in recs)
+
+
+def test_help_pages_show_an_example_and_word_metavars():
+    for cmd in (["fly"], ["dispersion"], ["inspect"], ["optimize"], ["sensitivity"], ["motors", "show"]):
+        r = run(*cmd, "--help")
+        assert r.returncode == 0 and "Example" in r.stdout, cmd
+        assert "<bool>" not in r.stdout and "<list[" not in r.stdout, cmd
