@@ -82,9 +82,7 @@ def solve(model, config_text: str = "") -> FlightResult:
         "wind_north": diag[:, D_WN], "air_density": diag[:, D_RHO], "air_speed": diag[:, D_VAIR],
         "reynolds_per_m": diag[:, D_REUNIT], "phase": phase.astype(float),
     }
-    for key, arr in s.items():
-        if not np.all(np.isfinite(arr)):
-            s[key] = np.nan_to_num(arr, nan=0.0, posinf=0.0, neginf=0.0)
+    s, status, non_finite = _finite_part(s, status)
 
     events: list[FlightEvent] = []
     for e in asm.events:
@@ -108,10 +106,34 @@ def solve(model, config_text: str = "") -> FlightResult:
         events.append(FlightEvent(name, float(tt), float(ye[L.IZ]), kind_word))
     events.sort(key=lambda e: e.time_s)
 
+    if non_finite:  # the flight ends where its numbers stopped being numbers; no event after that happened
+        events = [e for e in events if e.time_s <= s["time"][-1]] if len(s["time"]) else []
+        keep = ev_t <= (s["time"][-1] if len(s["time"]) else -np.inf)
+        ev_t, ev_kind, ev_y = ev_t[keep], ev_kind[keep], ev_y[keep]
     summary = summarize(model, s, events, ev_t, ev_kind, ev_y, status)
-    reason = L.STATUS_TEXT[status]
+    reason = L.STATUS_TEXT[status] + (f": {non_finite}" if non_finite else "")
+    summary["reason"] = reason
     return FlightResult(model.name, s, events, summary, status == L.ST_LANDED, STATUS_WORDS[status], reason,
                         config_text, list(model.warnings) + list(asm.warnings))
+
+
+def _finite_part(s: dict, status: int):
+    """The series up to the first sample where any of them is NaN or infinite. A non-finite value is a failed
+    flight (status not_finite, with the series and time named), never a number made up in its place."""
+    bad = {k: np.flatnonzero(~np.isfinite(v)) for k, v in s.items()}
+    bad = {k: int(i[0]) for k, i in bad.items() if len(i)}
+    if not bad:
+        return s, status, ""
+    first = min(bad.values())
+    names = sorted(k for k, i in bad.items() if i == first)
+    if first == 0:
+        from rocketsim_cli.errors import IntegrationError
+
+        raise IntegrationError("not_finite", f"{', '.join(names)} not finite at lift-off: the flight cannot be "
+                                             "computed (check the drag, thrust and mass tables)", 0.0)
+    t_bad = float(s["time"][first]) if np.isfinite(s["time"][first]) else float("nan")
+    s = {k: v[:first] for k, v in s.items()}
+    return s, L.ST_NOT_FINITE, f"{', '.join(names)} not finite at t = {t_bad:.4g} s (the series end before it)"
 
 
 def _event_state(ev_t, ev_kind, ev_y, kind):

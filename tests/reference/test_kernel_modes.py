@@ -50,3 +50,28 @@ def test_a_gust_restarts_the_angle_of_attack_oscillation_fig_5_14(attitude):
     assert before < 1.0 and after > 10.0  # Fig. 5.14: a 25 m/s gust at 2 s gives an oscillation of ~10 deg
     assert a[(t > 3.5) & (t < 4.0)].max() < 0.2 * after  # and it damps out
     assert any(e.name == "gust 1" for e in r.events)
+
+
+def test_a_non_finite_value_fails_the_flight_and_is_never_replaced():
+    """NaN in the drag table above Mach 0.2: the flight stops where its numbers stop (status not_finite, the
+    series finite up to there), never a series with zeros put in; NaN from the start cannot fly at all."""
+    import numpy as np
+    import pytest
+
+    from rocketsim_cli.api import load
+    from rocketsim_cli.errors import IntegrationError
+    from rocketsim_cli.flight.solve import solve
+
+    case = load(CONFIGS / "examples" / "model-rocket.yaml")
+    model = case.build()
+    from rocketsim_cli.design.drag import MACH_GRID
+
+    cd = model.kernel.cd
+    cd[:, MACH_GRID > 0.15, :] = np.nan
+    r = solve(model)
+    assert not r.complete and r.status == "not_finite" and "infinite" in r.reason
+    assert all(np.all(np.isfinite(v)) for v in r.series.values())
+    assert r.summary["landing_time_s"] is None and r.series["mach"].max() < 0.2
+    cd[:] = np.nan
+    with pytest.raises(IntegrationError, match="not finite at lift-off"):
+        solve(model)
