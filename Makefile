@@ -19,9 +19,9 @@ run: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/lint-imports
-	$(BIN)/python -m pytest
-	$(BIN)/rocketsim check configs/
 	PYTHON=$(BIN)/python bash tools/check_wheel.sh
+	$(BIN)/rocketsim check configs/
+	$(BIN)/python -m pytest
 
 # the built wheel in a fresh virtual environment, used from another directory
 wheel-check: $(STAMP)

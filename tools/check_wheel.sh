@@ -7,7 +7,7 @@ python="${PYTHON:-python3}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-"$python" -m pip wheel --quiet --no-deps --wheel-dir "$work/dist" "$here"
+"$python" -m pip wheel --quiet --disable-pip-version-check --no-deps --wheel-dir "$work/dist" "$here"
 wheel="$(ls "$work"/dist/rocketsim_trajectory-*.whl)"
 "$python" -m venv "$work/venv"
 "$work/venv/bin/python" -m pip install --quiet "$wheel"
@@ -31,7 +31,7 @@ env = json.load(open("env.json"))
 rows = env
 top = rows[-1]
 assert top["density_kgm3"] > 0 and top["temperature_k"] > 500, top
-print("upper atmosphere table found:", top)
+print(f"wheel has the upper atmosphere: {top['density_kgm3']:.3e} kg/m^3 at 500 km")
 PY
 "$rs" fly model-rocket.yaml --out results --json > summary.json
 test -s results/model-rocket.h5 && test -s results/model-rocket.csv

@@ -42,9 +42,9 @@ class DispersionResult:
         return self.values[:, FIELDS.index(name)]
 
 
-def _tasks(doc, spec, params, runs, table, chunk, motors, fail_index=None):
+def _tasks(doc, spec, params, runs, table, chunk, motors):
     base = {"doc": doc.data, "path": str(doc.path) if doc.path else None, "params": params, "seed": spec.seed,
-            "table": table, "motors": list(motors), "fail_index": fail_index}
+            "table": table, "motors": list(motors)}
     return [dict(base, indices=list(range(a, min(a + chunk, runs)))) for a in range(0, runs, chunk)]
 
 
@@ -78,7 +78,7 @@ def _run_dask(tasks, scheduler, local, workers):
 
 
 def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers=None, scheduler=None,
-                   checkpoint: Path | None = None, resume=False, progress=None, motors=(), fail_index=None,
+                   checkpoint: Path | None = None, resume=False, progress=None, motors=(),
                    chunk=CHUNK) -> DispersionResult:
     spec = cfg.dispersion
     if spec is None:
@@ -99,7 +99,7 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
     done = np.zeros(runs, bool)
     if resume and checkpoint is not None and checkpoint.exists():
         values, drawn, status, done = _read_checkpoint(checkpoint, runs, len(params), spec.seed)
-    tasks = [t for t in _tasks(doc, spec, params, runs, table, chunk, motors, fail_index)
+    tasks = [t for t in _tasks(doc, spec, params, runs, table, chunk, motors)
              if not done[t["indices"]].all()]
     t0 = time.perf_counter()
     if executor == "serial":

@@ -119,8 +119,6 @@ def run_chunk(task: dict) -> ChunkResult:
             vals, st = lean_flight(model, buffers)
         except RocketsimError as exc:
             vals, st = np.full(len(FIELDS), np.nan), f"{type(exc).__name__}: {str(exc).splitlines()[0]}"
-        if task.get("fail_index") is not None and int(i) == task["fail_index"]:
-            vals, st = np.full(len(FIELDS), np.nan), "forced failure (test)"
         values[j] = vals
         status.append(st)
     return ChunkResult(idx, values, drawn, status)

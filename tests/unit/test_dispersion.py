@@ -59,10 +59,24 @@ def test_the_wind_moves_the_landing_and_statistics_are_complete(serial_result):
     assert st["summary"]["apogee_m"]["std"] > 0
 
 
-def test_a_failing_sample_is_recorded_and_does_not_stop_the_batch(small, serial_result):
+def test_a_failing_sample_is_recorded_and_does_not_stop_the_batch(small, serial_result, monkeypatch):
+    """The fourth flight (sample 3, serial order) raises a library error: recorded with its reason."""
+    from rocketsim_cli.dispersion import run
+    from rocketsim_cli.errors import DesignError
+
+    calls = []
+    real = run.lean_flight
+
+    def flaky(model, buffers=None):
+        calls.append(1)
+        if len(calls) == 4:
+            raise DesignError("a forced failure\nsecond line")
+        return real(model, buffers)
+
+    monkeypatch.setattr(run, "lean_flight", flaky)
     cfg, doc = small
-    r = batch.run_dispersion(doc, cfg, executor="serial", chunk=5, fail_index=3)
-    assert r.failures == [(3, "forced failure (test)")]
+    r = batch.run_dispersion(doc, cfg, executor="serial", chunk=5)
+    assert r.failures == [(3, "DesignError: a forced failure")]
     ok = np.arange(24) != 3
     assert np.array_equal(r.values[ok], serial_result.values[ok], equal_nan=True)
     assert np.isnan(r.values[3]).all()
