@@ -6,7 +6,8 @@
 # rocket.drag: the boundary layer runs from the nose tip over the joints, turbulent from each leading
 # edge (a painted rocket with lugs or buttons trips it; OpenRocket's assumption); the nose has a
 # forebody's pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their section.
-# The expect: block holds OpenRocket's stored results, for `rocketsim check`.
+# The expect: block holds OpenRocket's stored results, for `rocketsim check`; each tolerance is today's
+# measured error plus 2 points (tools/tighten_openrocket_tolerances.py), so a regression shows.
 name: 'Base drag hack (short-wide): Simulation 1'
 rocket:
   name: Base drag hack (short-wide)
@@ -115,43 +116,43 @@ simulation:
 expect:
   apogee_m:
     value: 98.286
-    rel: 0.15
+    rel: 0.075
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   max_speed_mps:
     value: 47.147
-    rel: 0.15
+    rel: 0.035
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   max_mach:
     value: 0.139
-    rel: 0.15
+    rel: 0.04
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   apogee_time_s:
     value: 4.594
-    rel: 0.15
+    rel: 0.06
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   landing_time_s:
     value: 27.246
-    rel: 0.15
+    rel: 0.09
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   ground_hit_speed_mps:
     value: 4.718
-    rel: 0.15
+    rel: 0.035
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   rail_exit_speed_mps:
     value: 25.255
-    rel: 0.15
+    rel: 0.04
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true

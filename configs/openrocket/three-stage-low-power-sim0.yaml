@@ -5,7 +5,8 @@
 # rocket.drag: the boundary layer runs from the nose tip over the joints, turbulent from each leading
 # edge (a painted rocket with lugs or buttons trips it; OpenRocket's assumption); the nose has a
 # forebody's pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their section.
-# The expect: block holds OpenRocket's stored results, for `rocketsim check`.
+# The expect: block holds OpenRocket's stored results, for `rocketsim check`; each tolerance is today's
+# measured error plus 2 points (tools/tighten_openrocket_tolerances.py), so a regression shows.
 name: 'Three stage low power rocket: Simulation 1'
 rocket:
   name: Three stage low power rocket
@@ -178,43 +179,43 @@ simulation:
 expect:
   apogee_m:
     value: 268.347
-    rel: 0.15
+    rel: 0.08
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   max_speed_mps:
     value: 78.37
-    rel: 0.15
+    rel: 0.055
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   max_mach:
     value: 0.232
-    rel: 0.15
+    rel: 0.055
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   apogee_time_s:
     value: 7.64
-    rel: 0.15
+    rel: 0.04
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   landing_time_s:
     value: 72.071
-    rel: 0.15
+    rel: 0.065
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   ground_hit_speed_mps:
     value: 4.449
-    rel: 0.15
+    rel: 0.05
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   rail_exit_speed_mps:
     value: 11.198
-    rel: 0.15
+    rel: 0.045
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true

@@ -5,7 +5,8 @@
 # rocket.drag: the boundary layer runs from the nose tip over the joints, turbulent from each leading
 # edge (a painted rocket with lugs or buttons trips it; OpenRocket's assumption); the nose has a
 # forebody's pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their section.
-# The expect: block holds OpenRocket's stored results, for `rocketsim check`.
+# The expect: block holds OpenRocket's stored results, for `rocketsim check`; each tolerance is today's
+# measured error plus 2 points (tools/tighten_openrocket_tolerances.py), so a regression shows.
 name: 'Three stage low power rocket: Simulation 2'
 rocket:
   name: Three stage low power rocket
@@ -178,43 +179,43 @@ simulation:
 expect:
   apogee_m:
     value: 479.475
-    rel: 0.15
+    rel: 0.075
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true
   max_speed_mps:
     value: 119.935
-    rel: 0.15
+    rel: 0.05
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true
   max_mach:
     value: 0.354
-    rel: 0.15
+    rel: 0.05
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true
   apogee_time_s:
     value: 8.989
-    rel: 0.15
+    rel: 0.025
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true
   landing_time_s:
     value: 123.969
-    rel: 0.15
+    rel: 0.065
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true
   ground_hit_speed_mps:
     value: 4.539
-    rel: 0.15
+    rel: 0.03
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true
   rail_exit_speed_mps:
     value: 10.785
-    rel: 0.15
+    rel: 0.045
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true

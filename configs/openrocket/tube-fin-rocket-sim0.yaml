@@ -4,7 +4,8 @@
 # rocket.drag: the boundary layer runs from the nose tip over the joints, turbulent from each leading
 # edge (a painted rocket with lugs or buttons trips it; OpenRocket's assumption); the nose has a
 # forebody's pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their section.
-# The expect: block holds OpenRocket's stored results, for `rocketsim check`.
+# The expect: block holds OpenRocket's stored results, for `rocketsim check`; each tolerance is today's
+# measured error plus 2 points (tools/tighten_openrocket_tolerances.py), so a regression shows.
 name: 'Tube fin rocket: Simulation 1'
 rocket:
   name: Tube fin rocket
@@ -44,7 +45,7 @@ rocket:
       mass: 0.00219456
       position: 0.028375
     - name: Engine Block
-      mass: 0.003256096
+      mass: 0.00128043
       position: 0.390525
     motor:
       name: Estes D12
@@ -85,45 +86,47 @@ simulation:
 expect:
   apogee_m:
     value: 282.234
-    rel: 0.15
+    rel: 0.145
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   max_speed_mps:
     value: 119.326
-    rel: 0.15
+    rel: 0.11
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   max_mach:
     value: 0.351
-    rel: 0.15
+    rel: 0.11
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   apogee_time_s:
     value: 5.933
-    rel: 0.15
+    rel: 0.105
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   landing_time_s:
     value: 75.614
-    rel: 0.25
-    # edited by hand from the import's 15 %: this design's apogee is 12 % low (tube fins approximated, see
-    # benchmarks/RESULTS.md) and its chute opens at the fixed motor delay, 3.2 s after our apogee against
-    # 2.7 s after OpenRocket's: it opens lower and the flight ends 20 % early; the descent speed matches (1 %)
-    why: OpenRocket's stored result of 'Simulation 1', with the tube-fin approximation's 12 % lower apogee
+    rel: 0.205
+    # measured -18.5 % (the tolerance, like every one here, is the measured error plus 2 points): this design's
+    # apogee is 12 % low (tube fins approximated, see benchmarks/RESULTS.md) and its chute opens at the fixed
+    # motor delay, 3.2 s after our apogee against 2.7 s after OpenRocket's: it opens lower and the flight ends
+    # 18.5 % early; the descent speed matches (1 %)
+    why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
+      ±0.3 %)
     reference: true
   ground_hit_speed_mps:
     value: 4.406
-    rel: 0.15
+    rel: 0.045
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true
   rail_exit_speed_mps:
     value: 18.871
-    rel: 0.15
+    rel: 0.045
     why: OpenRocket's stored result of 'Simulation 1' (one turbulence draw, about
       ±0.3 %)
     reference: true

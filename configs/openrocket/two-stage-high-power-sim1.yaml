@@ -8,7 +8,8 @@
 # rocket.drag: the boundary layer runs from the nose tip over the joints, turbulent from each leading
 # edge (a painted rocket with lugs or buttons trips it; OpenRocket's assumption); the nose has a
 # forebody's pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their section.
-# The expect: block holds OpenRocket's stored results, for `rocketsim check`.
+# The expect: block holds OpenRocket's stored results, for `rocketsim check`; each tolerance is today's
+# measured error plus 2 points (tools/tighten_openrocket_tolerances.py), so a regression shows.
 name: 'Two stage high power rocket: Simulation 2'
 rocket:
   name: Two stage high power rocket
@@ -767,43 +768,43 @@ simulation:
 expect:
   apogee_m:
     value: 1374.986
-    rel: 0.15
+    rel: 0.025
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true
   max_speed_mps:
     value: 175.584
-    rel: 0.15
+    rel: 0.025
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true
   max_mach:
     value: 0.518
-    rel: 0.15
+    rel: 0.025
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true
   apogee_time_s:
     value: 16.296
-    rel: 0.15
+    rel: 0.03
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true
   landing_time_s:
     value: 103.528
-    rel: 0.15
+    rel: 0.025
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true
   ground_hit_speed_mps:
     value: 6.317
-    rel: 0.15
+    rel: 0.035
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true
   rail_exit_speed_mps:
     value: 15.911
-    rel: 0.15
+    rel: 0.065
     why: OpenRocket's stored result of 'Simulation 2' (one turbulence draw, about
       ±0.3 %)
     reference: true

@@ -12,18 +12,10 @@ from rocketsim_cli.cli.render import console, err_console
 EXAMPLE = "Example: rocketsim import design.ork -o rocket.yaml; rocketsim import design.ork --all -o configs/"
 
 
-def _rounded(node):
-    if isinstance(node, float):
-        return float(f"{node:.9g}")
-    if isinstance(node, dict):
-        return {k: _rounded(v) for k, v in node.items()}
-    if isinstance(node, list):
-        return [_rounded(v) for v in node]
-    return node
-
-
 def _yaml_text(imp, source: Path, index) -> str:
     import yaml
+
+    from rocketsim_cli.io.openrocket import rounded
 
     head = [f"# Imported from {source.name} (OpenRocket) by rocketsim import"
             + (f", simulation {index}: {imp.simulations[index]['name']}" if index is not None and imp.simulations
@@ -34,7 +26,7 @@ def _yaml_text(imp, source: Path, index) -> str:
     head.append("# edge (a painted rocket with lugs or buttons trips it; OpenRocket's assumption); the nose has a")
     head.append("# forebody's pressure drag (not eq. 4.52's isolated cone); fins carry the edge drag of their section.")
     head.append("# The expect: block holds OpenRocket's stored results, for `rocketsim check`.")
-    return "\n".join(head) + "\n" + yaml.safe_dump(_rounded(imp.config), sort_keys=False, allow_unicode=True)
+    return "\n".join(head) + "\n" + yaml.safe_dump(rounded(imp.config), sort_keys=False, allow_unicode=True)
 
 
 def import_command(design: Path = typer.Argument(..., metavar="DESIGN.ork", help="an OpenRocket .ork file"),

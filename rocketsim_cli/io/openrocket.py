@@ -971,3 +971,14 @@ def _expect(sim):
             if math.isfinite(v):
                 out[ours] = {"value": v, "rel": 0.15, "why": why, "reference": True}
     return out
+
+
+def rounded(node):
+    """A config with its floats to 9 significant digits, as `rocketsim import` writes it."""
+    if isinstance(node, float):
+        return float(f"{node:.9g}")
+    if isinstance(node, dict):
+        return {k: rounded(v) for k, v in node.items()}
+    if isinstance(node, list):
+        return [rounded(v) for v in node]
+    return node
