@@ -30,6 +30,7 @@ class Case:
     source: Path  # the file holding the expectations
     expectations: dict  # metric -> Expectation
     in_config: bool
+    error: str | None = None  # the config or its expectations could not be read: the case fails with this
 
 
 @dataclass
@@ -76,24 +77,31 @@ def find_cases(paths: list[Path], pattern: str | None = None) -> tuple[list[Case
             raise ConfigError([ConfigIssue(str(p), None, None, "", "an existing file or folder", "nothing")])
     if pattern:
         files = [f for f in files if re.search(pattern, str(f))]
+    from pydantic import RootModel
+
+    class ExpectFile(RootModel[dict[str, Expectation]]):
+        pass
+
     cases, skipped = [], []
     for f in files:
-        doc = load_document(f)
         side = sidecar_of(f)
-        if side.exists():
-            raw = load_document(side)
-            from pydantic import RootModel
-
-            class ExpectFile(RootModel[dict[str, Expectation]]):
-                pass
-
-            model = validate(RawDocument(raw.data, raw.source, side), ExpectFile)
-            cases.append(Case(f, side, dict(model.root), False))
-        elif doc.data.get("expect"):
-            cfg = validate(doc)
-            cases.append(Case(f, f, dict(cfg.expect), True))
-        else:
-            skipped.append(f)
+        try:
+            if side.exists():
+                raw = load_document(side)
+                model = validate(RawDocument(raw.data, raw.source, side), ExpectFile)
+                cases.append(Case(f, side, dict(model.root), False))
+                continue
+            doc = load_document(f)
+            if doc.data.get("expect"):
+                raw_expect = RawDocument(doc.data["expect"], {k[1:]: v for k, v in doc.source.items()
+                                                              if k[:1] == ("expect",)}, f)
+                model = validate(raw_expect, ExpectFile)
+                cases.append(Case(f, f, dict(model.root), True))
+            else:
+                skipped.append(f)
+        except ConfigError as exc:  # one broken file fails its own case; the others still run
+            text = "; ".join(i.format() for i in exc.issues)
+            cases.append(Case(f, side if side.exists() else f, {}, not side.exists(), text))
     return cases, skipped
 
 
@@ -107,8 +115,12 @@ def run_config(path: str) -> dict:
         cfg, _ = load_config(path)
         result = solve(build_flight_model(cfg))
         return {"summary": result.summary}
+    except ConfigError as exc:
+        return {"error": "; ".join(i.format() for i in exc.issues)}
     except RocketsimError as exc:
         return {"error": f"{type(exc).__name__}: {exc}"}
+    except Exception as exc:  # a bug: report it on this config and go on with the others
+        return {"error": f"internal error, please report it: {type(exc).__name__}: {exc}"}
 
 
 def compare(metric: str, exp, summary: dict, config: str) -> Row:
@@ -148,21 +160,31 @@ def _expected_text(exp) -> str:
 
 
 def run_cases(cases: list[Case], workers: int | None = None) -> list[Outcome]:
-    paths = [str(c.config) for c in cases]
-    if workers == 1 or len(cases) <= 1:
+    """Fly every case (in parallel) and compare. A case whose files are broken, whose flight fails, or whose
+    flight does not land fails, whatever its numbers: `check` is a CI gate."""
+    runnable = [c for c in cases if c.error is None]
+    paths = [str(c.config) for c in runnable]
+    if workers == 1 or len(runnable) <= 1:
         results = [run_config(p) for p in paths]
     else:
         with ProcessPoolExecutor(max_workers=workers) as pool:
             results = list(pool.map(run_config, paths))
+    by_case = dict(zip(map(id, runnable), results))
     outcomes = []
-    for case, res in zip(cases, results):
+    for case in cases:
+        res = {"error": case.error} if case.error is not None else by_case[id(case)]
         if "error" in res:
-            outcomes.append(Outcome(case, None, [Row(str(case.config), m, _expected_text(e), None, "-", False, e.why,
-                                                     res["error"]) for m, e in case.expectations.items()],
-                                    res["error"]))
+            rows = [Row(str(case.config), m, _expected_text(e), None, "-", False, e.why, res["error"])
+                    for m, e in case.expectations.items()]
+            outcomes.append(Outcome(case, None, rows or [Row(str(case.config), "(config)", "a config that flies",
+                                                             None, "-", False, None, res["error"])], res["error"]))
             continue
-        rows = [compare(m, e, res["summary"], str(case.config)) for m, e in case.expectations.items()]
-        outcomes.append(Outcome(case, res["summary"], rows))
+        summary = res["summary"]
+        rows = [compare(m, e, summary, str(case.config)) for m, e in case.expectations.items()]
+        if not summary.get("complete", True):
+            rows.append(Row(str(case.config), "complete", "a flight that lands", None, "-", False, None,
+                            f"flight incomplete: {summary.get('reason') or summary.get('status')}"))
+        outcomes.append(Outcome(case, summary, rows))
     return outcomes
 
 

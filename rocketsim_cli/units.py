@@ -29,6 +29,10 @@ DIMENSIONS = {
 }
 
 
+MAX_TEXT = 100  # a quantity string longer than this is not a quantity (pint's parser is quadratic in it)
+MAX_MAGNITUDE = 1e15  # no quantity of a rocket flight comes near it; beyond it arithmetic overflows
+
+
 class UnitError(ValueError):
     """A quantity string could not be parsed or has the wrong dimension."""
 
@@ -50,13 +54,21 @@ def to_si(value, dimension: str) -> float:
     if isinstance(value, bool):
         raise UnitError(f"a {dimension} (number or string with units)")
     if isinstance(value, (int, float)):
-        v = float(value)
-        if not math.isfinite(v):
-            raise UnitError(f"a finite {dimension}")
+        try:
+            v = float(value)
+        except OverflowError:
+            v = math.inf
+        if not (abs(v) <= MAX_MAGNITUDE):
+            raise UnitError(f"a finite {dimension} of magnitude at most {MAX_MAGNITUDE:g}")
         return math.radians(v) if dimension == "angle" else v
     if not isinstance(value, str):
         raise UnitError(f"a {dimension} (number or string with units)")
-    return _parse_cached(value.strip(), dimension)
+    if len(value) > MAX_TEXT:
+        raise UnitError(f"a {dimension} written in at most {MAX_TEXT} characters")
+    v = _parse_cached(value.strip(), dimension)
+    if not (abs(v) <= MAX_MAGNITUDE):
+        raise UnitError(f"a finite {dimension} of magnitude at most {MAX_MAGNITUDE:g} in SI units")
+    return v
 
 
 # The units files use most, with their SI factor (and offset, for temperatures): "30 cm" needs no pint, whose

@@ -199,11 +199,34 @@ def issues_from_validation(exc: ValidationError, doc: RawDocument, model: type[B
     return issues
 
 
+MAX_MAGNITUDE = 1e15  # no quantity of a rocket flight comes near it; beyond it arithmetic overflows
+
+
+def _number_issues(doc: RawDocument, node=None, key=()) -> list[ConfigIssue]:
+    """Numbers that no field can take: NaN, infinities, magnitudes that overflow the physics."""
+    node = doc.data if node is None else node
+    out = []
+    if isinstance(node, dict):
+        for k, v in node.items():
+            out += _number_issues(doc, v, key + (k,))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            out += _number_issues(doc, v, key + (i,))
+    elif isinstance(node, (int, float)) and not isinstance(node, bool) and not (abs(node) <= MAX_MAGNITUDE):
+        file, line, col = doc.locate(key)
+        out.append(ConfigIssue(file, line, col, format_path(key), f"a finite number of magnitude at most "
+                                                                  f"{MAX_MAGNITUDE:g}", repr(node)))
+    return out
+
+
 def validate(doc: RawDocument, model: type[BaseModel] | None = None):
     """Validate a raw document against ``model`` (default: Config); raise ConfigError with every issue."""
     from rocketsim_cli.config.models import Config
 
     model = model or Config
+    bad = _number_issues(doc)
+    if bad:
+        raise ConfigError(bad)
     try:
         return model.model_validate(doc.data)
     except ValidationError as exc:

@@ -48,43 +48,90 @@ def format_path(key: PathKey) -> str:
     return out
 
 
+MAX_FILE_BYTES = 2_000_000  # a config, with tables inline, is far smaller
+MAX_VALUES = 200_000  # values in one document after aliases are expanded (an alias bomb grows past it)
+MAX_DEPTH = 40  # nesting of mappings and lists
+MERGE_TAG = "tag:yaml.org,2002:merge"
+
+
 def _compose_yaml(text: str, filename: str) -> tuple[object, dict]:
+    """YAML (safe) -> plain data and where each value was written. YAML's anchors, aliases and merge keys
+    (``<<: *base``) work; tags do not (a config holds plain values); the size, nesting and expanded size of a
+    document are bounded, so that a hostile file gives one message, not a hang or an exhausted memory."""
+    def issue(mark, key, expected, found):
+        return ConfigError([ConfigIssue(filename, mark.line + 1 if mark else None,
+                                        mark.column + 1 if mark else None, format_path(key), expected, found)])
+
+    if len(text) > MAX_FILE_BYTES:
+        raise issue(None, (), f"a config file of at most {MAX_FILE_BYTES // 1000} kB", f"{len(text) // 1000} kB")
     try:
         node = yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark
-        raise ConfigError([ConfigIssue(filename, mark.line + 1 if mark else None, mark.column + 1 if mark else None,
-                                       "", "valid YAML", str(exc.problem or exc))]) from None
+        raise issue(exc.problem_mark, (), "valid YAML", str(exc.problem or exc)) from None
     except yaml.YAMLError as exc:
-        raise ConfigError([ConfigIssue(filename, None, None, "", "valid YAML", str(exc))]) from None
+        raise issue(None, (), "valid YAML", str(exc)) from None
+    except RecursionError:
+        raise issue(None, (), f"nesting at most {MAX_DEPTH} levels deep", "deeper nesting") from None
     source: dict = {}
     if node is None:
         return {}, source
     constructor = yaml.SafeLoader("")
+    count = [0]
 
-    def build(n, key):
+    def scalar(n, key):
+        if not n.tag.startswith("tag:yaml.org,2002:"):  # a local tag (!foo) means nothing to a config
+            raise issue(n.start_mark, key, "a plain value (no YAML tags)", f"the tag {n.tag}")
+        try:
+            return constructor.construct_object(n, deep=True)
+        except (yaml.constructor.ConstructorError, ValueError, TypeError) as exc:
+            problem = getattr(exc, "problem", None) or str(exc)
+            raise issue(n.start_mark, key, "a plain value (no YAML tags)", problem) from None
+
+    def pairs(n, key, depth):
+        """The (key node, value node) pairs of a mapping, merge keys expanded (explicit keys win)."""
+        own, merged = [], []
+        for k_node, v_node in n.value:
+            if k_node.tag == MERGE_TAG:
+                sources = v_node.value if isinstance(v_node, yaml.SequenceNode) else [v_node]
+                for s in sources:
+                    if not isinstance(s, yaml.MappingNode):
+                        raise issue(v_node.start_mark, key, "a mapping (or list of mappings) to merge",
+                                    "something else")
+                    merged.extend(pairs(s, key, depth + 1))
+            else:
+                own.append((k_node, v_node))
+        names = {k.value for k, _ in own if isinstance(k, yaml.ScalarNode)}
+        return own + [(k, v) for k, v in merged if not (isinstance(k, yaml.ScalarNode) and k.value in names)]
+
+    def build(n, key, depth):
+        count[0] += 1
+        if count[0] > MAX_VALUES:
+            raise issue(n.start_mark, key, f"at most {MAX_VALUES} values (aliases expanded)", "more")
+        if depth > MAX_DEPTH:
+            raise issue(n.start_mark, key, f"nesting at most {MAX_DEPTH} levels deep", "deeper nesting "
+                                                                                       "(or an alias to itself)")
         source[key] = (filename, n.start_mark.line + 1, n.start_mark.column + 1)
         if isinstance(n, yaml.MappingNode):
             out = {}
-            for k_node, v_node in n.value:
-                k = constructor.construct_object(k_node, deep=True)
-                if not isinstance(k, (str, int)):
-                    raise ConfigError([ConfigIssue(filename, k_node.start_mark.line + 1,
-                                                   k_node.start_mark.column + 1, format_path(key),
-                                                   "a text key", repr(k))])
+            seen = set()
+            for k_node, v_node in pairs(n, key, depth):
+                if not isinstance(k_node, yaml.ScalarNode):
+                    raise issue(k_node.start_mark, key, "a text key", "a mapping or list as a key")
+                k = scalar(k_node, key)
+                if not isinstance(k, (str, int)) or isinstance(k, bool):
+                    raise issue(k_node.start_mark, key, "a text key", repr(k))
                 k = str(k)
-                if k in out:
-                    raise ConfigError([ConfigIssue(filename, k_node.start_mark.line + 1,
-                                                   k_node.start_mark.column + 1, format_path(key + (k,)),
-                                                   "each key once", "a duplicate key")])
+                if k in seen:
+                    raise issue(k_node.start_mark, key + (k,), "each key once", "a duplicate key")
+                seen.add(k)
                 source[key + (k,)] = (filename, k_node.start_mark.line + 1, k_node.start_mark.column + 1)
-                out[k] = build(v_node, key + (k,))
+                out[k] = build(v_node, key + (k,), depth + 1)
             return out
         if isinstance(n, yaml.SequenceNode):
-            return [build(v, key + (i,)) for i, v in enumerate(n.value)]
-        return constructor.construct_object(n, deep=True)
+            return [build(v, key + (i,), depth + 1) for i, v in enumerate(n.value)]
+        return scalar(n, key)
 
-    return build(node, ()), source
+    return build(node, (), 0), source
 
 
 def _parse_file(path: Path) -> tuple[dict, dict]:
@@ -95,8 +142,14 @@ def _parse_file(path: Path) -> tuple[dict, dict]:
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError([ConfigIssue(str(path), None, None, "", "a readable UTF-8 text file", str(exc))]) from None
     if path.suffix.lower() == ".toml":
+        if len(text) > MAX_FILE_BYTES:
+            raise ConfigError([ConfigIssue(str(path), None, None, "", f"a config file of at most "
+                                           f"{MAX_FILE_BYTES // 1000} kB", f"{len(text) // 1000} kB")])
         try:
             data = tomllib.loads(text)
+        except RecursionError:
+            raise ConfigError([ConfigIssue(str(path), None, None, "", f"nesting at most {MAX_DEPTH} levels deep",
+                                           "deeper nesting")]) from None
         except tomllib.TOMLDecodeError as exc:
             m = re.search(r"line (\d+), column (\d+)", str(exc))
             raise ConfigError([ConfigIssue(str(path), int(m[1]) if m else None, int(m[2]) if m else None, "",

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from rocketsim_cli.errors import MotorFileError
-from rocketsim_cli.propulsion.curve import MotorData, check_curve
+from rocketsim_cli.propulsion.curve import MotorData, check_curve, check_motor, read_motor_text
 
 
 def _num(text: str, source: str, line: int, what: str) -> float:
@@ -71,8 +71,7 @@ def parse_eng(text: str, source: str = "<eng>") -> list[MotorData]:
             "prop": _num(parts[4], source, lineno, "propellant mass"),
             "total": _num(parts[5], source, lineno, "total mass"), "mfr": " ".join(parts[6:]), "line": lineno,
         }
-        if header["prop"] <= 0 or header["total"] <= header["prop"]:
-            raise MotorFileError(source, lineno, "expected 0 < propellant mass < total mass")
+        check_motor(source, lineno, header["name"], header["dia"], header["len"], header["prop"], header["total"])
         comments, pending_comments = pending_comments, []
     finish()
     if not motors:
@@ -90,4 +89,4 @@ def _is_float(text: str) -> bool:
 
 def read_eng(path: str | Path) -> list[MotorData]:
     path = Path(path)
-    return parse_eng(path.read_text(encoding="latin-1"), str(path))
+    return parse_eng(read_motor_text(path), str(path))

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from rocketsim_cli.errors import MotorFileError
-from rocketsim_cli.propulsion.curve import MotorData, check_curve
+from rocketsim_cli.propulsion.curve import MotorData, check_curve, check_motor, read_motor_text
 
 
 def parse_rse(text: str, source: str = "<rse>") -> list[MotorData]:
@@ -22,6 +22,12 @@ def parse_rse(text: str, source: str = "<rse>") -> list[MotorData]:
         for key in ("code", "dia", "len", "propWt", "initWt", "mfg"):
             if key not in a:
                 raise MotorFileError(source, None, f"engine element lacks the {key!r} attribute")
+        try:
+            dia, length, prop, total = (float(a[k]) for k in ("dia", "len", "propWt", "initWt"))
+        except ValueError:
+            raise MotorFileError(source, None, f"{a['code']}: expected numbers in dia, len, propWt and initWt, "
+                                               f"found {[a[k] for k in ('dia', 'len', 'propWt', 'initWt')]}") from None
+        check_motor(source, None, a["code"], dia, length, prop / 1000, total / 1000)
         pts = eng.findall("./data/eng-data")
         try:
             t = np.array([float(p.get("t")) for p in pts])
@@ -31,8 +37,11 @@ def parse_rse(text: str, source: str = "<rse>") -> list[MotorData]:
         except (TypeError, ValueError):
             raise MotorFileError(source, None, f"{a['code']}: every eng-data needs numeric t and f") from None
         check_curve(list(t), list(f), source)
-        mass_curve = np.array([float(x) for x in m]) / 1000 if all(x is not None for x in m) else None
-        cg_curve = np.array([float(x) for x in cg]) / 1000 if all(x is not None for x in cg) else None
+        try:
+            mass_curve = np.array([float(x) for x in m]) / 1000 if all(x is not None for x in m) else None
+            cg_curve = np.array([float(x) for x in cg]) / 1000 if all(x is not None for x in cg) else None
+        except ValueError:
+            raise MotorFileError(source, None, f"{a['code']}: expected numbers in the eng-data m and cg") from None
         if t[0] > 0:
             t, f = np.r_[0.0, t], np.r_[0.0, f]
             if mass_curve is not None:
@@ -41,9 +50,9 @@ def parse_rse(text: str, source: str = "<rse>") -> list[MotorData]:
                 cg_curve = np.r_[cg_curve[0], cg_curve]
         comments = (eng.findtext("comments") or "").strip()
         motors.append(MotorData(
-            designation=a["code"], manufacturer=a["mfg"], diameter_m=float(a["dia"]) / 1000,
-            length_m=float(a["len"]) / 1000, delays=tuple(d.strip() for d in a.get("delays", "").split(",") if d),
-            propellant_mass_kg=float(a["propWt"]) / 1000, total_mass_kg=float(a["initWt"]) / 1000,
+            designation=a["code"], manufacturer=a["mfg"], diameter_m=dia / 1000,
+            length_m=length / 1000, delays=tuple(d.strip() for d in a.get("delays", "").split(",") if d),
+            propellant_mass_kg=prop / 1000, total_mass_kg=total / 1000,
             time_s=t, thrust_n=f, source=source, comments=comments,
             propellant_mass_curve_kg=mass_curve, cg_curve_m=cg_curve))
     if not motors:
@@ -53,4 +62,4 @@ def parse_rse(text: str, source: str = "<rse>") -> list[MotorData]:
 
 def read_rse(path: str | Path) -> list[MotorData]:
     path = Path(path)
-    return parse_rse(path.read_text(encoding="latin-1"), str(path))
+    return parse_rse(read_motor_text(path), str(path))

@@ -127,6 +127,9 @@ class ABLWind(_Direction):
             raise ValueError("expected exactly one of roughness or surface")
         if self.stability in ("stable", "unstable") and self.obukhov_length is None:
             raise ValueError(f"expected obukhov_length for a {self.stability} boundary layer")
+        if self.obukhov_length is not None and abs(self.obukhov_length) < 1e-3:
+            raise ValueError("expected an obukhov_length other than 0 (Table 3.2: |L| of a metre or more; "
+                             "a neutral layer has none)")
         if self.stability == "auto" and (self.time_of_day is None or self.sky is None or self.obukhov_length is None):
             raise ValueError("expected time_of_day, sky and obukhov_length with stability: auto")
         return self

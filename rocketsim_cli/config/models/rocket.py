@@ -17,6 +17,7 @@ ROUGHNESS_DOC = ("surface roughness height [m]; 0 (default) is the thesis's fric
 NoseShape = Literal["conical", "ogive", "parabolic", "elliptical", "haack", "von_karman"]
 
 
+MAX_TABLE_POINTS = 20_000  # points of an inline curve (a measured 1 kHz curve of 20 s)
 _DEPLOY_VALUE_SCHEMA = {"anyOf": [{"type": "number", "minimum": 0}, {"type": "string"}, {"type": "null"}]}
 
 
@@ -149,15 +150,17 @@ class MotorRef(Model):
     thrust: Force | None = Field(None, gt=0, description="custom motor: constant thrust [N] (with burn_time)")
     burn_time: Time | None = Field(None, gt=0, description="custom motor: burn time [s]")
     thrust_curve: list[tuple[float, float]] | None = Field(
-        None, description="custom motor: [[t s, F N], ...] points (0,0 implied)")
+        None, max_length=MAX_TABLE_POINTS, description="custom motor: [[t s, F N], ...] points (0,0 implied)")
     propellant_mass: Mass | None = Field(None, gt=0, description="custom motor: propellant mass [kg]")
     total_mass: Mass | None = Field(None, gt=0, description="custom motor: loaded mass [kg]")
     diameter: Length | None = Field(None, gt=0, description="custom motor: diameter [m]")
     length: Length | None = Field(None, gt=0, description="custom motor: length [m]")
     mass_table: list[tuple[float, float]] | None = Field(
-        None, description="measured motor mass against time [[t s, kg], ...] (replaces the model of eq. 4.2)")
+        None, max_length=MAX_TABLE_POINTS,
+        description="measured motor mass against time [[t s, kg], ...] (replaces the model of eq. 4.2)")
     cm_table: list[tuple[float, float]] | None = Field(
-        None, description="measured motor CM from its top against time [[t s, m], ...] (replaces eq. 4.21)")
+        None, max_length=MAX_TABLE_POINTS,
+        description="measured motor CM from its top against time [[t s, m], ...] (replaces eq. 4.21)")
     grain: Literal["end", "core"] = Field("end", description="grain burning: end (black powder) or core (composite); "
                                                              "sets the propellant CM motion (eq. 4.22-4.29)")
     position: Length | None = Field(None, description="distance from the top of the body tube to the top of the "

@@ -4,9 +4,12 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import WithJsonSchema, field_validator
+from pydantic import WithJsonSchema, field_validator, model_validator
 
 from rocketsim_cli.config.models.base import Field, Frequency, Model, Time
+
+
+MAX_OUTPUT_SAMPLES = 2_000_000  # 14 states and 36 series each: a few hundred MB at most
 
 
 class Outputs(Model):
@@ -36,3 +39,11 @@ class Simulation(Model):
     def _attitude_bool(cls, v):
         return {True: "pitch", False: "none"}.get(v, v) if isinstance(v, bool) else v
     outputs: Outputs = Field(default_factory=Outputs, description="which result files `fly` writes")
+
+    @model_validator(mode="after")
+    def _output_size(self):
+        n = self.max_time * self.output_rate
+        if n > MAX_OUTPUT_SAMPLES:
+            raise ValueError(f"expected max_time x output_rate of at most {MAX_OUTPUT_SAMPLES:,} output samples "
+                             f"(found {n:,.0f}: lower the output_rate or the max_time)")
+        return self

@@ -1,0 +1,134 @@
+"""Hostile and broken inputs give one clear ConfigError/MotorFileError (exit 2 at the CLI), never a traceback,
+a hang or an exhausted memory; nothing passes `validate` that `fly` would refuse."""
+
+from __future__ import annotations
+
+import pytest
+
+from rocketsim_cli.api import load
+from rocketsim_cli.config.loader import load_document
+from rocketsim_cli.errors import ConfigError, MotorFileError, RocketsimError
+from tests.conftest import CONFIGS
+
+EXAMPLE = CONFIGS / "examples" / "model-rocket.yaml"
+
+
+def _issue(exc) -> str:
+    return "; ".join(i.format() for i in exc.value.issues)
+
+
+def test_yaml_merge_keys_work_and_tags_do_not(tmp_path):
+    base = EXAMPLE.read_text()
+    p = tmp_path / "merge.yaml"
+    p.write_text(base.replace("site:\n", "site:\n  <<: {latitude: 10.0, longitude: 20.0}\n", 1)
+                 .replace("  latitude: 38.72\n", "").replace("  longitude: -9.14\n", ""))
+    cfg = load(p).config
+    assert cfg.site.latitude == 10.0 and cfg.site.longitude == 20.0 and cfg.site.altitude == 53.0
+    for tagged in ("latitude: !!int 38.72", "latitude: !foo bar", "latitude: !!python/object:os.system x"):
+        p.write_text(base.replace("latitude: 38.72", tagged))
+        with pytest.raises(ConfigError, match="expected a plain value"):
+            load(p)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("a: &a [x,x,x,x,x,x,x,x,x]\n" + "".join(
+        f"{chr(98 + i)}: &{chr(98 + i)} [" + ",".join([f"*{chr(97 + i)}"] * 9) + "]\n" for i in range(8)),
+     "at most 200000 values"),
+    ("a: " + "[" * 1000 + "]" * 1000 + "\n", "nesting at most 40 levels"),
+    ("a: &a [*a]\n", "nesting at most 40 levels"),
+    ("a: " + "x" * 2_100_000 + "\n", "at most 2000 kB"),
+])
+def test_documents_that_would_blow_up_are_refused(tmp_path, text, message):
+    p = tmp_path / "hostile.yaml"
+    p.write_text(text)
+    with pytest.raises(ConfigError, match=message):
+        load_document(p)
+
+
+@pytest.mark.parametrize("override, message", [
+    ({"rocket.stages[0].body.length": 1.8e308}, "magnitude at most"),
+    ({"rocket.stages[0].body.length": float("nan")}, "finite number"),
+    ({"rocket.stages[0].body.length": "1e400 cm"}, "finite length"),
+    ({"rocket.stages[0].body.length": "nan m"}, "finite length"),
+    ({"simulation.max_time": "inf s"}, "finite time"),
+    ({"simulation.max_time": "1e12 s"}, "at most 2,000,000 output samples"),
+    ({"rocket.stages[0].body.length": "1" * 30000 + " cm"}, "at most 100 characters"),
+    ({"environment.wind.stability": "stable", "environment.wind.obukhov_length": 0}, "other than 0"),
+    ({"rocket.stages[0].motor": {"thrust_curve": [[i * 1e-4, 10.0] for i in range(1, 30001)],
+                                 "diameter": 0.018, "length": 0.07, "propellant_mass": 0.01,
+                                 "total_mass": 0.02}}, "at most 20000 entries"),
+])
+def test_numbers_no_flight_can_have_are_refused(override, message):
+    with pytest.raises(ConfigError) as exc:
+        load(EXAMPLE, override)
+    assert message in _issue(exc)
+
+
+ENG = "C6 18 70 0-3-5 0.0108 0.0240 Estes\n0.0 0.0\n0.2 14.0\n1.8 0.0\n"
+
+
+@pytest.mark.parametrize("text, message", [
+    (ENG.replace("C6 18 70", "C6 0 70"), "positive diameter"),
+    (ENG.replace("C6 18 70", "C6 -18 70"), "positive diameter"),
+    (ENG.replace("0.0108 0.0240", "0.0300 0.0240"), "lighter than the loaded motor"),
+    (ENG.replace("0.0 0.0\n", "-0.1 0.0\n"), "from 0 s on"),
+    (ENG.replace("0.2 14.0", "0.2 nan"), "finite"),
+    (ENG.replace("0.2 14.0", "0.2 inf"), "finite"),
+])
+def test_broken_eng_files_name_the_problem(tmp_path, text, message):
+    from rocketsim_cli.propulsion.eng import read_eng
+
+    p = tmp_path / "m.eng"
+    p.write_text(text)
+    with pytest.raises(MotorFileError, match=message):
+        read_eng(p)
+
+
+@pytest.mark.parametrize("attrs, message", [('dia="abc"', "expected numbers"), ('propWt="x"', "expected numbers"),
+                                            ('dia="-18"', "positive diameter")])
+def test_broken_rse_files_name_the_problem(tmp_path, attrs, message):
+    from rocketsim_cli.propulsion.rse import read_rse
+
+    good = {"code": "C6", "mfg": "Estes", "dia": "18", "len": "70", "propWt": "10.8", "initWt": "24"}
+    key = attrs.split("=")[0]
+    good[key] = attrs.split('"')[1]
+    head = " ".join(f'{k}="{v}"' for k, v in good.items())
+    p = tmp_path / "m.rse"
+    p.write_text(f'<engine-database><engine-list><engine {head}><data><eng-data t="0" f="0"/>'
+                 f'<eng-data t="0.5" f="10"/><eng-data t="1" f="0"/></data></engine></engine-list>'
+                 f'</engine-database>')
+    with pytest.raises(MotorFileError, match=message):
+        read_rse(p)
+
+
+@pytest.mark.parametrize("target", ["C6-typo.eng", "folder.eng", "/dev/zero"])
+def test_a_missing_or_unreadable_motor_file_is_named_before_flying(tmp_path, target):
+    (tmp_path / "folder.eng").mkdir()
+    case = load(EXAMPLE, {"rocket.stages[0].motor": {"file": str(tmp_path / target) if "/" not in target
+                                                     else target}})
+    with pytest.raises(RocketsimError) as exc:
+        case.build()  # what validate and fly both run before integrating
+    assert isinstance(exc.value, MotorFileError) and str(tmp_path if "/" not in target else target) in str(exc.value)
+
+
+def test_check_reports_every_config_and_fails_broken_and_incomplete_ones(tmp_path):
+    from rocketsim_cli import check
+
+    (tmp_path / "ok.yaml").write_text(EXAMPLE.read_text())
+    (tmp_path / "ok.expect.yaml").write_text("apogee_m: {range: [100, 1000]}\n")
+    (tmp_path / "syntax.yaml").write_text(EXAMPLE.read_text() + "\nexpect: {apogee_m: {range: [1, 2]}\n")
+    (tmp_path / "schema.yaml").write_text(EXAMPLE.read_text().replace("span: 4 cm", "spam: 4 cm")
+                                          + "expect:\n  apogee_m: {range: [100, 1000]}\n")
+    (tmp_path / "short.yaml").write_text(EXAMPLE.read_text().replace("output_rate: 50 Hz",
+                                                                     "output_rate: 50 Hz\n  max_time: 5 s"))
+    (tmp_path / "short.expect.yaml").write_text("apogee_m: {range: [100, 1000]}\n")
+    cases, _ = check.find_cases([tmp_path])
+    outcomes = {o.case.config.name: o for o in check.run_cases(cases, workers=1)}
+    assert set(outcomes) == {"ok.yaml", "syntax.yaml", "schema.yaml", "short.yaml"}
+    assert all(r.passed for r in outcomes["ok.yaml"].rows)
+    assert not any(r.passed for r in outcomes["syntax.yaml"].rows) and "valid YAML" in outcomes["syntax.yaml"].error
+    assert not all(r.passed for r in outcomes["schema.yaml"].rows) and "spam" in outcomes["schema.yaml"].error
+    short = {r.metric: r for r in outcomes["short.yaml"].rows}
+    assert short["apogee_m"].passed and not short["complete"].passed  # inside its band, but it never landed
+    assert "<failure" in check.junit_xml(list(outcomes.values())) or "<error" in check.junit_xml(
+        list(outcomes.values()))
