@@ -202,9 +202,9 @@ def issues_from_validation(exc: ValidationError, doc: RawDocument, model: type[B
 MAX_MAGNITUDE = 1e15  # no quantity of a rocket flight comes near it; beyond it arithmetic overflows
 
 
-def _number_issues(doc: RawDocument, node=None, key=()) -> list[ConfigIssue]:
+def _number_issues(doc: RawDocument, node=_MISSING, key=()) -> list[ConfigIssue]:
     """Numbers that no field can take: NaN, infinities, magnitudes that overflow the physics."""
-    node = doc.data if node is None else node
+    node = doc.data if node is _MISSING else node
     out = []
     if isinstance(node, dict):
         for k, v in node.items():
