@@ -37,10 +37,9 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
     import time
 
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-    from rich.table import Table
 
     from rocketsim_cli.api import load
-    from rocketsim_cli.cli.render import console as _console
+    from rocketsim_cli.cli.render import console as _console, print_warnings
     from rocketsim_cli.io.json_summary import summary_json
 
     opt.check_format(fmt)
@@ -62,6 +61,16 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
 
         disp = case.dispersion(runs, seed, executor, workers, scheduler, checkpoint, resume, report)
     result = disp.result
+    print_warnings(result.warnings)
+    st = result.statistics
+    land = st["landing"]
+    summary = disp.summary
+    # the results are shown before the files are written: a full disk or a read-only --out costs the files,
+    # not the answer
+    if as_json:
+        typer.echo(summary_json(summary))
+    else:
+        print_table(console, result, summary, land, executor)
     trajectories = disp.sample_flights(keep_trajectories) if keep_trajectories > 0 else []
     disp.write_hdf5(out / f"{stem}.dispersion.h5", trajectories)
     written = [out / f"{stem}.dispersion.h5", disp.write_csv(out / f"{stem}.dispersion.csv")]
@@ -70,12 +79,14 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
     if kml:
         written.append(disp.write_kml(out / f"{stem}.dispersion.kml"))
     checkpoint.unlink(missing_ok=True)
-    st = result.statistics
-    land = st["landing"]
-    summary = disp.summary
-    if as_json:
-        typer.echo(summary_json(summary))
-        return
+    if not as_json:
+        for w in written:
+            console.print(f"wrote {w}")
+
+
+def print_table(console, result, summary, land, executor) -> None:
+    from rich.table import Table
+
     t = Table(title=f"{result.name}: {result.runs} flights in {result.elapsed_s:.1f} s "
                     f"({summary['flights_per_s']:,.0f}/s, {executor})", header_style="bold", show_header=False)
     t.add_column("quantity")
@@ -96,5 +107,3 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
     console.print(t)
     for r in summary["failure_reasons"][:5]:
         console.print(f"[yellow]failure:[/yellow] {r}")
-    for w in written:
-        console.print(f"wrote {w}")

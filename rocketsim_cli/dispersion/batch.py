@@ -15,7 +15,7 @@ import numpy as np
 from rocketsim_cli.dispersion import stats
 from rocketsim_cli.dispersion.run import FIELDS, ChunkResult, run_chunk
 from rocketsim_cli.dispersion.sampling import factorial_values, parameters_of
-from rocketsim_cli.errors import ConfigError, ConfigIssue
+from rocketsim_cli.errors import ConfigError, ConfigIssue, OutputError
 
 CHUNK = 40
 CHECKPOINT_EVERY_S = 5.0
@@ -33,6 +33,7 @@ class DispersionResult:
     elapsed_s: float
     executor: str
     statistics: dict = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)
 
     @property
     def failures(self) -> list[tuple[int, str]]:
@@ -48,9 +49,24 @@ def _tasks(doc, spec, params, runs, table, chunk, motors):
     return [dict(base, indices=list(range(a, min(a + chunk, runs)))) for a in range(0, runs, chunk)]
 
 
+def _die_with_parent(parent_pid: int) -> None:
+    """Worker start-up (Linux): the kernel stops this worker when its parent dies, however it dies (SIGKILL
+    included), so that a killed dispersion leaves no processes behind."""
+    try:
+        import ctypes
+        import signal
+
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, int(signal.SIGTERM))  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent_pid:  # the parent died before the request took effect
+        os._exit(1)
+
+
 def _local_pool(workers):
     ctx = multiprocessing.get_context("fork") if "fork" in multiprocessing.get_all_start_methods() else None
-    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_die_with_parent,
+                               initargs=(os.getpid(),))
 
 
 def _run_processes(tasks, workers):
@@ -97,8 +113,9 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
     drawn = np.full((runs, len(params)), np.nan)
     status = [""] * runs
     done = np.zeros(runs, bool)
+    fingerprint = _fingerprint(doc, runs, spec.seed)
     if resume and checkpoint is not None and checkpoint.exists():
-        values, drawn, status, done = _read_checkpoint(checkpoint, runs, len(params), spec.seed)
+        values, drawn, status, done = _read_checkpoint(checkpoint, runs, len(params), fingerprint)
     tasks = [t for t in _tasks(doc, spec, params, runs, table, chunk, motors)
              if not done[t["indices"]].all()]
     t0 = time.perf_counter()
@@ -109,18 +126,28 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
     else:
         stream = _run_processes(tasks, workers)
     last_ck = time.perf_counter()
+    warnings: list[str] = []
+
+    def save_checkpoint():
+        # a checkpoint that cannot be written (a full disk) costs the resume, never the runs already flown
+        try:
+            _write_checkpoint(checkpoint, values, drawn, status, done, fingerprint)
+        except OutputError as exc:
+            if not warnings:
+                warnings.append(f"the checkpoint could not be written ({exc}); the run goes on without it")
+
     for res in stream:
         _store(res, values, drawn, status, done)
         if checkpoint is not None and time.perf_counter() - last_ck > CHECKPOINT_EVERY_S:
-            _write_checkpoint(checkpoint, values, drawn, status, done, spec.seed)
+            save_checkpoint()
             last_ck = time.perf_counter()
         if progress is not None:
             progress(int(done.sum()), runs)
     elapsed = time.perf_counter() - t0
     if checkpoint is not None:
-        _write_checkpoint(checkpoint, values, drawn, status, done, spec.seed)
+        save_checkpoint()
     result = DispersionResult(cfg.name or cfg.rocket.name, runs, spec.seed, params, values, drawn, status, elapsed,
-                              executor)
+                              executor, warnings=warnings)
     site = {"latitude_deg": cfg.site.latitude, "longitude_deg": cfg.site.longitude, "altitude_m": cfg.site.altitude}
     result.statistics = statistics_of(result, spec, site)
     return result
@@ -153,29 +180,46 @@ def statistics_of(result: DispersionResult, spec, site: dict | None = None) -> d
     return out
 
 
-def _write_checkpoint(path: Path, values, drawn, status, done, seed):
+def _fingerprint(doc, runs: int, seed: int) -> str:
+    """What a checkpoint belongs to: the resolved config, the number of runs and the seed."""
+    import hashlib
+    import json
+
+    text = json.dumps(doc.data, sort_keys=True, default=str)
+    return hashlib.sha256(f"{text}|{runs}|{seed}".encode()).hexdigest()
+
+
+def _write_checkpoint(path: Path, values, drawn, status, done, fingerprint: str):
     import h5py
 
-    from rocketsim_cli.io.atomic import atomic_path
+    from rocketsim_cli.io.hdf5 import new_hdf5
 
-    with atomic_path(path) as tmp:
-        with h5py.File(tmp, "w") as f:
-            f.attrs["seed"] = seed
-            f["values"] = values
-            f["drawn"] = drawn
-            f["status"] = np.array(status, dtype=h5py.string_dtype())
-            f["done"] = done
+    with new_hdf5(path) as f:
+        f.attrs["fingerprint"] = fingerprint
+        f["values"] = values
+        f["drawn"] = drawn
+        f["status"] = np.array(status, dtype=h5py.string_dtype())
+        f["done"] = done
 
 
-def _read_checkpoint(path: Path, runs, nparams, seed):
+def _read_checkpoint(path: Path, runs, nparams, fingerprint: str):
     import h5py
 
-    with h5py.File(path, "r") as f:
-        if f["values"].shape[0] != runs or f["drawn"].shape[1] != nparams or int(f.attrs["seed"]) != seed:
-            raise ConfigError([ConfigIssue(str(path), None, None, "--resume", "a checkpoint of the same runs, "
-                                           "parameters and seed", "a different dispersion")])
-        status = [s.decode() if isinstance(s, bytes) else s for s in f["status"][()]]
-        return f["values"][()], f["drawn"][()], status, f["done"][()].astype(bool)
+    def refuse(found):
+        return ConfigError([ConfigIssue(str(path), None, None, "--resume", "a checkpoint of this config, with the "
+                                        "same runs and seed (or run without --resume to start again)", found)])
+
+    try:
+        with h5py.File(path, "r") as f:
+            if str(f.attrs.get("fingerprint", "")) != fingerprint:
+                raise refuse("the checkpoint of a different dispersion (the config, runs or seed changed)")
+            values, drawn, done = f["values"][()], f["drawn"][()], f["done"][()].astype(bool)
+            status = [s.decode() if isinstance(s, bytes) else s for s in f["status"][()]]
+    except (OSError, KeyError, ValueError) as exc:
+        raise refuse(f"a checkpoint that cannot be read ({type(exc).__name__}: {str(exc)[:80]})") from None
+    if values.shape != (runs, values.shape[1]) or drawn.shape != (runs, nparams) or len(status) != runs:
+        raise refuse("a checkpoint of another shape")
+    return values, drawn, status, done
 
 
 def sample_trajectories(doc, cfg, result: DispersionResult, count: int, motors=()):

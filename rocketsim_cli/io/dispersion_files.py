@@ -8,6 +8,7 @@ import numpy as np
 
 from rocketsim_cli.version import __version__
 from rocketsim_cli.io.atomic import atomic_path
+from rocketsim_cli.io.hdf5 import new_hdf5
 
 
 def field_unit(name: str) -> str:
@@ -33,37 +34,36 @@ def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None
 
     from rocketsim_cli.dispersion.run import FIELDS
 
-    with atomic_path(path) as tmp:
-        with h5py.File(tmp, "w") as f:
-            f.attrs.update({"program": "rocketsim", "version": __version__, "name": result.name,
-                            "runs": result.runs, "seed": result.seed, "executor": result.executor,
-                            "elapsed_s": result.elapsed_s, "config": config_text,
-                            "statistics_json": json.dumps(result.statistics), "site_json": json.dumps(site or {}),
-                            "config_path": config_path or ""})
-            g = f.create_group("dispersion")
-            s = g.create_group("samples")
-            for j, p in enumerate(result.parameters):
-                ds = s.create_dataset(p.path, data=result.drawn[:, j])
-                ds.attrs["units"] = p.unit or "as in the config"
-                ds.attrs["distribution"] = f"{p.kind}{p.args}"
-            per = g.create_group("per_sample")
-            for j, name in enumerate(FIELDS):
-                per.create_dataset(name, data=result.values[:, j]).attrs["units"] = field_unit(name)
-            g.create_dataset("landing", data=np.column_stack([result.column("landing_east_m"),
-                                                             result.column("landing_north_m")])).attrs["units"] = "m"
-            g.create_dataset("apogee", data=result.column("apogee_m")).attrs["units"] = "m"
-            g.create_dataset("status", data=np.array(result.status, dtype=h5py.string_dtype()))
-            if trajectories:
-                from rocketsim_cli.flight.result import SERIES_UNITS
+    with new_hdf5(path) as f:
+        f.attrs.update({"program": "rocketsim", "version": __version__, "name": result.name,
+                        "runs": result.runs, "seed": result.seed, "executor": result.executor,
+                        "elapsed_s": result.elapsed_s, "config": config_text,
+                        "statistics_json": json.dumps(result.statistics), "site_json": json.dumps(site or {}),
+                        "config_path": config_path or ""})
+        g = f.create_group("dispersion")
+        s = g.create_group("samples")
+        for j, p in enumerate(result.parameters):
+            ds = s.create_dataset(p.path, data=result.drawn[:, j])
+            ds.attrs["units"] = p.unit or "as in the config"
+            ds.attrs["distribution"] = f"{p.kind}{p.args}"
+        per = g.create_group("per_sample")
+        for j, name in enumerate(FIELDS):
+            per.create_dataset(name, data=result.values[:, j]).attrs["units"] = field_unit(name)
+        g.create_dataset("landing", data=np.column_stack([result.column("landing_east_m"),
+                                                         result.column("landing_north_m")])).attrs["units"] = "m"
+        g.create_dataset("apogee", data=result.column("apogee_m")).attrs["units"] = "m"
+        g.create_dataset("status", data=np.array(result.status, dtype=h5py.string_dtype()))
+        if trajectories:
+            from rocketsim_cli.flight.result import SERIES_UNITS
 
-                tg = g.create_group("trajectories")
-                for i, flight in trajectories:
-                    sg = tg.create_group(str(i))
-                    for name in ("time", "east", "north", "altitude", "speed", "mach"):
-                        ds = sg.create_dataset(name, data=flight.series[name], compression="gzip")
-                        ds.attrs["units"] = SERIES_UNITS[name]
-            fails = result.failures
-            g.create_dataset("failures", data=np.array([f"{i}: {s}" for i, s in fails], dtype=h5py.string_dtype()))
+            tg = g.create_group("trajectories")
+            for i, flight in trajectories:
+                sg = tg.create_group(str(i))
+                for name in ("time", "east", "north", "altitude", "speed", "mach"):
+                    ds = sg.create_dataset(name, data=flight.series[name], compression="gzip")
+                    ds.attrs["units"] = SERIES_UNITS[name]
+        fails = result.failures
+        g.create_dataset("failures", data=np.array([f"{i}: {s}" for i, s in fails], dtype=h5py.string_dtype()))
 
 
 def write_dispersion_csv(result, path) -> None:

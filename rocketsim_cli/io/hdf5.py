@@ -2,13 +2,28 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 
 import numpy as np
 
 from rocketsim_cli.version import __version__
 from rocketsim_cli.flight.result import SERIES_UNITS
-from rocketsim_cli.io.atomic import atomic_path
+from rocketsim_cli.io.atomic import atomic_write_bytes
+
+
+@contextlib.contextmanager
+def new_hdf5(target):
+    """An HDF5 file built in memory and written atomically when the block ends: a full disk or a read-only
+    folder is an OutputError, never a crash inside the HDF5 library (which a full disk caused)."""
+    import io
+
+    import h5py
+
+    buf = io.BytesIO()
+    with h5py.File(buf, "w") as f:
+        yield f
+    atomic_write_bytes(target, buf.getvalue())
 
 
 def _attr(value):
@@ -22,32 +37,31 @@ def _attr(value):
 def write_hdf5(result, path, config_path: str | None = None) -> None:
     import h5py
 
-    with atomic_path(path) as tmp:
-        with h5py.File(tmp, "w") as f:
-            f.attrs["program"] = "rocketsim"
-            f.attrs["version"] = __version__
-            f.attrs["name"] = result.name
-            f.attrs["complete"] = bool(result.complete)
-            f.attrs["status"] = result.status
-            f.attrs["reason"] = result.reason
-            f.attrs["config"] = result.config_text
-            f.attrs["config_path"] = config_path or ""
-            grp = f.create_group("flight")
-            for n, unit in SERIES_UNITS.items():
-                if n in result.series:
-                    ds = grp.create_dataset(n, data=np.asarray(result.series[n], float), compression="gzip",
-                                            compression_opts=1, shuffle=True)
-                    ds.attrs["units"] = unit
-            ev = f.create_group("events")
-            ev.create_dataset("name", data=np.array([e.name for e in result.events], dtype=h5py.string_dtype()))
-            ev.create_dataset("time", data=np.array([e.time_s for e in result.events], float)).attrs["units"] = "s"
-            ev.create_dataset("altitude", data=np.array([e.altitude_m for e in result.events], float)).attrs[
-                "units"] = "m"
-            ev.create_dataset("kind", data=np.array([e.kind for e in result.events], dtype=h5py.string_dtype()))
-            summ = f.create_group("summary")
-            for k, v in result.summary.items():
-                summ.attrs[k] = _attr(v)
-            f.attrs["summary_json"] = json.dumps(result.summary)
+    with new_hdf5(path) as f:
+        f.attrs["program"] = "rocketsim"
+        f.attrs["version"] = __version__
+        f.attrs["name"] = result.name
+        f.attrs["complete"] = bool(result.complete)
+        f.attrs["status"] = result.status
+        f.attrs["reason"] = result.reason
+        f.attrs["config"] = result.config_text
+        f.attrs["config_path"] = config_path or ""
+        grp = f.create_group("flight")
+        for n, unit in SERIES_UNITS.items():
+            if n in result.series:
+                ds = grp.create_dataset(n, data=np.asarray(result.series[n], float), compression="gzip",
+                                        compression_opts=1, shuffle=True)
+                ds.attrs["units"] = unit
+        ev = f.create_group("events")
+        ev.create_dataset("name", data=np.array([e.name for e in result.events], dtype=h5py.string_dtype()))
+        ev.create_dataset("time", data=np.array([e.time_s for e in result.events], float)).attrs["units"] = "s"
+        ev.create_dataset("altitude", data=np.array([e.altitude_m for e in result.events], float)).attrs[
+            "units"] = "m"
+        ev.create_dataset("kind", data=np.array([e.kind for e in result.events], dtype=h5py.string_dtype()))
+        summ = f.create_group("summary")
+        for k, v in result.summary.items():
+            summ.attrs[k] = _attr(v)
+        f.attrs["summary_json"] = json.dumps(result.summary)
 
 
 def read_hdf5(path):

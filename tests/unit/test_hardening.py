@@ -132,3 +132,100 @@ def test_check_reports_every_config_and_fails_broken_and_incomplete_ones(tmp_pat
     assert short["apogee_m"].passed and not short["complete"].passed  # inside its band, but it never landed
     assert "<failure" in check.junit_xml(list(outcomes.values())) or "<error" in check.junit_xml(
         list(outcomes.values()))
+
+
+def test_output_failures_are_messages_and_orphans_are_cleaned(tmp_path, monkeypatch):
+    import errno
+    import os
+
+    from rocketsim_cli.errors import OutputError
+    from rocketsim_cli.io import atomic
+
+    flight = load(EXAMPLE).fly()
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(OutputError, match="a file stands where a folder is needed|it is a file"):
+        flight.save(tmp_path / "file")
+    # a temporary file left by a killed process (a pid that does not run) goes at the next write
+    orphan = tmp_path / ".model-rocket.h5.999999999.abcd.part"
+    orphan.write_text("half")
+    flight.save(tmp_path)
+    assert not orphan.exists() and (tmp_path / "model-rocket.h5").exists()
+
+    def full(*args, **kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(atomic.os, "replace", full)
+    with pytest.raises(OutputError, match="no space left on the device"):
+        flight.save(tmp_path / "again")
+    assert not [p for p in (tmp_path / "again").iterdir()]  # nothing half-written left behind
+    monkeypatch.undo()
+    assert os.path.exists(tmp_path / "model-rocket.csv")
+
+
+def test_resume_refuses_a_checkpoint_of_another_config_and_a_broken_one(tmp_path, monkeypatch):
+    from rocketsim_cli.dispersion import batch
+
+    monkeypatch.setattr(batch, "CHECKPOINT_EVERY_S", 0.0)
+    small = CONFIGS.parent / "tests" / "data" / "dispersion-small.yaml"
+    ck = tmp_path / "ck.h5"
+    case = load(small)
+    first = case.dispersion(runs=6, executor="serial", checkpoint=ck)
+    again = case.dispersion(runs=6, executor="serial", checkpoint=ck, resume=True)
+    assert (again.result.values == first.result.values).all()
+    edited = load(small, {"rocket.stages[0].body.mass": "19 g"})
+    with pytest.raises(ConfigError, match="a different dispersion"):
+        edited.dispersion(runs=6, executor="serial", checkpoint=ck, resume=True)
+    ck.write_bytes(ck.read_bytes()[:100])  # truncated
+    with pytest.raises(ConfigError, match="cannot be read"):
+        case.dispersion(runs=6, executor="serial", checkpoint=ck, resume=True)
+
+
+def test_a_checkpoint_that_cannot_be_written_costs_only_the_resume(tmp_path, monkeypatch):
+    from rocketsim_cli.dispersion import batch
+    from rocketsim_cli.errors import OutputError
+
+    def broken(*args, **kwargs):
+        raise OutputError("cannot write ck.h5: no space left on the device")
+
+    monkeypatch.setattr(batch, "_write_checkpoint", broken)
+    small = CONFIGS.parent / "tests" / "data" / "dispersion-small.yaml"
+    disp = load(small).dispersion(runs=4, executor="serial", checkpoint=tmp_path / "ck.h5")
+    assert disp.runs == 4 and not disp.result.failures
+    assert "checkpoint could not be written" in disp.result.warnings[0]
+
+
+def test_killing_a_dispersion_leaves_no_worker_behind(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    proc = subprocess.Popen([sys.executable, "-m", "rocketsim_cli", "dispersion",
+                             str(CONFIGS / "thesis" / "hpr-dispersion.yaml"), "--runs", "50000", "--workers", "2",
+                             "--out", str(tmp_path), "--json"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+    def children():
+        out = subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True, text=True).stdout.split()
+        return [int(p) for p in out]
+
+    deadline = time.time() + 60
+    while len(children()) < 2 and time.time() < deadline:
+        time.sleep(0.2)
+    kids = children()
+    assert len(kids) >= 2
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    deadline = time.time() + 10
+
+    def alive(pid):
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return False
+        with open(f"/proc/{pid}/stat") as fh:  # a zombie waiting for its reaper does not run
+            return fh.read().split()[2] != "Z"
+
+    while any(alive(k) for k in kids) and time.time() < deadline:
+        time.sleep(0.2)
+    assert not any(alive(k) for k in kids)
