@@ -12,7 +12,9 @@ modules that need them.
 from rocketsim_cli.version import __version__  # noqa: F401  (re-exported)
 
 _API = ("Case", "Dispersion", "Flight", "fly", "load", "read")
-__all__ = list(_API)
+_ERRORS = ("RocketsimError", "ConfigError", "DesignError", "MotorNotFoundError", "MotorFileError",
+           "EnvironmentModelError", "IntegrationError", "OutputError")
+__all__ = list(_API + _ERRORS)
 
 
 def __getattr__(name):
@@ -20,4 +22,8 @@ def __getattr__(name):
         from rocketsim_cli import api
 
         return getattr(api, name)
+    if name in _ERRORS:
+        from rocketsim_cli import errors
+
+        return getattr(errors, name)
     raise AttributeError(f"module 'rocketsim_cli' has no attribute {name!r}")

@@ -61,11 +61,51 @@ def _is_config(p: Path) -> bool:
     return p.suffix in CONFIG_SUFFIXES and not p.name.endswith(".expect.yaml")
 
 
+def is_expectation_file(path: Path) -> bool:
+    return path.name.endswith(".expect.yaml")
+
+
+def load_expectations(path: Path) -> dict:
+    """A sidecar NAME.expect.yaml: metric -> Expectation. ConfigError with every problem, unknown metrics too."""
+    from rocketsim_cli.config.loader import RawDocument, load_document
+
+    raw = load_document(path)
+    return _expectations(RawDocument(raw.data, raw.source, path))
+
+
+def _expectations(raw) -> dict:
+    from pydantic import RootModel
+
+    from rocketsim_cli.config.issues import validate
+    from rocketsim_cli.config.models.expect import Expectation
+    from rocketsim_cli.flight.solve import SUMMARY_NUMBERS
+
+    class ExpectFile(RootModel[dict[str, Expectation]]):
+        pass
+
+    issues = []
+    for metric in raw.data if isinstance(raw.data, dict) else []:
+        if metric not in SUMMARY_NUMBERS:
+            import difflib
+
+            file, line, col = raw.locate((metric,))
+            close = difflib.get_close_matches(metric, SUMMARY_NUMBERS, n=1, cutoff=0.6)
+            issues.append(ConfigIssue(file, line, col, metric, "a number of the flight summary (apogee_m, "
+                                      "max_mach, landing_distance_m, ... as `fly --json` prints them)",
+                                      f"unknown metric {metric!r}",
+                                      f"did you mean {close[0]!r}?" if close else None))
+    try:
+        model = validate(raw, ExpectFile)
+    except ConfigError as exc:
+        raise ConfigError(issues + exc.issues) from None
+    if issues:
+        raise ConfigError(issues)
+    return dict(model.root)
+
+
 def find_cases(paths: list[Path], pattern: str | None = None) -> tuple[list[Case], list[Path]]:
     """Configs with expectations under ``paths`` (and those without, to mention them)."""
-    from rocketsim_cli.config.issues import validate
     from rocketsim_cli.config.loader import RawDocument, load_document
-    from rocketsim_cli.config.models.expect import Expectation
 
     files: list[Path] = []
     for p in paths:
@@ -77,26 +117,18 @@ def find_cases(paths: list[Path], pattern: str | None = None) -> tuple[list[Case
             raise ConfigError([ConfigIssue(str(p), None, None, "", "an existing file or folder", "nothing")])
     if pattern:
         files = [f for f in files if re.search(pattern, str(f))]
-    from pydantic import RootModel
-
-    class ExpectFile(RootModel[dict[str, Expectation]]):
-        pass
-
     cases, skipped = [], []
     for f in files:
         side = sidecar_of(f)
         try:
             if side.exists():
-                raw = load_document(side)
-                model = validate(RawDocument(raw.data, raw.source, side), ExpectFile)
-                cases.append(Case(f, side, dict(model.root), False))
+                cases.append(Case(f, side, load_expectations(side), False))
                 continue
             doc = load_document(f)
             if doc.data.get("expect"):
                 raw_expect = RawDocument(doc.data["expect"], {k[1:]: v for k, v in doc.source.items()
                                                               if k[:1] == ("expect",)}, f)
-                model = validate(raw_expect, ExpectFile)
-                cases.append(Case(f, f, dict(model.root), True))
+                cases.append(Case(f, f, _expectations(raw_expect), True))
             else:
                 skipped.append(f)
         except ConfigError as exc:  # one broken file fails its own case; the others still run

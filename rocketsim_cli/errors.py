@@ -6,7 +6,17 @@ from dataclasses import dataclass
 
 
 class RocketsimError(Exception):
-    """Base class of every error the library raises on purpose."""
+    """Base class of every error the library raises on purpose. ``where``: the config path the problem belongs
+    to, as a key tuple (("rocket", "stages", 0, "motor")), when the raiser knows it; the API turns such an
+    error into a ConfigIssue at that field's line."""
+
+    where: tuple | None = None
+
+    def at(self, *where):
+        """Attach the config path (the innermost raiser that knows it wins)."""
+        if self.where is None:
+            self.where = tuple(where)
+        return self
 
 
 @dataclass
@@ -20,6 +30,7 @@ class ConfigIssue:
     expected: str
     found: str
     suggestion: str | None = None
+    message: str | None = None  # a whole sentence instead of expected/found (a design that cannot be built)
 
     def format(self) -> str:
         where = self.file
@@ -27,7 +38,11 @@ class ConfigIssue:
             where += f":{self.line}"
             if self.column is not None:
                 where += f":{self.column}"
-        text = f"{where} {self.path or '<top level>'}: expected {self.expected}, found {self.found}"
+        if self.message:
+            return f"{where} {self.path or '<top level>'}: {self.message}"
+        text = f"{where} {self.path or '<top level>'}: expected {self.expected}"
+        if self.found:
+            text += f", found {self.found}"
         if self.suggestion:
             text += f" ({self.suggestion})"
         return text

@@ -33,6 +33,10 @@ MAX_TEXT = 100  # a quantity string longer than this is not a quantity (pint's p
 MAX_MAGNITUDE = 1e15  # no quantity of a rocket flight comes near it; beyond it arithmetic overflows
 
 
+def _a(word: str) -> str:
+    return f"an {word}" if word[:1] in "aeiou" else f"a {word}"
+
+
 class UnitError(ValueError):
     """A quantity string could not be parsed or has the wrong dimension."""
 
@@ -52,7 +56,7 @@ def to_si(value, dimension: str) -> float:
     Numbers pass through (angles: degrees -> radians). Strings are parsed with pint.
     """
     if isinstance(value, bool):
-        raise UnitError(f"a {dimension} (number or string with units)")
+        raise UnitError(f"{_a(dimension)} (number or string with units)")
     if isinstance(value, (int, float)):
         try:
             v = float(value)
@@ -62,9 +66,9 @@ def to_si(value, dimension: str) -> float:
             raise UnitError(f"a finite {dimension} of magnitude at most {MAX_MAGNITUDE:g}")
         return math.radians(v) if dimension == "angle" else v
     if not isinstance(value, str):
-        raise UnitError(f"a {dimension} (number or string with units)")
+        raise UnitError(f"{_a(dimension)} (number or string with units)")
     if len(value) > MAX_TEXT:
-        raise UnitError(f"a {dimension} written in at most {MAX_TEXT} characters")
+        raise UnitError(f"{_a(dimension)} written in at most {MAX_TEXT} characters")
     v = _parse_cached(value.strip(), dimension)
     if not (abs(v) <= MAX_MAGNITUDE):
         raise UnitError(f"a finite {dimension} of magnitude at most {MAX_MAGNITUDE:g} in SI units")
@@ -124,7 +128,7 @@ def _parse_cached(text: str, dimension: str) -> float:
     try:
         q = ureg.Quantity(text)
     except Exception as exc:  # pint raises many types for bad strings
-        raise UnitError(f"a {dimension} with a known unit such as {DIMENSIONS[dimension][1] or 'none'}") from exc
+        raise UnitError(f"{_a(dimension)} with a known unit such as {DIMENSIONS[dimension][1] or 'none'}") from exc
     target = DIMENSIONS[dimension][1]
     try:
         if dimension == "angle":
@@ -135,4 +139,4 @@ def _parse_cached(text: str, dimension: str) -> float:
             return float(q.to("kelvin").magnitude)
         return float(q.to(target).magnitude)
     except Exception as exc:
-        raise UnitError(f"a {dimension} (convertible to {target})") from exc
+        raise UnitError(f"{_a(dimension)} (convertible to {target})") from exc

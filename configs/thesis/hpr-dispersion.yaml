@@ -7,7 +7,8 @@ dispersion:
   runs: 10000
   seed: 2015
   parameters:
-    environment.wind.speed: {distribution: normal, mean: 4.3 m/s, std: 1 m/s}
+    # N(4.3, 1) truncated at 0: a wind speed cannot be negative (one draw in 30,000 was, and failed)
+    environment.wind.speed: {distribution: truncnormal, mean: 4.3 m/s, std: 1 m/s, low: 0 m/s, high: 20 m/s}
     environment.wind.to_direction: {distribution: normal, mean: 45 deg, std: 7 deg}
     environment.wind.roughness: {distribution: choice, values: [4 cm, 10 cm]}
 environment:

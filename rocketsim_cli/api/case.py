@@ -59,18 +59,74 @@ class Case:
         """The rocket's timeline of configurations (mass, CM, CP, drag tables), no environment."""
         from rocketsim_cli.flight.build_rocket import build_assembly
 
-        return build_assembly(self.config, self.motor_library())
+        with self._located():
+            return build_assembly(self.config, self.motor_library())
 
     def build(self):
         """The flight model: everything `fly` checks before it integrates (motors found and fitting their
         mounts, the rocket leaving the rail, the environment built). Raises the library's typed errors."""
         from rocketsim_cli.flight.build import build_flight_model
 
-        return build_flight_model(self.config, self.motor_library())
+        with self._located():
+            return build_flight_model(self.config, self.motor_library())
+
+    def _located(self):
+        """A context in which a library error that names its config path becomes a ConfigError at that field's
+        line in the file (file:line path: message), like every other problem of a config."""
+        import contextlib
+
+        from rocketsim_cli.errors import ConfigError, ConfigIssue, RocketsimError
+
+        @contextlib.contextmanager
+        def ctx():
+            try:
+                yield
+            except ConfigError:
+                raise
+            except RocketsimError as exc:
+                if exc.where is None:
+                    raise
+                from rocketsim_cli.config.loader import format_path
+
+                file, line, col = self.document.locate(exc.where)
+                raise ConfigError([ConfigIssue(file, line, col, format_path(exc.where), "", "",
+                                               message=str(exc))]) from None
+
+        return ctx()
 
     def warnings(self) -> list[str]:
+        """Build everything `fly`, `dispersion` and `optimize` would build before flying (raising the first
+        problem) and return the warnings."""
+        self.check_sections()
         model = self.build()
         return list(dict.fromkeys(list(model.warnings) + list(model.assembly.warnings)))
+
+    def check_sections(self) -> None:
+        """The `dispersion:` and `optimize:` sections against the config: every varied path exists and takes the
+        unit given (the config with each parameter at its centre validates). Raises ConfigError."""
+        from rocketsim_cli.dispersion.sampling import (central_values, check_parameters, located,
+                                                       parameters_and_issues)
+        from rocketsim_cli.errors import ConfigError
+
+        cfg = self.config
+        issues = []
+        if cfg.dispersion is not None:
+            params, issues = parameters_and_issues(cfg.dispersion)
+            try:
+                check_parameters(self.document, central_values(params), "dispersion")
+            except ConfigError as exc:
+                issues += exc.issues
+        if cfg.optimize is not None:
+            from rocketsim_cli.dispersion.optimize import bounds_of
+
+            try:
+                centres = {path: (f"{(lo + hi) / 2!r} {unit}" if unit else (lo + hi) / 2)
+                           for path, unit, lo, hi in bounds_of(cfg.optimize)}
+                check_parameters(self.document, centres, "optimize")
+            except ConfigError as exc:
+                issues += exc.issues
+        if issues:
+            raise located(located(ConfigError(issues), self.document, "dispersion"), self.document, "optimize")
 
     # ------------------------------------------------------------------ what it does
     def fly(self):
@@ -100,6 +156,8 @@ class Case:
         ``executor``: "serial", "processes" or "dask" (``scheduler`` an address, or None for a local cluster)."""
         from rocketsim_cli.api.dispersion import Dispersion
         from rocketsim_cli.dispersion.batch import run_dispersion
+
+        self.check_sections()
 
         result = run_dispersion(self.document, self.config, runs, seed, executor, workers, scheduler,
                                 Path(checkpoint) if checkpoint is not None else None, resume, progress, self.motors)

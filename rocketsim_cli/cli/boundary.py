@@ -15,12 +15,13 @@ _KINDS = {errors.DesignError: "design", errors.MotorFileError: "motor file", err
           errors.EnvironmentModelError: "environment", errors.OutputError: "output"}
 
 
-def report(exc: BaseException) -> ExitStatus:
+def report(exc: BaseException, label: str | None = None) -> ExitStatus:
+    """Print a library error; ``label`` names the file in the closing count when several are checked."""
     if isinstance(exc, errors.ConfigError):
         n = len(exc.issues)
         for issue in exc.issues:
             err_console().print(f"[red]error:[/red] {issue.format()}", markup=True, highlight=False)
-        err_console().print(f"{n} problem{'s' if n != 1 else ''} found.")
+        err_console().print(f"{n} problem{'s' if n != 1 else ''} found" + (f" in {label}." if label else "."))
         return ExitStatus.BAD_INPUT
     if type(exc) in _KINDS:
         err_console().print(f"[red]{_KINDS[type(exc)]} error:[/red] {exc}")

@@ -31,6 +31,11 @@ def check_command(paths: list[Path] = typer.Argument(..., metavar="PATH...", sho
     console = _console()
 
     cases, skipped = check.find_cases(paths, k)
+    if not cases:  # a gate that checks nothing must not pass
+        from rocketsim_cli.cli.boundary import fail
+
+        fail(f"no config with expectations under {', '.join(map(str, paths))}"
+             + (f" matching -k {k!r}" if k else "") + f" ({len(skipped)} without expectations)")
     outcomes = check.run_cases(cases, jobs)
     rows = [r for o in outcomes for r in o.rows]
     if update:
@@ -57,7 +62,11 @@ def check_command(paths: list[Path] = typer.Argument(..., metavar="PATH...", sho
         console.print(t)
         for s in skipped:
             console.print(f"[dim]no expectations, skipped: {_short(str(s))}[/dim]")
-        console.print(f"{len(rows) - len(failed)} passed, {len(failed)} failed")
+        if update:
+            console.print(f"{len(rows) - len(failed)} passed, {len(failed)} failed before the update; the values "
+                          "not marked reference: true were rewritten")
+        else:
+            console.print(f"{len(rows) - len(failed)} passed, {len(failed)} failed")
     if failed and not update:
         raise typer.Exit(int(ExitStatus.CHECK_FAILED))
 

@@ -12,7 +12,7 @@ EXAMPLE = "Example: rocketsim dispersion configs/thesis/hpr-dispersion.yaml --ru
 
 
 def dispersion_command(file: Path = opt.config_file("config file with a dispersion: section"),
-                       runs: int = typer.Option(None, "--runs", metavar="N", show_default=False,
+                       runs: int = typer.Option(None, "--runs", metavar="N", show_default=False, min=1,
                                                 help="number of samples [default: dispersion.runs]"),
                        seed: int = opt.seed(),
                        workers: int = opt.workers(),
@@ -82,6 +82,12 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
     if not as_json:
         for w in written:
             console.print(f"wrote {w}")
+    if result.runs and len(result.failures) == result.runs:
+        from rocketsim_cli.cli.boundary import fail
+        from rocketsim_cli.cli.exit_codes import ExitStatus
+
+        fail(f"every one of the {result.runs} samples failed: {summary['failure_reasons'][0]}",
+             ExitStatus.SIMULATION_FAILED)
 
 
 def print_table(console, result, summary, land, executor) -> None:

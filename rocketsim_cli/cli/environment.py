@@ -65,7 +65,7 @@ def environment_command(file: Path = opt.config_file(),
         from rocketsim_cli.plots.environment import plot_environment
 
         top = max(max(heights), 1000.0)
-        path = out / f"{case.stem}-environment.{fmt}"
+        path = out / f"{case.stem}-profiles.{fmt}"  # not -environment: that is fly's figure along the flight
         plot_environment(case.environment(np.unique(np.r_[np.geomspace(0.5, top, 300), 0.0])), path, case.name)
         if not as_json:
             console.print(f"wrote {path}")

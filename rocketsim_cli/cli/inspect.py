@@ -34,7 +34,7 @@ def inspect_command(file: Path = opt.config_file(),
     if plot:
         from rocketsim_cli.plots.properties import plot_properties
 
-        path = out / f"{case.stem}-properties.{fmt}"
+        path = out / f"{case.stem}-design.{fmt}"  # not -properties: that is fly's figure of the flight
         plot_properties(asm, path, case.name)
         if not as_json:
             console.print(f"wrote {path}")
@@ -42,7 +42,9 @@ def inspect_command(file: Path = opt.config_file(),
         typer.echo(json.dumps(info, indent=2))
         return
     console.print(f"[bold]{info['name']}[/bold]: gross mass {info['gross_mass_kg'] * 1000:.2f} g, "
-                  f"length {info['length_m'] * 100:.1f} cm, minimum static margin {info['min_static_margin_cal']:.2f} cal")
+                  f"length {info['length_m'] * 100:.1f} cm, minimum static margin over the burn "
+                  f"{info['min_static_margin_cal']:.2f} cal (from lift-off; `fly` reports it from rail exit, "
+                  "at the flight's Mach numbers)")
     t = Table(title="configurations", header_style="bold")
     for col in ("from", "t s", "mass g", "CM cm", "CP cm", "CNa", "margin cal", "I g m^2", "A ref cm^2", "length cm",
                 "CD M0.3"):

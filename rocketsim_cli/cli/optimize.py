@@ -39,6 +39,7 @@ def optimize_command(file: Path = opt.config_file("config file with an optimize:
     extra = {k: v for k, v in (("optimize.max_evaluations", budget), ("optimize.seed", seed)) if v is not None}
     if extra:
         case = case.with_overrides(extra, origin="--budget/--seed")
+    case.check_sections()
     res = optimize_design(case.document, case.config, keep_series=plot, motors=case.motors)
     names = [f"{p[0]} ({p[1] or 'as in the config'})" for p in res.parameters]
     if plot:
@@ -64,8 +65,22 @@ def optimize_command(file: Path = opt.config_file("config file with an optimize:
     t.add_column("landing distance m", justify="right")
     t.add_column("status")
     for e in sorted(res.evaluations, key=lambda e: e.objective)[:30]:
-        t.add_row(*(f"{v:.4g}" for v in e.x), f"{e.apogee_m:.1f}", f"{e.landing_distance_m:.1f}", e.status)
+        t.add_row(*(f"{v:.4g}" for v in e.x), _num(e.apogee_m), _num(e.landing_distance_m), e.status)
     console.print(t)
     if res.best is not None:
-        console.print("best: " + ", ".join(f"{n} = {v:.4g}" for n, v in zip(names, res.best.x))
-                      + f" -> apogee {res.best.apogee_m:.1f} m")
+        b = res.best
+        result = (f"landing distance {b.landing_distance_m:.1f} m (apogee {b.apogee_m:.1f} m)"
+                  if res.objective == "minimize_landing_distance" else f"apogee {b.apogee_m:.1f} m")
+        console.print("best: " + ", ".join(f"{n} = {v:.4g}" for n, v in zip(names, b.x)) + f" -> {result}")
+    else:
+        from rocketsim_cli.cli.boundary import fail
+        from rocketsim_cli.cli.exit_codes import ExitStatus
+
+        reasons = sorted({e.status for e in res.evaluations})
+        fail(f"no design flew: {reasons[0] if reasons else 'none evaluated'}", ExitStatus.SIMULATION_FAILED)
+
+
+def _num(v: float, digits: int = 1) -> str:
+    import math
+
+    return f"{v:.{digits}f}" if math.isfinite(v) else "-"

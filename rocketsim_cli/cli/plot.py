@@ -43,18 +43,22 @@ def make_plots(paths: list[Path], out: Path, fmt: str, only: list[str] | None) -
     from rocketsim_cli.plots.style import finish
 
     written, flights = [], []
+    stems = [_stem(p) for p in dict.fromkeys(Path(x).resolve() for x in paths)]  # the same file twice: one stem
     for p in paths:
         kind = _kind(p)
         if kind == "flight":
             flight = read(p)
+            if stems.count(_stem(p)) > 1:  # out/a/model-rocket.h5 and out/b/model-rocket.h5: a-model-rocket-...
+                flight.stem = f"{p.parent.name}-{_stem(p)}"
             flights.append(flight.result)
             if not only or set(only) & set(FLIGHT_FIGURES):
                 written += flight.plot(out, fmt, [n for n in only if n in FLIGHT_FIGURES] if only else None)
         elif kind == "dispersion":
             d = read_dispersion_hdf5(p)
             if not only or set(only) & set(DISPERSION_FIGURES):
+                stem = _stem(p) if stems.count(_stem(p)) == 1 else f"{p.parent.name}-{_stem(p)}"
                 written += plot_dispersion(d["east"], d["north"], d["apogee"], d["distance"], d["statistics"], out,
-                                           d["name"], fmt, only, stem=_stem(p))
+                                           d["name"], fmt, only, stem=stem)
         else:
             fail(f"{p}: not a rocketsim result file (HDF5 with /flight or /dispersion)")
     if len(flights) > 1 and (not only or "compare" in only):

@@ -12,7 +12,7 @@ EXAMPLE = "Example: rocketsim sensitivity configs/thesis/hpr-dispersion.yaml --r
 
 
 def sensitivity_command(file: Path = opt.config_file("config file with a dispersion: section"),
-                        runs: int = typer.Option(None, "--runs", metavar="N", show_default=False,
+                        runs: int = typer.Option(None, "--runs", metavar="N", show_default=False, min=1,
                                                  help="samples of the full run for the variance shares "
                                                       "[default: dispersion.runs]"),
                         seed: int = opt.seed(),

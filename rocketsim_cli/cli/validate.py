@@ -9,7 +9,7 @@ import typer
 from rocketsim_cli.cli import options as opt
 from rocketsim_cli.cli.exit_codes import ExitStatus
 
-EXAMPLE = "Example: rocketsim validate configs/**/*.yaml"
+EXAMPLE = "Example: rocketsim validate configs/*/*.yaml (configs and NAME.expect.yaml sidecars)"
 
 
 def validate_command(files: list[Path] = typer.Argument(..., metavar="FILE...", show_default=False,
@@ -27,17 +27,23 @@ def validate_command(files: list[Path] = typer.Argument(..., metavar="FILE...", 
     from rocketsim_cli.cli.boundary import report
     from rocketsim_cli.cli.render import console, print_warnings
 
+    from rocketsim_cli.check import is_expectation_file, load_expectations
+
     status = ExitStatus.OK
     for f in files:
         try:
-            case = load(f, set_, motors, origin="--set")
-            warnings = [] if schema_only else case.warnings()
+            if is_expectation_file(f):  # a sidecar of expectations (`rocketsim check`)
+                load_expectations(f)
+                warnings = []
+            else:
+                case = load(f, set_, motors, origin="--set")
+                warnings = [] if schema_only else case.warnings()
         except errors.RocketsimError as exc:
             if not isinstance(exc, errors.ConfigError):
                 from rocketsim_cli.cli.render import err_console
 
                 err_console().print(f"[red]{f}:[/red]", end=" ")
-            status = ExitStatus(report(exc))
+            status = ExitStatus(report(exc, label=str(f)))
             continue
         print_warnings(f"{f}: {w}" for w in warnings)
         console().print(f"{f}: OK")

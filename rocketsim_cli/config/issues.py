@@ -180,7 +180,7 @@ def issues_from_validation(exc: ValidationError, doc: RawDocument, model: type[B
         elif etype == "value_error":
             text = msg.removeprefix("Value error, ")
             expected = text.removeprefix("expected ")
-            found = _found(err.get("input")) if not isinstance(err.get("input"), dict) else "what is written"
+            found = _found(err.get("input")) if not isinstance(err.get("input"), dict) else ""
         elif etype in _TYPE_WORDS:
             expected = _TYPE_WORDS[etype]
             found = _found(err.get("input"))

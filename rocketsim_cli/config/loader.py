@@ -236,22 +236,45 @@ def parse_set_path(text: str) -> PathKey:
     return tuple(key)
 
 
+# fields that say the same thing two ways: setting one by an override replaces the other where the file has it
+# (a dispersion of `roughness` over a config that names its `surface`, `--set ...to_direction=` on a file with
+# `from_direction`)
+ALTERNATIVES = ({"roughness", "surface"}, {"from_direction", "to_direction"}, {"sweep_angle", "sweep_length"},
+                {"radius", "polygon", "polygon_latlon"})
+
+
+class PathError(KeyError):
+    """An override's path leads through something that is not there (a missing list entry, a plain value)."""
+
+    def __str__(self):
+        return self.args[0]
+
+
 def set_path(data: dict, key: PathKey, value) -> None:
     node = data
     for i, part in enumerate(key[:-1]):
         nxt = key[i + 1]
         if isinstance(part, int):
             if not isinstance(node, list) or part >= len(node):
-                raise KeyError(format_path(key[: i + 1]))
+                raise PathError(f"no entry {format_path(key[: i + 1])}")
             node = node[part]
             continue
+        if not isinstance(node, dict):
+            raise PathError(f"{format_path(key[:i])} is a value, not a mapping")
         if part not in node or node[part] is None:
             node[part] = [] if isinstance(nxt, int) else {}
         node = node[part]
     last = key[-1]
     if isinstance(last, int):
         if not isinstance(node, list) or last >= len(node):
-            raise KeyError(format_path(key))
+            raise PathError(f"no entry {format_path(key)}")
+    elif not isinstance(node, dict):
+        raise PathError(f"{format_path(key[:-1])} is a value ({node!r}), not a mapping")
+    elif value is not None:
+        for group in ALTERNATIVES:
+            if last in group:
+                for other in group - {last}:
+                    node.pop(other, None)
     node[last] = value
 
 
@@ -275,7 +298,13 @@ def apply_overrides(doc: RawDocument, overrides, origin: str = "--set") -> RawDo
         if isinstance(item, str):
             m = _SET_RE.match(item.strip())
             if not m:
-                issues.append(ConfigIssue(origin, None, None, item, "path=value, e.g. site.rail.length=2m", item))
+                head = item.split("=", 1)[0]
+                if "=" in item and re.search(r"\.\d", head):
+                    issues.append(ConfigIssue(origin, None, None, head, "a config path such as "
+                                              "rocket.stages[0].body.length", f"{head} (list entries in brackets: "
+                                              "stages[0], not stages.0)"))
+                else:
+                    issues.append(ConfigIssue(origin, None, None, item, "path=value, e.g. site.rail.length=2m", item))
                 continue
             path_text, value_text, parse = m[1], m[2], True
         else:
@@ -283,8 +312,9 @@ def apply_overrides(doc: RawDocument, overrides, origin: str = "--set") -> RawDo
         try:
             key = parse_set_path(path_text)
         except ValueError:
-            issues.append(ConfigIssue(origin, None, None, path_text, "a config path such as rocket.stages[0].body.length",
-                                      path_text))
+            hint = " (list entries in brackets: stages[0], not stages.0)" if re.search(r"\.\d", path_text) else ""
+            issues.append(ConfigIssue(origin, None, None, path_text,
+                                      "a config path such as rocket.stages[0].body.length", path_text + hint))
             continue
         try:
             value = _scalar(value_text) if parse else value_text
@@ -292,9 +322,9 @@ def apply_overrides(doc: RawDocument, overrides, origin: str = "--set") -> RawDo
         except yaml.YAMLError as exc:
             issues.append(ConfigIssue(origin, None, None, path_text, "a value", f"{value_text!r} ({exc.problem})"))
             continue
-        except KeyError as exc:
-            issues.append(ConfigIssue(origin, None, None, path_text, "an existing list entry",
-                                      f"no entry {exc.args[0]}"))
+        except PathError as exc:
+            issues.append(ConfigIssue(origin, None, None, path_text, "a path into the config's mappings and "
+                                                                     "existing list entries", str(exc)))
             continue
         keys.append(key)
     if issues:

@@ -22,7 +22,7 @@ from rocketsim_cli.design import fins as finmod
 from rocketsim_cli.design import nose as nosemod
 from rocketsim_cli.design import transition as trmod
 from rocketsim_cli.design.parts import combine, ring_inertia
-from rocketsim_cli.errors import DesignError
+from rocketsim_cli.errors import DesignError, RocketsimError
 
 DEFAULT_NOSE_DENSITY = 1050.0
 DEFAULT_BODY_DENSITY = 680.0
@@ -202,6 +202,7 @@ def transition_piece(tr, x_top: float, stage: int, name: str, group: str) -> Pie
                  diameter=max(df, da), x_top=x_top, x_bottom=x_top + L, aft_diameter=da)
 
 
+MAX_FINENESS = 60.0  # length/diameter of the slenderest rockets flown is about 30
 MOUNT_TOLERANCE = 0.5e-3  # a motor may be this much wider than the bore it sits in (catalogue diameters round)
 
 
@@ -357,7 +358,11 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
         fin_sets = st.fins if isinstance(st.fins, list) else ([st.fins] if st.fins is not None else [])
         for j, fins in enumerate(fin_sets):
             label = f"{names[k]} fins" + (f" {j + 1}" if j else "")
-            pieces.append(fin_piece(fins, st.body, x_top, k, label, ref_diameter_nose))
+            try:
+                pieces.append(fin_piece(fins, st.body, x_top, k, label, ref_diameter_nose))
+            except DesignError as exc:
+                raise exc.at(*(("rocket", "stages", k, "fins", j) if isinstance(st.fins, list)
+                               else ("rocket", "stages", k, "fins")))
         if st.tube_fins is not None:
             pieces.append(tube_fin_piece(st.tube_fins, st.body, x_top, k, f"{names[k]} tube fins", ref_diameter_nose))
         for j, lug in enumerate(st.launch_lugs):
@@ -408,12 +413,16 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
                     events.append(Event(tb + d.body + d.connector, f"{names[k]} connector dropped", "drop_connector",
                                         k))
             continue
-        label, tables = resolve_motor(st.motor)
+        try:
+            label, tables = resolve_motor(st.motor)
+            _check_motor_fits(names[k], label, tables, st.body, warnings)
+        except RocketsimError as exc:
+            raise exc.at("rocket", "stages", k, "motor")
         pos = st.motor.position if st.motor.position is not None else st.body.length - tables.length_m
         if pos < -1e-9:
             raise DesignError(f"{names[k]}: the motor {label} ({tables.length_m * 100:.1f} cm) is longer than its "
-                              f"body ({st.body.length * 100:.1f} cm) and would reach into the stage above")
-        _check_motor_fits(names[k], label, tables, st.body, warnings)
+                              f"body ({st.body.length * 100:.1f} cm) and would reach into the stage above").at(
+                "rocket", "stages", k, "motor")
         mp = MotorPlacement(label, k, 1, tables, body_tops[k] + pos, t_ign)
         motors.append(mp)
         events.append(Event(t_ign, f"{names[k]} ignition", "ignition", k))
@@ -421,9 +430,12 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
         events.append(Event(tb, f"{names[k]} burnout", "burnout", k))
         if st.cluster is not None:
             cl = st.cluster
-            c_label, c_tables = (label, tables) if cl.motor is None else resolve_motor(cl.motor)
+            try:
+                c_label, c_tables = (label, tables) if cl.motor is None else resolve_motor(cl.motor)
+                _check_motor_fits(names[k], c_label, c_tables, st.body, warnings, cl.radial_distance)
+            except RocketsimError as exc:
+                raise exc.at("rocket", "stages", k, "cluster")
             c_pos = pos if cl.motor is None or cl.motor.position is None else cl.motor.position
-            _check_motor_fits(names[k], c_label, c_tables, st.body, warnings, cl.radial_distance)
             mc = MotorPlacement(f"{c_label} x{cl.count}", k, cl.count, c_tables, body_tops[k] + c_pos,
                                 t_ign + cl.ignition_delay, cl.radial_distance)
             motors.append(mc)
@@ -516,13 +528,17 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
         segments.append(_segment(t0, t1, ci, configurations[ci], ps, ms))
 
     gross = float(segments[0].mass[0])
+    fineness = length / configurations[0].reference_diameter
+    if fineness > MAX_FINENESS:  # a length meant in cm written as a plain number (plain numbers are metres)
+        warnings.append(f"the rocket is {length:.3g} m long and {configurations[0].reference_diameter * 1000:.3g} mm "
+                        f"wide (length/diameter {fineness:.0f}); plain numbers are SI: metres, kilograms, seconds")
     if not segments[0].cp[0] > segments[0].cm[0] and not rocket.allow_unstable:
         c = configurations[0]
         raise DesignError(
             f"the rocket is unstable at lift-off: CP {segments[0].cp[0] * 100:.1f} cm is ahead of the CM "
             f"{segments[0].cm[0] * 100:.1f} cm from the nose tip (static margin "
             f"{(segments[0].cp[0] - segments[0].cm[0]) / c.reference_diameter:.2f} cal); enlarge the fins, add nose "
-            f"weight, or set rocket.allow_unstable: true")
+            f"weight, or set rocket.allow_unstable: true").at("rocket")
     return Assembly(configurations, segments, events, names, gross, motor_ejection, last_burnout, length,
                     warnings=warnings)
 

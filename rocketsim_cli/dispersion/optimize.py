@@ -33,13 +33,14 @@ class OptimizationResult:
     objective: str = ""
 
 
-def _bounds(spec):
+def bounds_of(spec) -> list[tuple[str, str, float, float]]:
+    """(path, unit, low, high) of each optimized parameter, in sorted path order."""
     from rocketsim_cli.dispersion.sampling import _common_unit
 
     out = []
     for path in sorted(spec.parameters):
         b = spec.parameters[path]
-        (lo, hi), unit = _common_unit(path, [b.low, b.high])
+        (lo, hi), unit = _common_unit(path, [b.low, b.high], "optimize")
         out.append((path, unit, lo, hi))
     return out
 
@@ -59,20 +60,28 @@ def optimize_design(doc, cfg, keep_series: bool = True, motors=()) -> Optimizati
     from rocketsim_cli.flight.solve import solve
 
     spec = cfg.optimize
-    params = _bounds(spec)
+    params = bounds_of(spec)
     target = None
     if spec.target is not None:
         from rocketsim_cli.units import to_si
 
         target = to_si(spec.target, "length")
     result = OptimizationResult(params, objective=spec.objective)
+    seen: dict[tuple, float] = {}
 
     def evaluate(x):
+        key = tuple(float(v) for v in x)
+        if key in seen:  # optimizers come back to a design (Nelder-Mead at a bound): fly it once
+            return seen[key]
+        seen[key] = obj = fly_design(x)
+        return obj
+
+    def fly_design(x):
         overrides = [f"{path}={_format(unit, float(v))!r}" for (path, unit, _, _), v in zip(params, x)]
         try:
             c = validate(apply_overrides(doc, overrides + ["simulation.output_rate=10"], origin="design"))
             r = solve(build_flight_model(c, motor_library(c, list(motors))))
-            apo = r.summary["apogee_m"]
+            apo = r.summary["apogee_m"] if r.summary["apogee_m"] is not None else math.nan
             dist = r.summary["landing_distance_m"] or math.nan
             status = "ok" if r.complete else r.status
         except RocketsimError as exc:

@@ -30,8 +30,12 @@ def split_quantity(value) -> tuple[float, str]:
     return float(m[1]), m[2].strip()
 
 
-def _common_unit(path: str, values: list) -> tuple[list[float], str]:
-    nums, units = zip(*(split_quantity(v) for v in values))
+def _common_unit(path: str, values: list, section: str = "dispersion") -> tuple[list[float], str]:
+    try:
+        nums, units = zip(*(split_quantity(v) for v in values))
+    except ValueError:
+        raise ConfigError([ConfigIssue(section, None, None, f"{section}.parameters.{path}",
+                                       "numbers, or numbers with units", ", ".join(map(repr, values)))]) from None
     given = {u for u in units if u}
     if len(given) > 1:
         from rocketsim_cli.units import _registry
@@ -41,7 +45,7 @@ def _common_unit(path: str, values: list) -> tuple[list[float], str]:
         try:
             nums = [n if not u else ureg.Quantity(n, u).to(base).magnitude for n, u in zip(nums, units)]
         except Exception:
-            raise ConfigError([ConfigIssue("dispersion", None, None, f"dispersion.parameters.{path}",
+            raise ConfigError([ConfigIssue(section, None, None, f"{section}.parameters.{path}",
                                            "parameters in one unit or compatible units", ", ".join(given))]) from None
         return [float(n) for n in nums], base
     return list(nums), (given.pop() if given else "")
@@ -108,7 +112,15 @@ def _affine(unit: str) -> tuple[float, float, bool]:
 
 
 def parameters_of(spec) -> list[Parameter]:
-    out = []
+    """The distributions of a dispersion section, in sorted path order; ConfigError with every bad one."""
+    params, issues = parameters_and_issues(spec)
+    if issues:
+        raise ConfigError(issues)
+    return params
+
+
+def parameters_and_issues(spec) -> tuple[list[Parameter], list[ConfigIssue]]:
+    out, issues = [], []
     for path in sorted(spec.parameters):
         d = spec.parameters[path]
         if d.distribution == "normal":
@@ -121,9 +133,13 @@ def parameters_of(spec) -> list[Parameter]:
             raw = [d.low, d.mode, d.high]
         else:
             raw = list(d.values)
-        nums, unit = _common_unit(path, raw)
+        try:
+            nums, unit = _common_unit(path, raw)
+        except ConfigError as exc:
+            issues += exc.issues
+            continue
         out.append(Parameter(path, d.distribution, tuple(nums), unit))
-    return out
+    return out, issues
 
 
 def sample_values(params: list[Parameter], seed: int, index: int) -> list[float]:
@@ -143,3 +159,40 @@ def factorial_values(params: list[Parameter]) -> list[list[float]]:
 def overrides_for(params: list[Parameter], values: list[float]) -> list[str]:
     """`--set`-style overrides for one sample."""
     return [f"{p.path}={float(p.format(float(x)))!r}" for p, x in zip(params, values)]
+
+
+def check_parameters(doc, centres: dict, section: str) -> None:
+    """Each varied path and its unit against the config, before anything flies: the config with the parameter
+    at ``centres[path]`` (a number with its unit) must validate. Problems point at the parameter's line in the
+    ``dispersion:`` or ``optimize:`` section; problems of the config itself are left to its own validation."""
+    from rocketsim_cli.config.issues import validate
+    from rocketsim_cli.config.loader import apply_overrides
+
+    issues = []
+    for path, value in centres.items():
+        file, line, col = doc.locate((section, "parameters", path))
+        try:
+            validate(apply_overrides(doc, {path: value}, origin=section))
+        except ConfigError as exc:
+            issues += [ConfigIssue(file, line, col, f"{section}.parameters.{path}", i.expected,
+                                   f"{i.found} (as {i.path})" if i.path != path else i.found, i.suggestion)
+                       for i in exc.issues if i.file == section]
+    if issues:
+        raise ConfigError(issues)
+
+
+def central_values(params: list[Parameter]) -> dict:
+    """Each parameter's mean, as a number with its unit (what the config would be given)."""
+    return {p.path: (f"{p.mean!r} {p.unit}" if p.unit else p.mean) for p in params}
+
+
+def located(exc: ConfigError, doc, section: str) -> ConfigError:
+    """The issues of a section's parameters placed at their lines in the file."""
+    out = []
+    for i in exc.issues:
+        if i.file == section and i.path.startswith(f"{section}.parameters."):
+            file, line, col = doc.locate((section, "parameters", i.path.removeprefix(f"{section}.parameters.")))
+            out.append(ConfigIssue(file, line, col, i.path, i.expected, i.found, i.suggestion))
+        else:
+            out.append(i)
+    return ConfigError(out)

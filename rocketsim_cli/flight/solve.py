@@ -75,7 +75,9 @@ def solve(model, config_text: str = "") -> FlightResult:
         "acceleration_up": acc[:, 2], "acceleration": np.linalg.norm(acc, axis=1),
         "longitudinal_acceleration": diag[:, D_ALONG], "mach": diag[:, D_MACH], "dynamic_pressure": diag[:, D_Q],
         "angle_of_attack": np.degrees(diag[:, D_ALPHA]),
-        "flight_path_angle": np.degrees(np.arctan2(v[:, 2], np.hypot(v[:, 0], v[:, 1]))),
+        # at rest on the pad the path is the rail's direction (the velocity has none)
+        "flight_path_angle": np.where(speed > 1e-9, np.degrees(np.arctan2(v[:, 2], np.hypot(v[:, 0], v[:, 1]))),
+                                      math.degrees(model.kernel.params[L.PR_ELEV])),
         "cd": diag[:, D_CD], "thrust": diag[:, D_THRUST], "drag": diag[:, D_DRAG], "mass": diag[:, D_MASS],
         "cm": diag[:, D_CM], "cp": diag[:, D_CP], "static_margin": (diag[:, D_CP] - diag[:, D_CM]) / d_ref,
         "reference_area": diag[:, D_AREF], "inertia": diag[:, D_INERTIA], "wind_east": diag[:, D_WE],
@@ -136,6 +138,17 @@ def _finite_part(s: dict, status: int):
     return s, L.ST_NOT_FINITE, f"{', '.join(names)} not finite at t = {t_bad:.4g} s (the series end before it)"
 
 
+# the numbers of the summary (what `rocketsim check` can expect); a test holds summarize() to this list
+SUMMARY_NUMBERS = (
+    "liftoff_time_s", "apogee_m", "max_altitude_m", "apogee_time_s", "apogee_east_m", "apogee_north_m",
+    "max_speed_mps", "max_mach", "max_acceleration_mps2", "max_dynamic_pressure_pa", "rail_exit_speed_mps",
+    "rail_exit_time_s", "landing_time_s", "landing_east_m", "landing_north_m", "landing_distance_m",
+    "landing_latitude_deg", "landing_longitude_deg", "descent_speed_mps", "ground_hit_speed_mps",
+    "min_static_margin_cal", "static_margin_rail_exit_cal", "burnout_time_s", "optimum_delay_s",
+    "max_angle_of_attack_deg",
+)
+
+
 def _event_state(ev_t, ev_kind, ev_y, kind):
     idx = np.flatnonzero(ev_kind == kind)
     return (float(ev_t[idx[0]]), ev_y[idx[0]]) if len(idx) else (None, None)
@@ -158,7 +171,9 @@ def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
         # why values are null: a flight that did not land has no landing point, time or speed
         "reason": L.STATUS_TEXT[status],
         "liftoff_time_s": model.liftoff_s,
-        "apogee_m": float(y_apo[L.IZ]) if y_apo is not None else float(np.max(s["altitude"])),
+        # a flight stopped before apogee has none (its highest point so far is max_altitude_m)
+        "apogee_m": float(y_apo[L.IZ]) if y_apo is not None else None,
+        "max_altitude_m": float(max(np.max(s["altitude"]), y_apo[L.IZ] if y_apo is not None else -np.inf)),
         "apogee_time_s": t_apo,
         "apogee_east_m": float(y_apo[L.IX]) if y_apo is not None else None,
         "apogee_north_m": float(y_apo[L.IY]) if y_apo is not None else None,

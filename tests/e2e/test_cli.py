@@ -32,7 +32,7 @@ def test_validate_good_and_bad(tmp_path):
     assert "Traceback" not in r.stderr
     assert f"{bad}:" in r.stderr and "rocket.stages[0].fins.spam" in r.stderr and "did you mean 'span'?" in r.stderr
     assert "rocket.stages[0].body.length: expected a value greater than 0, found '-40 cm'" in r.stderr
-    assert "3 problems found." in r.stderr  # unknown key, missing span, negative length
+    assert f"3 problems found in {bad}." in r.stderr  # unknown key, missing span, negative length
 
 
 def test_schema_prints_json():
@@ -148,7 +148,9 @@ def test_validate_checks_what_fly_checks_before_integrating(tmp_path):
     wide.write_text(base.replace("motor: Estes C6-5", "motor: AeroTech G40W"))
     r = run("validate", str(typo), str(wide))
     assert r.returncode == 2 and "Traceback" not in r.stderr and "OK" not in r.stdout
-    assert "motor error" in r.stderr and "C66-5" in r.stderr
+    # design problems are placed at their field like schema problems: file:line path: message
+    assert f"{typo}:26:14 rocket.stages[0].motor: motor 'Estes C66-5' is not in the motor library" in r.stderr
+    assert f"{wide}:26:14 rocket.stages[0].motor:" in r.stderr
     assert "G40W (29.0 mm) is wider than its body tube (25.0 mm outer diameter)" in r.stderr
     r = run("validate", "--schema-only", str(typo))
     assert r.returncode == 0 and "OK" in r.stdout
@@ -205,3 +207,21 @@ def test_help_pages_show_an_example_and_word_metavars():
         r = run(*cmd, "--help")
         assert r.returncode == 0 and "Example" in r.stdout, cmd
         assert "<bool>" not in r.stdout and "<list[" not in r.stdout, cmd
+
+
+def test_a_dispersion_whose_every_sample_fails_exits_3(tmp_path):
+    p = tmp_path / "doomed.yaml"
+    p.write_text(f"extends: {ROOT / 'tests' / 'data' / 'dispersion-small.yaml'}\n"
+                 "dispersion:\n  parameters:\n    rocket.stages[0].body.mass: {distribution: uniform, low: 5 kg, high: 6 kg}\n")
+    r = run("dispersion", str(p), "--runs", "3", "--serial", "--out", str(tmp_path))
+    assert r.returncode == 3 and "every one of the 3 samples failed" in r.stderr
+
+
+def test_plot_of_two_flights_with_one_stem_keeps_both_figures(tmp_path):
+    for sub, cfg in (("a", "examples/model-rocket.yaml"), ("b", "thesis/model-rocket.yaml")):
+        assert run("fly", str(CONFIGS / cfg), "--out", str(tmp_path / sub), "--no-csv").returncode == 0
+    r = run("plot", str(tmp_path / "a" / "model-rocket.h5"), str(tmp_path / "b" / "model-rocket.h5"), "--out",
+            str(tmp_path / "figs"), "--only", "profile")
+    assert r.returncode == 0, r.stderr
+    assert {p.name for p in (tmp_path / "figs").iterdir()} == {"a-model-rocket-profile.png",
+                                                                "b-model-rocket-profile.png"}

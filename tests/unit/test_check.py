@@ -30,14 +30,25 @@ def test_passing_suite_exits_0_and_skips_configs_without_expectations(tmp_path):
 
 
 def test_failing_suite_exits_1_and_junit_counts_the_cases(tmp_path):
-    _suite(tmp_path, "apogee_m: {value: 1000, rel: 0.01}\nmax_mach: {range: [0.2, 0.5]}\nbogus_metric: {value: 1, abs: 1}\n")
+    _suite(tmp_path, "apogee_m: {value: 1000, rel: 0.01}\nmax_mach: {range: [0.2, 0.5]}\n")
     junit = tmp_path / "report.xml"
     r = run("check", str(tmp_path), "--junit", str(junit), "--json")
     assert r.returncode == 1
     out = json.loads(r.stdout)
-    assert out["passed"] == 1 and out["failed"] == 2
+    assert out["passed"] == 1 and out["failed"] == 1
     suite = ET.parse(junit).getroot()
-    assert suite.get("tests") == "3" and suite.get("failures") == "1" and suite.get("errors") == "1"
+    assert suite.get("tests") == "2" and suite.get("failures") == "1"
+
+
+def test_an_unknown_metric_is_a_problem_of_the_file_not_of_the_flight(tmp_path):
+    _suite(tmp_path, "apogee_m: {value: 1000, rel: 0.01}\nbogus_metric: {value: 1, abs: 1}\napogee_mm: {range: [1, 2]}\n")
+    r = run("check", str(tmp_path), "--json")
+    assert r.returncode == 1
+    (row,) = json.loads(r.stdout)["results"]
+    assert row["metric"] == "(config)" and "unknown metric 'bogus_metric'" in row["error"]
+    assert "did you mean 'apogee_m'?" in row["error"]
+    r = run("validate", str(tmp_path / "rocket.expect.yaml"))
+    assert r.returncode == 2 and "bogus_metric" in r.stderr and "apogee_mm" in r.stderr
 
 
 def test_update_rewrites_values_and_keeps_comments_and_tolerances(tmp_path):

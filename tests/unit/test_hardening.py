@@ -7,7 +7,7 @@ import pytest
 
 from rocketsim_cli.api import load
 from rocketsim_cli.config.loader import load_document
-from rocketsim_cli.errors import ConfigError, MotorFileError, RocketsimError
+from rocketsim_cli.errors import ConfigError, MotorFileError
 from tests.conftest import CONFIGS
 
 EXAMPLE = CONFIGS / "examples" / "model-rocket.yaml"
@@ -106,9 +106,10 @@ def test_a_missing_or_unreadable_motor_file_is_named_before_flying(tmp_path, tar
     (tmp_path / "folder.eng").mkdir()
     case = load(EXAMPLE, {"rocket.stages[0].motor": {"file": str(tmp_path / target) if "/" not in target
                                                      else target}})
-    with pytest.raises(RocketsimError) as exc:
+    with pytest.raises(ConfigError) as exc:
         case.build()  # what validate and fly both run before integrating
-    assert isinstance(exc.value, MotorFileError) and str(tmp_path if "/" not in target else target) in str(exc.value)
+    (issue,) = exc.value.issues  # placed at the motor's field, with the motor file's own message
+    assert issue.path == "rocket.stages[0].motor" and str(tmp_path if "/" not in target else target) in issue.message
 
 
 def test_check_reports_every_config_and_fails_broken_and_incomplete_ones(tmp_path):
@@ -121,7 +122,8 @@ def test_check_reports_every_config_and_fails_broken_and_incomplete_ones(tmp_pat
                                           + "expect:\n  apogee_m: {range: [100, 1000]}\n")
     (tmp_path / "short.yaml").write_text(EXAMPLE.read_text().replace("output_rate: 50 Hz",
                                                                      "output_rate: 50 Hz\n  max_time: 5 s"))
-    (tmp_path / "short.expect.yaml").write_text("apogee_m: {range: [100, 1000]}\n")
+    (tmp_path / "short.expect.yaml").write_text("max_altitude_m: {range: [100, 1000]}\napogee_m: {value: 300, "
+                                                "rel: 0.5}\n")
     cases, _ = check.find_cases([tmp_path])
     outcomes = {o.case.config.name: o for o in check.run_cases(cases, workers=1)}
     assert set(outcomes) == {"ok.yaml", "syntax.yaml", "schema.yaml", "short.yaml"}
@@ -129,7 +131,8 @@ def test_check_reports_every_config_and_fails_broken_and_incomplete_ones(tmp_pat
     assert not any(r.passed for r in outcomes["syntax.yaml"].rows) and "valid YAML" in outcomes["syntax.yaml"].error
     assert not all(r.passed for r in outcomes["schema.yaml"].rows) and "spam" in outcomes["schema.yaml"].error
     short = {r.metric: r for r in outcomes["short.yaml"].rows}
-    assert short["apogee_m"].passed and not short["complete"].passed  # inside its band, but it never landed
+    assert short["max_altitude_m"].passed and not short["complete"].passed  # inside its band, but never landed
+    assert not short["apogee_m"].passed and "no value" in short["apogee_m"].error  # stopped before apogee
     assert "<failure" in check.junit_xml(list(outcomes.values())) or "<error" in check.junit_xml(
         list(outcomes.values()))
 
@@ -229,3 +232,57 @@ def test_killing_a_dispersion_leaves_no_worker_behind(tmp_path):
     while any(alive(k) for k in kids) and time.time() < deadline:
         time.sleep(0.2)
     assert not any(alive(k) for k in kids)
+
+
+def test_a_dispersion_or_optimize_section_is_checked_before_anything_flies(tmp_path):
+    p = tmp_path / "disp.yaml"
+    small = CONFIGS.parent / "tests" / "data" / "dispersion-small.yaml"
+    p.write_text(f"extends: {small}\ndispersion:\n  parameters:\n"
+                 "    environment.wind.sped: {distribution: normal, mean: 3 m/s, std: 1 m/s}\n"
+                 "    rocket.stages[0].body.length: {distribution: normal, mean: 40 cm, std: 2 kg}\n"
+                 "    rocket.stages[0].nose.shape: {distribution: choice, values: [ogive, conical]}\n"
+                 "    rocket.stages[0].body.mass: {distribution: normal, mean: 18 m, std: 1 m}\n")
+    case = load(p)
+    with pytest.raises(ConfigError) as exc:
+        case.check_sections()
+    text = _issue(exc)
+    assert f"{p}:4:" in text and "dispersion.parameters.environment.wind.sped" in text and "'speed'" in text
+    assert "dispersion.parameters.rocket.stages[0].body.length: expected parameters in one unit" in text
+    assert "nose.shape: expected numbers, or numbers with units" in text
+    assert "body.mass: expected a mass" in text
+    with pytest.raises(ConfigError):
+        case.dispersion(runs=2, executor="serial")  # refused before flying
+    opt = tmp_path / "opt.yaml"
+    opt.write_text(f"extends: {EXAMPLE}\noptimize:\n  objective: maximize_apogee\n  method: grid\n  parameters:\n"
+                   "    rocket.stages[0].fins.spann: {low: 3 cm, high: 5 cm}\n")
+    with pytest.raises(ConfigError, match=r"optimize.parameters.rocket.stages\[0\].fins.spann.*'span'"):
+        load(opt).check_sections()
+
+
+def test_an_override_of_one_of_two_alternatives_replaces_the_other():
+    # the example names its surface; a dispersion or --set of the roughness length replaces it
+    case = load(EXAMPLE, {"environment.wind.roughness": "2 cm", "environment.wind.to_direction": "90 deg"})
+    wind = case.config.environment.wind
+    assert wind.roughness == pytest.approx(0.02) and wind.surface is None
+
+
+def test_plain_numbers_meant_as_centimetres_are_warned(tmp_path):
+    case = load(EXAMPLE, {"rocket.stages[0].body.length": 60})
+    assert any("plain numbers are SI" in w for w in case.warnings())
+
+
+def test_a_motor_folder_that_does_not_exist_is_an_error(monkeypatch):
+    monkeypatch.setenv("ROCKETSIM_MOTORS", "/no/such/folder")
+    with pytest.raises(MotorFileError, match="no such motor folder"):
+        load(EXAMPLE).build()
+    monkeypatch.delenv("ROCKETSIM_MOTORS")
+    with pytest.raises(MotorFileError, match="from motor folders"):
+        load(EXAMPLE, motors=["/nope"]).build()
+
+
+def test_the_package_exports_its_errors():
+    import rocketsim_cli as rs
+
+    with pytest.raises(rs.ConfigError):
+        rs.load(EXAMPLE, {"site.rail.length": "-1 m"})
+    assert issubclass(rs.ConfigError, rs.RocketsimError) and issubclass(rs.DesignError, rs.RocketsimError)
