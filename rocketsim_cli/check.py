@@ -213,6 +213,9 @@ def run_cases(cases: list[Case], workers: int | None = None) -> list[Outcome]:
             continue
         summary = res["summary"]
         rows = [compare(m, e, summary, str(case.config)) for m, e in case.expectations.items()]
+        for note in summary.get("table_range", []):  # a result computed outside the model's tables
+            rows.append(Row(str(case.config), "table_range", "a flight within the model's tables", None, "-",
+                            False, None, note))
         if not summary.get("complete", True):
             rows.append(Row(str(case.config), "complete", "a flight that lands", None, "-", False, None,
                             f"flight incomplete: {summary.get('reason') or summary.get('status')}"))

@@ -85,10 +85,6 @@ class EnvironmentModelError(RocketsimError):
     """An atmosphere or wind model cannot be built from its inputs."""
 
 
-class TableRangeError(RocketsimError):
-    """A flight left the range of one of its tables."""
-
-
 class IntegrationError(RocketsimError):
     """The flight could not be completed (rail, solver, time limit)."""
 

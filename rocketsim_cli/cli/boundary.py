@@ -26,7 +26,7 @@ def report(exc: BaseException, label: str | None = None) -> ExitStatus:
     if type(exc) in _KINDS:
         err_console().print(f"[red]{_KINDS[type(exc)]} error:[/red] {exc}")
         return ExitStatus.BAD_INPUT
-    if isinstance(exc, (errors.IntegrationError, errors.TableRangeError)):
+    if isinstance(exc, errors.IntegrationError):
         err_console().print(f"[red]flight failed:[/red] {exc}")
         return ExitStatus.SIMULATION_FAILED
     if isinstance(exc, KeyboardInterrupt):

@@ -115,8 +115,29 @@ def solve(model, config_text: str = "") -> FlightResult:
     summary = summarize(model, s, events, ev_t, ev_kind, ev_y, status)
     reason = L.STATUS_TEXT[status] + (f": {non_finite}" if non_finite else "")
     summary["reason"] = reason
+    summary["table_range"] = outside_tables(s)
     return FlightResult(model.name, s, events, summary, status == L.ST_LANDED, STATUS_WORDS[status], reason,
-                        config_text, list(model.warnings) + list(asm.warnings))
+                        config_text, list(model.warnings) + list(asm.warnings) + summary["table_range"])
+
+
+def outside_tables(s: dict) -> list[str]:
+    """Where the flight left the range of the tables the kernel interpolates, which hold their end values
+    beyond it (the drag above its last Mach number, the air above the atmosphere table's top): said, never
+    silent. Low Reynolds numbers (the air at rest at apogee or on the pad) carry no drag and are not listed."""
+    from rocketsim_cli.design.drag import LOG10_RE_GRID, MACH_GRID
+    from rocketsim_cli.flight.build_environment import TOP_M
+
+    notes = []
+    if len(s["mach"]) and float(np.max(s["mach"])) > MACH_GRID[-1]:
+        notes.append(f"Mach {float(np.max(s['mach'])):.2f} is beyond the drag tables (Mach {MACH_GRID[-1]:g}): "
+                     f"the CD above it is the CD at Mach {MACH_GRID[-1]:g}")
+    if len(s["reynolds_per_m"]) and float(np.max(s["reynolds_per_m"])) > 10 ** LOG10_RE_GRID[-1]:
+        notes.append(f"a Reynolds number per metre of {float(np.max(s['reynolds_per_m'])):.3g} is beyond the drag "
+                     f"tables (1e{LOG10_RE_GRID[-1]:g}): the friction there is the table's last")
+    if len(s["altitude"]) and float(np.max(s["altitude"])) > TOP_M:
+        notes.append(f"an altitude of {float(np.max(s['altitude'])) / 1000:.0f} km is above the atmosphere table "
+                     f"({TOP_M / 1000:g} km): the air there is the air at its top")
+    return notes
 
 
 def _finite_part(s: dict, status: int):

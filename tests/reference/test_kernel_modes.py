@@ -75,3 +75,17 @@ def test_a_non_finite_value_fails_the_flight_and_is_never_replaced():
     cd[:] = np.nan
     with pytest.raises(IntegrationError, match="not finite at lift-off"):
         solve(model)
+
+
+def test_a_flight_beyond_the_tables_says_so():
+    """The kernel holds a table's end value past its range; the summary, the warnings and `check` say so."""
+    import numpy as np
+
+    from rocketsim_cli.flight.solve import outside_tables
+
+    calm = {"mach": np.array([0.1, 2.0]), "reynolds_per_m": np.array([1e5, 1e7]), "altitude": np.array([0, 5e4])}
+    assert outside_tables(calm) == []
+    wild = {"mach": np.array([0.1, 7.5]), "reynolds_per_m": np.array([1e5, 3e9]), "altitude": np.array([0, 2.5e5])}
+    notes = outside_tables(wild)
+    assert len(notes) == 3 and "Mach 7.50 is beyond the drag tables (Mach 6)" in notes[0]
+    assert "250 km is above the atmosphere table (200 km)" in notes[2]

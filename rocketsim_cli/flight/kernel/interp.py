@@ -1,4 +1,4 @@
-"""Table lookups on fixed grids; values are held at the ends (callers check ranges where it matters)."""
+"""Table lookups on fixed grids; values are held at the ends (flight/solve.outside_tables names where a flight left them)."""
 
 import math
 
