@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: run test wheel-check lint schema clean bench
+.PHONY: run test wheel-check fuzz lint schema clean bench
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -27,6 +27,10 @@ test: $(STAMP)
 wheel-check: $(STAMP)
 	PYTHON=$(BIN)/python bash tools/check_wheel.sh
 
+
+# the long fuzzing job: ten thousand seeded mutants of the shipped configs (make test runs a few hundred)
+fuzz: $(STAMP)
+	$(BIN)/python tools/fuzz_configs.py --mutants 10000
 
 schema: $(STAMP)
 	$(BIN)/rocketsim schema --out schemas/

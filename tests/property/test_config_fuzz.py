@@ -1,75 +1,75 @@
-"""Hypothesis: random corruptions of valid configs give a ConfigError with a field path, never another exception."""
+"""Seeded mutants of the shipped configs end as a typed library error, a landed flight or a flight stopped with
+its reason, never another exception (tools/fuzz_configs.py runs ten thousand; here a few hundred). And every
+config generated within the schema's ranges validates, builds and flies."""
 
-import copy
+from __future__ import annotations
 
+import random
+
+import pytest
 import yaml
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from rocketsim_cli.config.issues import validate
-from rocketsim_cli.config.loader import RawDocument, _compose_yaml
-from rocketsim_cli.errors import ConfigError
+from rocketsim_cli.api import load
+from rocketsim_cli.errors import ConfigError, RocketsimError
 from tests.conftest import CONFIGS
+from tests.property.mutants import mutant_text
 
-VALID = yaml.safe_load((CONFIGS / "thesis" / "model-rocket.yaml").read_text())
-
-
-def _paths(node, prefix=()):
-    if isinstance(node, dict):
-        for k, v in node.items():
-            yield prefix + (k,)
-            yield from _paths(v, prefix + (k,))
-    elif isinstance(node, list):
-        for i, v in enumerate(node):
-            yield prefix + (i,)
-            yield from _paths(v, prefix + (i,))
+MUTANTS = 300
 
 
-ALL_PATHS = list(_paths(VALID))
-BAD_VALUES = [-1, -0.5, 0, "3 kg", "fast", "-2 cm", [], {}, None, True, "12 parsecs", 1e308, "nan cm"]
+@pytest.mark.parametrize("chunk", range(6))
+def test_mutants_end_in_a_typed_error_or_a_flight(tmp_path, chunk):
+    path = tmp_path / "mutant.yaml"
+    outcomes = {"error": 0, "flew": 0}
+    for i in range(chunk * MUTANTS // 6, (chunk + 1) * MUTANTS // 6):
+        path.write_text(mutant_text(random.Random(i)), encoding="utf-8", errors="surrogateescape")
+        try:
+            flight = load(path).fly()
+        except RocketsimError as exc:
+            if isinstance(exc, ConfigError):
+                assert exc.issues and all(issue.format() for issue in exc.issues), i
+            outcomes["error"] += 1
+            continue
+        assert flight.complete or flight.reason, i
+        outcomes["flew"] += 1
+    assert outcomes["error"] and outcomes["flew"]  # the mutants reach both ends
 
 
-def _get_parent(data, path):
-    node = data
-    for p in path[:-1]:
-        node = node[p]
-    return node
+EXAMPLE = yaml.safe_load((CONFIGS / "examples" / "model-rocket.yaml").read_text())
+MOTORS = ["Estes B6-4", "Estes C6-5", "Estes C6-7", "Estes A8-3", "Estes C11-5"]
 
 
-@settings(max_examples=150, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
-@given(st.integers(0, len(ALL_PATHS) - 1), st.sampled_from(["delete", "wrong", "unknown"]),
-       st.sampled_from(BAD_VALUES))
-def test_mutations_give_config_errors(idx, action, bad):
-    data = copy.deepcopy(VALID)
-    path = ALL_PATHS[idx]
-    parent = _get_parent(data, path)
-    key = path[-1]
-    if action == "delete":
-        if isinstance(parent, list):
-            parent.pop(key)
-        else:
-            parent.pop(key)
-    elif action == "wrong":
-        parent[key] = bad
-    else:
-        if isinstance(parent, dict):
-            parent["not_a_field"] = 1
-        else:
-            return
-    doc = RawDocument(data, {}, None)
-    try:
-        validate(doc)
-    except ConfigError as exc:
-        assert exc.issues
-        for issue in exc.issues:
-            assert isinstance(issue.path, str) and issue.expected
+@st.composite
+def model_rockets(draw):
+    """Configs of the example's kind, every choice within the schema's ranges and a flyable design."""
+    import copy
+
+    d = copy.deepcopy(EXAMPLE)
+    stage = d["rocket"]["stages"][0]
+    stage["nose"]["shape"] = draw(st.sampled_from(["conical", "ogive", "parabolic", "elliptical", "haack",
+                                                   "von_karman"]))
+    stage["nose"]["length"] = f"{draw(st.floats(6, 14)):.2f} cm"
+    stage["body"]["length"] = f"{draw(st.floats(35, 55)):.2f} cm"
+    root = draw(st.floats(5, 8))
+    stage["fins"].update({"count": draw(st.sampled_from([3, 4, 6])), "root_chord": f"{root:.2f} cm",
+                          "tip_chord": f"{draw(st.floats(1.5, root)):.2f} cm",
+                          "span": f"{draw(st.floats(3.5, 6.5)):.2f} cm",
+                          "sweep_angle": f"{draw(st.floats(0, 45)):.1f} deg"})
+    stage["motor"] = draw(st.sampled_from(MOTORS))
+    d["site"]["rail"] = {"length": f"{draw(st.floats(0.6, 2.0)):.2f} m",
+                         "elevation": f"{draw(st.floats(80, 90)):.1f} deg",
+                         "azimuth": f"{draw(st.floats(0, 359)):.0f} deg"}
+    d["environment"]["wind"]["speed"] = f"{draw(st.floats(0, 8)):.2f} m/s"
+    d["environment"]["wind"]["from_direction"] = f"{draw(st.floats(0, 359)):.0f} deg"
+    d["simulation"] = {"output_rate": "5 Hz"}
+    return d
 
 
-@settings(max_examples=60, deadline=None, derandomize=True)
-@given(st.binary(min_size=1, max_size=200))
-def test_garbage_yaml_never_crashes(blob):
-    text = blob.decode("latin-1")
-    try:
-        data, source = _compose_yaml(text, "fuzz.yaml")
-        validate(RawDocument(data if isinstance(data, dict) else {"x": data}, source, None))
-    except ConfigError:
-        pass
+@settings(max_examples=60, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@given(model_rockets())
+def test_every_generated_valid_config_validates_builds_and_flies(data):
+    case = load(data)
+    case.warnings()  # all of validate's checks
+    flight = case.fly()
+    assert flight.complete and flight.summary["apogee_m"] > 10, flight.reason

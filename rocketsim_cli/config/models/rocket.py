@@ -285,7 +285,9 @@ class Deployment(Model):
     @classmethod
     def _convert_value(cls, data):
         if isinstance(data, dict) and data.get("value") is not None:
-            dim = {"altitude": "length", "dynamic_pressure": "pressure", "time": "time"}.get(data.get("at"))
+            at = data.get("at")
+            dim = {"altitude": "length", "dynamic_pressure": "pressure", "time": "time"}.get(at) \
+                if isinstance(at, str) else None
             if dim is None:
                 raise ValueError(f"expected no value for deployment at {data.get('at', 'apogee')}")
             try:

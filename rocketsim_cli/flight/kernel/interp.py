@@ -1,4 +1,5 @@
-"""Table lookups on fixed grids; values are held at the ends (flight/solve.outside_tables names where a flight left them)."""
+"""Table lookups on fixed grids; values are held at the ends (flight/solve.outside_tables names where a flight
+left them)."""
 
 import math
 
