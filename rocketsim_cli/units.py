@@ -42,7 +42,7 @@ class UnitError(ValueError):
 
 
 @functools.lru_cache(maxsize=1)
-def _registry():
+def registry():
     import pint
 
     ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
@@ -101,15 +101,27 @@ _OFFSET_K = {"degC": 273.15, "°C": 273.15, "degF": 273.15 - 32 * 5 / 9, "°F": 
 _NUMBER_UNIT = re.compile(r"([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*)")
 
 
+def split_number_unit(value) -> tuple[float, str]:
+    """'4.3 m/s' -> (4.3, 'm/s'); 4.3 -> (4.3, ''); ValueError for anything else. The one place that splits a
+    quantity's number from its unit (the dispersion's distributions use it too)."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return float(value), ""
+    m = _NUMBER_UNIT.fullmatch(str(value).strip())
+    if m is None:
+        raise ValueError(f"not a number with a unit: {value!r}")
+    return float(m[1]), m[2].strip()
+
+
 def _common(text: str, dimension: str) -> float | None:
     """The SI value of 'number unit' for a unit of _COMMON, else None (pint decides)."""
-    m = _NUMBER_UNIT.fullmatch(text)
-    if m is None:
+    try:
+        number, unit = split_number_unit(text)
+    except ValueError:
         return None
-    factor = _COMMON.get(dimension, {}).get(m[2])
+    factor = _COMMON.get(dimension, {}).get(unit)
     if factor is None:
         return None
-    return float(m[1]) * factor + _OFFSET_K.get(m[2], 0.0)
+    return number * factor + _OFFSET_K.get(unit, 0.0)
 
 
 @functools.lru_cache(maxsize=65536)
@@ -124,7 +136,7 @@ def _parse_cached(text: str, dimension: str) -> float:
         if not math.isfinite(fast):
             raise UnitError(f"a finite {dimension}")
         return fast
-    ureg = _registry()
+    ureg = registry()
     try:
         q = ureg.Quantity(text)
     except Exception as exc:  # pint raises many types for bad strings

@@ -70,9 +70,9 @@ class Dispersion:
     # ------------------------------------------------------------------ figures and files
     def plot(self, out_dir, fmt: str = "png", only=None) -> list[Path]:
         from rocketsim_cli.plots.dispersion import DISPERSION_FIGURES, plot_dispersion
-        from rocketsim_cli.api.flight import _check_names
+        from rocketsim_cli.api.flight import check_figure_names
 
-        _check_names(only, DISPERSION_FIGURES)
+        check_figure_names(only, DISPERSION_FIGURES)
         r = self.result
         return plot_dispersion(r.column("landing_east_m"), r.column("landing_north_m"), r.column("apogee_m"),
                                r.column("landing_distance_m"), r.statistics, Path(out_dir), r.name, fmt, only,

@@ -78,14 +78,14 @@ class Flight:
         """The figures of `rocketsim fly --plot` as matplotlib Figures, name -> Figure (for notebooks)."""
         from rocketsim_cli.plots.flight import FLIGHT_FIGURES
 
-        _check_names(only, FLIGHT_FIGURES)
+        check_figure_names(only, FLIGHT_FIGURES)
         return {name: fn(self.result) for name, fn in FLIGHT_FIGURES.items() if not only or name in only}
 
     def plot(self, out_dir, fmt: str = "png", only=None) -> list[Path]:
         """Write the figures to ``out_dir`` as ``STEM-NAME.FORMAT``; returns the paths."""
         from rocketsim_cli.plots.flight import FLIGHT_FIGURES, plot_flight
 
-        _check_names(only, FLIGHT_FIGURES)
+        check_figure_names(only, FLIGHT_FIGURES)
         return plot_flight(self.result, Path(out_dir), fmt, only, stem=self.stem)
 
     # ------------------------------------------------------------------ files
@@ -128,7 +128,7 @@ class Flight:
         return written
 
 
-def _check_names(only, known) -> None:
+def check_figure_names(only, known) -> None:
     if only:
         bad = [n for n in only if n not in known]
         if bad:

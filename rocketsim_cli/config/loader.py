@@ -278,7 +278,7 @@ def set_path(data: dict, key: PathKey, value) -> None:
     node[last] = value
 
 
-def _scalar(text: str):
+def parse_scalar(text: str):
     """A --set value: a plain number directly (dispersion applies thousands), else YAML."""
     try:
         return float(text) if any(c in text for c in ".eE") else int(text)
@@ -317,7 +317,7 @@ def apply_overrides(doc: RawDocument, overrides, origin: str = "--set") -> RawDo
                                       "a config path such as rocket.stages[0].body.length", path_text + hint))
             continue
         try:
-            value = _scalar(value_text) if parse else value_text
+            value = parse_scalar(value_text) if parse else value_text
             set_path(data, key, value)
         except yaml.YAMLError as exc:
             issues.append(ConfigIssue(origin, None, None, path_text, "a value", f"{value_text!r} ({exc.problem})"))

@@ -76,11 +76,6 @@ def wetted_area(shape, length, base_radius):
     return float(np.trapezoid(2 * math.pi * r * np.sqrt(1 + np.gradient(r, xi) ** 2), xi))
 
 
-def cone_cm(length):
-    """eq. 4.10: 3/4 of the length from the apex."""
-    return 0.75 * length
-
-
 def cone_inertia_about_tip(mass, base_radius, length):
     """eq. 4.32."""
     return 0.6 * mass * (base_radius**2 / 4 + length**2)

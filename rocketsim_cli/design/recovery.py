@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+from rocketsim_cli.constants import G0_MPS2
+
 # Table 4.1: (d_proj/d_ref range, CD range) of solid textile parachutes
 PARACHUTE_SHAPES = {
     "flat_circular": ((0.67, 0.70), (0.75, 0.80)),
@@ -27,6 +29,6 @@ def streamer_cd(surface_density_g_m2: float, length_m: float) -> float:
     return 0.034 * (surface_density_g_m2 + 25) / 105 * (length_m + 1) / length_m
 
 
-def terminal_velocity(mass_kg, drag_area_m2, density_kgm3=1.225, g=9.80665):
+def terminal_velocity(mass_kg, drag_area_m2, density_kgm3=1.225, g=G0_MPS2):
     """eq. 5.4."""
     return math.sqrt(2 * mass_kg * g / (density_kgm3 * drag_area_m2))

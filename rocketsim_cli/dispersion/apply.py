@@ -61,12 +61,12 @@ class ModelFactory:
 
             from pydantic import ValidationError
 
-            from rocketsim_cli.config.loader import _scalar, parse_set_path, set_path
+            from rocketsim_cli.config.loader import parse_scalar, parse_set_path, set_path
 
             wind_data = copy.deepcopy(self.doc.data["environment"]["wind"])
             for text in overrides:
                 path, value = text.split("=", 1)
-                set_path(wind_data, parse_set_path(path)[2:], _scalar(value))
+                set_path(wind_data, parse_set_path(path)[2:], parse_scalar(value))
             try:
                 wind = _wind_adapter().validate_python(wind_data)
             except ValidationError:
@@ -76,7 +76,7 @@ class ModelFactory:
         return validate(apply_overrides(self.doc, overrides, origin="dispersion sample"))
 
     def model_for(self, overrides: list[str], paths: list[str]):
-        from rocketsim_cli.flight.build import _gust_arrays, _liftoff_time, build_flight_model
+        from rocketsim_cli.flight.build import gust_arrays, liftoff_time, build_flight_model
         from rocketsim_cli.flight.build_environment import build_environment, wind_model
 
         cfg = self.config_for(overrides, paths)
@@ -104,7 +104,7 @@ class ModelFactory:
                 e, n = wind.vector(env.height_m)
                 atm[:, L.A_WE] = e
                 atm[:, L.A_WN] = n
-            gt, ge, gn = _gust_arrays(cfg, env)
+            gt, ge, gn = gust_arrays(cfg, env)
             km = km._replace(atm=atm, gust_t=gt, gust_e=ge, gust_n=gn)
         liftoff = base.liftoff_s
         if "scalar" in kinds:
@@ -115,7 +115,7 @@ class ModelFactory:
             p[L.PR_EL_X], p[L.PR_EL_Y], p[L.PR_EL_Z] = (math.cos(el) * math.sin(az), math.cos(el) * math.cos(az),
                                                         math.sin(el))
             p[L.PR_ELEV] = el
-            liftoff = _liftoff_time(base.assembly, math.sin(el))
+            liftoff = liftoff_time(base.assembly, math.sin(el))
             p[L.PR_T0] = liftoff
             cd = km.cd
             if cfg.rocket.drag.scale != self.base_cfg.rocket.drag.scale:

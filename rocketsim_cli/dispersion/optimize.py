@@ -35,12 +35,12 @@ class OptimizationResult:
 
 def bounds_of(spec) -> list[tuple[str, str, float, float]]:
     """(path, unit, low, high) of each optimized parameter, in sorted path order."""
-    from rocketsim_cli.dispersion.sampling import _common_unit
+    from rocketsim_cli.dispersion.sampling import common_unit
 
     out = []
     for path in sorted(spec.parameters):
         b = spec.parameters[path]
-        (lo, hi), unit = _common_unit(path, [b.low, b.high], "optimize")
+        (lo, hi), unit = common_unit(path, [b.low, b.high], "optimize")
         out.append((path, unit, lo, hi))
     return out
 

@@ -10,27 +10,20 @@ from __future__ import annotations
 import functools
 import itertools
 import math
-import re
 from dataclasses import dataclass
 
 import numpy as np
 
 from rocketsim_cli.errors import ConfigError, ConfigIssue
 
-_NUM_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*)$")
-
-
 def split_quantity(value) -> tuple[float, str]:
     """'4.3 m/s' -> (4.3, 'm/s'); 4.3 -> (4.3, '')."""
-    if isinstance(value, (int, float)) and not isinstance(value, bool):
-        return float(value), ""
-    m = _NUM_UNIT.match(str(value))
-    if not m:
-        raise ValueError(f"not a number with a unit: {value!r}")
-    return float(m[1]), m[2].strip()
+    from rocketsim_cli.units import split_number_unit
+
+    return split_number_unit(value)
 
 
-def _common_unit(path: str, values: list, section: str = "dispersion") -> tuple[list[float], str]:
+def common_unit(path: str, values: list, section: str = "dispersion") -> tuple[list[float], str]:
     try:
         nums, units = zip(*(split_quantity(v) for v in values))
     except ValueError:
@@ -38,9 +31,9 @@ def _common_unit(path: str, values: list, section: str = "dispersion") -> tuple[
                                        "numbers, or numbers with units", ", ".join(map(repr, values)))]) from None
     given = {u for u in units if u}
     if len(given) > 1:
-        from rocketsim_cli.units import _registry
+        from rocketsim_cli.units import registry
 
-        ureg = _registry()
+        ureg = registry()
         base = next(u for u in units if u)
         try:
             nums = [n if not u else ureg.Quantity(n, u).to(base).magnitude for n, u in zip(nums, units)]
@@ -99,9 +92,9 @@ class Parameter:
 @functools.lru_cache(maxsize=256)
 def _affine(unit: str) -> tuple[float, float, bool]:
     """SI value = a x + b for a number x in ``unit`` (b for offset units such as degC); angles in radians."""
-    from rocketsim_cli.units import _registry
+    from rocketsim_cli.units import registry
 
-    ureg = _registry()
+    ureg = registry()
     q1 = ureg.Quantity(1.0, unit)
     angle = q1.dimensionless and q1.to_base_units().magnitude != 1.0 or unit in ("deg", "degree", "degrees", "rad")
     if angle:
@@ -134,7 +127,7 @@ def parameters_and_issues(spec) -> tuple[list[Parameter], list[ConfigIssue]]:
         else:
             raw = list(d.values)
         try:
-            nums, unit = _common_unit(path, raw)
+            nums, unit = common_unit(path, raw)
         except ConfigError as exc:
             issues += exc.issues
             continue

@@ -35,7 +35,7 @@ class FlightModel:
     warnings: list[str] = field(default_factory=list)
 
 
-def _liftoff_time(asm, sin_el: float) -> float:
+def liftoff_time(asm, sin_el: float) -> float:
     """First time the thrust exceeds the weight component along the rail (the rocket sits until then)."""
     for seg in asm.segments:
         excess = seg.thrust - seg.mass * G0_MPS2 * sin_el
@@ -82,7 +82,7 @@ def _device_arrays(cfg, asm):
     return (np.array(trig, np.int64), np.array(value, float), np.array(delay, float), np.array(cda, float), names)
 
 
-def _gust_arrays(cfg, env_tables):
+def gust_arrays(cfg, env_tables):
     ts, es, ns = [], [], []
     w = cfg.environment.wind
     default_to = 0.0
@@ -108,7 +108,7 @@ def build_flight_model(cfg, library=None) -> FlightModel:
     sim = cfg.simulation
     el, az = site.rail.elevation, site.rail.azimuth
     e_l = np.array([math.cos(el) * math.sin(az), math.cos(el) * math.cos(az), math.sin(el)])  # eq. 3.36 in ENU
-    t0 = _liftoff_time(asm, math.sin(el))
+    t0 = liftoff_time(asm, math.sin(el))
 
     # segments
     seg_t0, seg_t1, seg_off, seg_n, seg_cfg, seg_dt, rows_t, rows = [], [], [], [], [], [], [], []
@@ -180,7 +180,7 @@ def build_flight_model(cfg, library=None) -> FlightModel:
     p[L.PR_FRAME_Z] = -(omega[1] ** 2) * r0  # vertical part of Omega x (Omega x R_o)
 
     trig, value, delay, cda, dev_names = _device_arrays(cfg, asm)
-    gt, ge, gn = _gust_arrays(cfg, env)
+    gt, ge, gn = gust_arrays(cfg, env)
     km = L.KernelModel(
         params=p, seg_t0=np.array(seg_t0), seg_t1=np.array(seg_t1), seg_off=np.array(seg_off, np.int64),
         seg_n=np.array(seg_n, np.int64), seg_cfg=np.array(seg_cfg, np.int64), seg_dt=np.array(seg_dt), prop_t=np.concatenate(rows_t),

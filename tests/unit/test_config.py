@@ -158,7 +158,7 @@ def test_the_common_units_table_agrees_with_pint():
 
     from rocketsim_cli import units
 
-    ureg = units._registry()
+    ureg = units.registry()
     for dimension, table in units._COMMON.items():
         target = {"angle": "radian", "temperature": "kelvin"}.get(dimension, units.DIMENSIONS[dimension][1])
         for unit in table:

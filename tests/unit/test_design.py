@@ -19,7 +19,7 @@ from tests.conftest import CONFIGS
 def test_cone_cm_and_inertia_match_closed_forms():
     L, R, m = 0.10, 0.0125, 0.013
     xc, inertia, vol = nosemod.solid_properties("conical", L, R, m)
-    assert xc == pytest.approx(nosemod.cone_cm(L), rel=1e-5)  # eq. 4.10: 3L/4
+    assert xc == pytest.approx(0.75 * L, rel=1e-5)  # eq. 4.10: a solid cone's CM 3L/4 from its tip
     assert vol == pytest.approx(math.pi * R * R * L / 3, rel=1e-5)
     i_tip = nosemod.cone_inertia_about_tip(m, R, L)  # eq. 4.32 about the apex
     assert inertia == pytest.approx(i_tip - m * (0.75 * L) ** 2, rel=1e-4)  # parallel axis to the CM

@@ -168,28 +168,12 @@ def test_stability_classes_of_table_3_2():
     assert abl.deduce_stability("day", "cloudy", None) == "neutral"
 
 
-def test_heat_flux_error_eq_3_25_by_hand():
-    # C_H = 0.01, U = 7.32 m/s, dT = dT0 = 0.1 K, dz = dz0 = 1 mm, dU = 0.1 m/s, theta - theta0 = 0.5 K:
-    # 0.01*7.32*(0.1 + 0.1 + 0.0098*0.002) + 0.01*0.5*0.1 = 0.0146414 + 0.0005 = 0.0151414 K m/s.
-    # (Table 3.3's 1.6651e-2 at 300 m needs a U and T(z0) the thesis does not state.)
-    err = abl.heat_flux_error(0.01, 7.32, 0.5, 0.1, 0.1, 1e-3, 1e-3, 0.1)
-    assert err == pytest.approx(0.0151414, rel=1e-5)
-    flux = abl.kinematic_heat_flux(0.01, 7.32, 0.5)
-    assert flux == pytest.approx(-0.0366)  # eq. 3.22 / (rho cp)
-    assert abl.obukhov_length(0.35, 288.0, flux) == pytest.approx(0.35**3 / (0.4 * 9.80665 / 288.0 * 0.0366))
-
-
 def test_geodesy_round_trip_within_a_millimetre():
     e, n, u = np.array([1000.0, -7000.0, 55000.0]), np.array([2000.0, 7100.0, -37000.0]), np.array([0.0, 30.0, 0.0])
     lat, lon, h = enu_to_geodetic(e, n, u, 38.72, -9.14, 53.0)
     e2, n2, u2 = geodetic_to_enu(lat, lon, h, 38.72, -9.14, 53.0)
     assert np.allclose(e2, e, atol=1e-3) and np.allclose(n2, n, atol=1e-3) and np.allclose(u2, u, atol=1e-3)
     assert lat[1] == pytest.approx(38.72 + 7100 / 111_000, abs=2e-3)
-
-
-def test_potential_temperature_difference_eq_3_24():
-    # T = 289.34 K at 300 m, 291.3 K at z0 = 7 cm: 289.34 - 291.3 + 0.0098 (300 - 0.07) = 0.9793 K
-    assert abl.potential_temperature_difference(289.34, 291.3, 300.0, 0.07) == pytest.approx(0.979314, rel=1e-6)
 
 
 def test_the_bracketed_root_finder_agrees_with_brentq():

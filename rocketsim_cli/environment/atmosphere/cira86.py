@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from rocketsim_cli.constants import G0_MPS2
 from rocketsim_cli.errors import EnvironmentModelError
 
 HEIGHTS_KM = np.arange(0, 121, 5.0)
@@ -87,7 +88,7 @@ def parse_twp(text: str, source: str = "twp.lsn") -> CiraTables:
             wind[m, :, j] = np.where(np.isfinite(wind[m, :, j]), wind[m, :, j], 0.0)
         pres[m, 4:] = p20
         # hydrostatic extrapolation below 20 km with the (corrected) temperatures (thesis 5.3)
-        g, r = 9.80665, 287.0
+        g, r = G0_MPS2, 287.0
         for i in range(3, -1, -1):
             tm = 0.5 * (temp[m, i] + temp[m, i + 1])
             pres[m, i] = pres[m, i + 1] * np.exp(g * 5000.0 / (r * tm))

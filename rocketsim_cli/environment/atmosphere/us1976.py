@@ -10,12 +10,13 @@ diffusion equations, tabulated by tools/generate_us1976_upper.py into rocketsim_
 from __future__ import annotations
 
 import functools
-from rocketsim_cli.data import data_path
 
 import numpy as np
 
+from rocketsim_cli.data import data_path
+
 R0_M = 6356766.0  # effective Earth radius of the standard
-G0 = 9.80665
+from rocketsim_cli.constants import G0_MPS2 as G0  # the standard's g0
 R_STAR = 8.31432  # J/(mol K), the value of the standard
 M0 = 28.9644e-3  # kg/mol
 GMR = G0 * M0 / R_STAR  # K/m, hydrostatic constant 34.1632

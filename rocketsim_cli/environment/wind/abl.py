@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rocketsim_cli.constants import OMEGA_EARTH_RAD_S
+from rocketsim_cli.constants import KAPPA_VON_KARMAN, OMEGA_EARTH_RAD_S
 from rocketsim_cli.errors import EnvironmentModelError
 
 # Table 3.1: roughness length ranges [m]; a surface name gives the middle of its range
@@ -112,7 +112,8 @@ def _lmbl(stability, h, z0, L, ustar, f, kappa):
 
 
 def abl_profile(speed_mps: float, height_m: float, roughness_m: float, latitude_deg: float,
-                stability: str = "neutral", obukhov_length_m: float | None = None, kappa: float = 0.4,
+                stability: str = "neutral", obukhov_length_m: float | None = None,
+                kappa: float = KAPPA_VON_KARMAN,
                 c: float = 0.4, depth_m: float | None = None) -> ABLProfile:
     """Solve the friction velocity so that the profile passes through the measured speed at its height."""
     if abs(latitude_deg) < MIN_LATITUDE_DEG:
@@ -189,23 +190,3 @@ def bracketed_root(f, lo: float, hi: float, rtol: float = 1e-12, max_iter: int =
         if hi - lo <= rtol * abs(x):
             return x
     return 0.5 * (lo + hi)
-
-
-def obukhov_length(friction_velocity_mps, temperature_k, kinematic_heat_flux_kms, kappa=0.4, g=9.80665):
-    """eq. 3.21: L = -u*^3 / (kappa (g/T0) H0/(rho cp))."""
-    return -friction_velocity_mps**3 / (kappa * g / temperature_k * kinematic_heat_flux_kms)
-
-
-def kinematic_heat_flux(ch, wind_speed_mps, dtheta_k):
-    """eq. 3.22 divided by rho cp: H0/(rho cp) = -C_H U (theta - theta0)."""
-    return -ch * wind_speed_mps * dtheta_k
-
-
-def potential_temperature_difference(t_k, t_z0_k, z_m, z0_m, lapse_k_per_m=9.8e-3):
-    """eq. 3.24: theta - theta0 ~ T - T(z0) + Gamma (z - z0)."""
-    return t_k - t_z0_k + lapse_k_per_m * (z_m - z0_m)
-
-
-def heat_flux_error(ch, wind_speed_mps, dtheta_k, dT, dT0, dz, dz0, dU, lapse_k_per_m=9.8e-3):
-    """eq. 3.25: maximum absolute error of H0/(rho cp) from the measurement deviations."""
-    return ch * wind_speed_mps * (dT + dT0 + lapse_k_per_m * (dz + dz0)) + ch * abs(dtheta_k) * dU

@@ -9,6 +9,7 @@ centrifugal term is balanced by; keeping it would push every rocket ~1.7 cm/s^2 
 
 import math
 
+from rocketsim_cli.constants import G0_MPS2
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
@@ -59,7 +60,7 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind,
     ay_ = vy - atm[A_WN]
     az_ = vz
     vair = math.sqrt(ax_ * ax_ + ay_ * ay_ + az_ * az_)
-    g = 9.80665
+    g = G0_MPS2
     if p[PR_GCONST] < 0.5:
         r = p[PR_R0] + z
         g = p[PR_MU] / (r * r)  # eq. 3.34

@@ -28,7 +28,7 @@ NATM = 7
 NPARAM = 28
 
 # phases
-PH_RAIL, PH_FREE, PH_DESCENT, PH_DONE, PH_ALIGNED = 1, 2, 3, 4, 5  # ALIGNED: free flight, axis on the air speed
+PH_RAIL, PH_FREE, PH_DESCENT, PH_ALIGNED = 1, 2, 3, 5  # ALIGNED: free flight, axis on the air speed
 
 # device triggers
 TR_APOGEE, TR_ALTITUDE, TR_DYNQ, TR_TIME, TR_MOTOR = range(5)
