@@ -8,25 +8,62 @@ from pathlib import Path
 import numpy as np
 from matplotlib.ticker import MaxNLocator
 
-from rocketsim_cli.plots.style import file_stem, finish, fit, fit_equal, new_figure, pick_unit, titled
+from rocketsim_cli.plots.style import (file_stem, finish, fit, fit_equal, new_figure, pick_unit, power_unit,
+                                      shrink_to_box, titled)
 
 OBJECTIVE_QUANTITY = {"maximize_apogee": ("apogee_m", "apogee"), "target_apogee": ("apogee_m", "apogee"),
                       "minimize_landing_distance": ("landing_distance_m", "landing distance")}
 
 
-def figure_landing(east, north, statistics, name=""):
+def recovery_outline(recovery_area) -> np.ndarray | None:
+    """The closed outline (east, north) [m] of a recovery area given as {"radius_m": r} (a circle about the pad)
+    or {"polygon_en": [[east_m, north_m], ...]}; None without one."""
+    if not recovery_area:
+        return None
+    radius = recovery_area.get("radius_m")
+    if radius is not None:
+        th = np.linspace(0.0, 2 * np.pi, 181)
+        return np.column_stack([radius * np.sin(th), radius * np.cos(th)])
+    poly = recovery_area.get("polygon_en")
+    if poly is None or len(poly) < 3:
+        return None
+    pts = np.asarray(poly, dtype=float).reshape(-1, 2)
+    return np.vstack([pts, pts[:1]]) if not np.allclose(pts[0], pts[-1]) else pts
+
+
+def _recovery_label(recovery_area, statistics, unit, k) -> str:
+    radius = recovery_area.get("radius_m")
+    shape = f"circle of radius {radius / k:.4g} {unit}" if radius is not None else "polygon"
+    p = (statistics or {}).get("outside_recovery_area")
+    outside = f", P(outside) {100 * p:.1f} %" if p is not None and np.isfinite(p) else ""
+    return f"recovery area ({shape}){outside}"
+
+
+def _draw_recovery_area(ax, recovery_area, statistics, unit, k, color="k"):
+    outline = recovery_outline(recovery_area)
+    if outline is not None:
+        ax.plot(outline[:, 0] / k, outline[:, 1] / k, ls="--", lw=1.4, color=color, gid="recovery_area",
+                label=_recovery_label(recovery_area, statistics, unit, k))
+
+
+def figure_landing(east, north, statistics, name="", recovery_area=None):
+    """Landing points with the 90/95/99 % ellipses and, when given, the recovery area ({"radius_m": r} or
+    {"polygon_en": [[e, n], ...]}) labelled with the probability of landing outside it."""
     from rocketsim_cli.dispersion.stats import ellipse_polygon
 
     ok = np.isfinite(east) & np.isfinite(north)
     polys = [ellipse_polygon(e) for e in statistics["landing"].get("ellipses", [])]
-    all_e = np.concatenate([east[ok], [0.0]] + [p[:, 0] for p in polys])
-    all_n = np.concatenate([north[ok], [0.0]] + [p[:, 1] for p in polys])
+    outline = recovery_outline(recovery_area)
+    extra = [] if outline is None else [outline]
+    all_e = np.concatenate([east[ok], [0.0]] + [p[:, 0] for p in polys + extra])
+    all_n = np.concatenate([north[ok], [0.0]] + [p[:, 1] for p in polys + extra])
     unit, k = pick_unit(np.r_[all_e, all_n], "length")
     fig, ax = new_figure(figsize=(7.5, 7.5))
     ax.plot(east[ok] / k, north[ok] / k, ".", ms=2, alpha=0.5, color="C1", label=f"landing points ({ok.sum()})")
     for e, poly, color in zip(statistics["landing"].get("ellipses", []), polys, ("C0", "C2", "C3")):
         ax.plot(poly[:, 0] / k, poly[:, 1] / k, color=color, lw=1.5,
-                label=f"{e['level'] * 100:.0f} % ellipse, {2 * e['semi_major_m'] / 1000:.2f} km major axis")
+                label=f"{e['level'] * 100:.0f} % ellipse, {2 * e['semi_major_m'] / k:.3g} {unit} major axis")
+    _draw_recovery_area(ax, recovery_area, statistics, unit, k)
     ax.plot([0], [0], "k^", ms=8, label="launch site")
     fit_equal(ax, all_e / k, all_n / k, margin=0.06)
     ax.set_xlabel(f"east [{unit}]")
@@ -37,17 +74,21 @@ def figure_landing(east, north, statistics, name=""):
     return fig
 
 
-def figure_density(east, north, name=""):
-    """Kernel density of the landing points, the axes exactly the density grid (no band without colour)."""
+def figure_density(east, north, name="", statistics=None, recovery_area=None):
+    """Kernel density of the landing points, the axes exactly the density grid (no band without colour), the
+    colour bar per square of the axes' unit and the figure trimmed to the box (no blank margin)."""
     from rocketsim_cli.dispersion.stats import landing_density
 
     ok = np.isfinite(east) & np.isfinite(north)
     ge, gn, dens = landing_density(east[ok], north[ok])
     unit, k = pick_unit(np.r_[ge, gn], "length")
-    ratio = float(np.clip(np.ptp(ge) / np.ptp(gn), 0.5, 2.0))
-    fig, ax = new_figure(figsize=(5.6 * ratio + 1.8, 6.2))
-    cs = ax.contourf(ge / k, gn / k, dens * 1e6, levels=14, cmap="viridis")
-    fig.colorbar(cs, ax=ax, label="probability density [1/km²]")
+    per_area = dens * k**2  # per square of the axes' unit
+    c_unit, c_k = power_unit(float(np.nanmax(per_area)), f"1/{unit}²")
+    ratio = float(np.clip(np.ptp(ge) / np.ptp(gn), 0.3, 3.0))
+    fig, ax = new_figure(figsize=(min(5.6 * ratio + 2.0, 14.0), 6.2))
+    cs = ax.contourf(ge / k, gn / k, per_area / c_k, levels=14, cmap="viridis")
+    fig.colorbar(cs, ax=ax, label=f"probability density [{c_unit}]", fraction=0.05, pad=0.03)
+    _draw_recovery_area(ax, recovery_area, statistics, unit, k, color="w")
     ax.plot([0], [0], "^", color="w", mec="k", ms=9, label="launch site")
     ax.set_xlim(ge[0] / k, ge[-1] / k)
     ax.set_ylim(gn[0] / k, gn[-1] / k)
@@ -56,6 +97,7 @@ def figure_density(east, north, name=""):
     ax.set_ylabel(f"north [{unit}]")
     ax.set_title(titled("landing probability density", name), fontsize=10)
     ax.legend(fontsize=8, loc="upper left")
+    shrink_to_box(fig, ax)
     return fig
 
 
@@ -73,27 +115,49 @@ def figure_histograms(apogee, distance, name=""):
         ax.yaxis.set_major_locator(MaxNLocator(integer=True))
         ax.set_xlabel(f"{what} [{unit}]")
         ax.set_ylabel("flights")
-        ax.legend(fontsize=8, loc="upper right")
+        # above the axes, where no bar can be: inside, it would cover the tallest bars of some sample
+        ax.legend(fontsize=8, loc="lower left", bbox_to_anchor=(0.0, 1.01), ncol=2, borderaxespad=0.0,
+                  frameon=False)
         ax.grid(alpha=0.3)
     fig.suptitle(titled("dispersion", name))
     return fig
 
 
-def figure_sensitivity(shares: list[dict], key="share_landing_distance_m"):
+def _share_name(key: str) -> str:
+    return key.removeprefix("share_").removesuffix("_m").replace("_", " ")
+
+
+def figure_sensitivity(shares: list[dict], key=None, name=""):
+    """Each parameter's share of the variance of each result (every `share_*` column of the records, or the
+    ones named by `key`) as grouped bars, the value written at the end of each bar."""
+    keys = [key] if isinstance(key, str) else list(key) if key else list(
+        dict.fromkeys(k for s in shares for k in s if k.startswith("share_")))
     names = [s["parameter"] for s in shares]
-    vals = [100 * s.get(key, 0.0) for s in shares]
-    fig, ax = new_figure(figsize=(8, 0.4 * len(shares) + 2))
-    ax.barh(names, vals, color="C0")
+    height = 0.8 / max(len(keys), 1)
+    fig, ax = new_figure(figsize=(10, max(0.22 * len(shares) * max(len(keys), 1) + 0.3 * len(shares) + 1.6, 3.5)))
+    vals = np.array([[100 * s.get(k, np.nan) for k in keys] for s in shares]).reshape(len(shares), len(keys))
+    y = np.arange(len(shares))
+    for j, k in enumerate(keys):
+        bars = ax.barh(y - 0.4 + (j + 0.5) * height, np.nan_to_num(vals[:, j]), height * 0.92, color=f"C{j % 10}",
+                       label=_share_name(k), gid=k)
+        ax.bar_label(bars, labels=[f"{v:.1f} %" if np.isfinite(v) else "n/a" for v in vals[:, j]], padding=2,
+                     fontsize=7)
+    ax.set_yticks(y, names)
     ax.invert_yaxis()
-    fit(ax, np.r_[0.0, vals], None, x_low=0.0)
-    ax.set_xlabel(f"share of the variance of {key.removeprefix('share_').removesuffix('_m').replace('_', ' ')} [%]")
-    ax.set_title("sensitivity")
+    top = float(np.nanmax(vals)) if np.isfinite(vals).any() else 1.0
+    fit(ax, np.r_[0.0, top * 1.12], None, x_low=0.0, margin=0.0)
+    ax.set_xlabel("share of the variance [%]")
+    ax.set_title(titled("sensitivity: each parameter's share of the variance of each result", name), fontsize=10)
     ax.grid(alpha=0.3, axis="x")
+    if keys:
+        ax.legend(title="result", fontsize=8, title_fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                  borderaxespad=0.0)
     return fig
 
 
 def _parameter_label(p) -> str:
-    return ".".join(p[0].split(".")[-2:]) + f" [{p[1] or 'config units'}]"
+    """The parameter's last two path parts and its unit when it has one (a plain number has none)."""
+    return ".".join(p[0].split(".")[-2:]) + (f" [{p[1]}]" if p[1] else "")
 
 
 def _design_label(res, e) -> str:
@@ -125,6 +189,46 @@ def _traces(ax, res):
     ax.set_xlabel("time [s]")
     ax.set_ylabel(f"altitude [{unit}]")
     ax.grid(alpha=0.3)
+
+
+def _landing_distances(ax, res):
+    """The landing distance of each design in the order tried (what minimize_landing_distance minimizes), the
+    best in red; a failed design as a red cross on the axis."""
+    evs = res.evaluations
+    ok = [(i, e) for i, e in enumerate(evs, start=1) if e.status == "ok" and np.isfinite(e.landing_distance_m)]
+    unit, k = pick_unit([e.landing_distance_m for _, e in ok] or [0.0], "length")
+    others = [(i, e) for i, e in ok if e is not res.best]
+    if others:
+        ax.bar([i for i, _ in others], [e.landing_distance_m / k for _, e in others], 0.8, color="0.6",
+               label=f"other designs ({len(others)})")
+    if any(e is res.best for _, e in ok):
+        i = next(i for i, e in ok if e is res.best)
+        ax.bar([i], [res.best.landing_distance_m / k], 0.8, color="C3",
+               label=f"best: {_design_label(res, res.best)} "
+                     f"(landing distance {res.best.landing_distance_m / k:.4g} {unit})")
+    bad = [i for i, e in enumerate(evs, start=1) if e.status != "ok"]
+    if bad:
+        ax.scatter(bad, [0.03] * len(bad), marker="X", s=60, color="C3", transform=ax.get_xaxis_transform(),
+                   label=f"failed designs ({len(bad)}): not flown", zorder=3)
+    if ok:
+        fit(ax, np.r_[0.4, len(evs) + 0.6], np.r_[0.0, [e.landing_distance_m / k for _, e in ok]], y_low=0.0,
+            margin=0.0 if len(evs) > 1 else 0.04)
+        ax.set_ylim(0.0, ax.get_ylim()[1] * 1.2)  # room for the legend above the bars
+        handles, labels = ax.get_legend_handles_labels()
+        order = sorted(range(len(labels)), key=lambda j: labels[j].startswith("failed"))
+        ax.legend([handles[j] for j in order], [labels[j] for j in order], fontsize=8, loc="upper right")
+    else:
+        ax.text(0.5, 0.5, "no design flew", transform=ax.transAxes, ha="center", va="center")
+    if len(evs) <= 12:  # few designs: each tick says which design it is
+        ax.set_xticks(range(1, len(evs) + 1), ["\n".join(f"{v:.3g}{' ' + p[1] if p[1] else ''}"
+                                                          for p, v in zip(res.parameters, e.x)) for e in evs],
+                      fontsize=8)
+        ax.set_xlabel("design (" + ", ".join(p[0].split(".")[-1] for p in res.parameters) + "), in the order tried")
+    else:
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+        ax.set_xlabel("design, in the order tried")
+    ax.set_ylabel(f"landing distance from the pad [{unit}]")
+    ax.grid(alpha=0.3, axis="y")
 
 
 def _design_space(ax, fig, res):
@@ -160,8 +264,12 @@ def _design_space(ax, fig, res):
 
 def figure_optimization(res, name=""):
     fig, axes = new_figure(1, 2, figsize=(13, 5.2), gridspec_kw={"width_ratios": (1.25, 1)})
-    _traces(axes[0], res)
-    axes[0].set_title("(a) altitude of each design", loc="left", fontsize=10)
+    if res.objective == "minimize_landing_distance":  # the altitude traces would not show what is minimized
+        _landing_distances(axes[0], res)
+        axes[0].set_title("(a) the objective, design by design", loc="left", fontsize=10)
+    else:
+        _traces(axes[0], res)
+        axes[0].set_title("(a) altitude of each design", loc="left", fontsize=10)
     if res.evaluations:
         _design_space(axes[1], fig, res)
     axes[1].set_title("(b) designs tried", loc="left", fontsize=10)
@@ -178,10 +286,11 @@ DISPERSION_FIGURES = {"landing": figure_landing, "density": figure_density, "his
 
 
 def plot_dispersion(east, north, apogee, distance, statistics, out_dir, name, fmt="png", only=None,
-                    stem: str | None = None) -> list:
-    """Write the dispersion figures as STEM-NAME.FORMAT (the stem from the run's name unless given)."""
-    args = {"landing": (east, north, statistics, name), "density": (east, north, name),
-            "histograms": (apogee, distance, name)}
+                    stem: str | None = None, recovery_area=None) -> list:
+    """Write the dispersion figures as STEM-NAME.FORMAT (the stem from the run's name unless given); a recovery
+    area ({"radius_m": r} or {"polygon_en": [[east_m, north_m], ...]}) is drawn on the landing and density maps."""
+    args = {"landing": (east, north, statistics, name, recovery_area),
+            "density": (east, north, name, statistics, recovery_area), "histograms": (apogee, distance, name)}
     stem = stem or file_stem(name)
     written = []
     for key, make in DISPERSION_FIGURES.items():

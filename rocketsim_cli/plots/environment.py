@@ -4,34 +4,37 @@ from __future__ import annotations
 
 import numpy as np
 
-from rocketsim_cli.plots.style import density_axis, finish, fit, new_figure, pick_unit, titled
+from rocketsim_cli.plots.style import density_axis, finish, fit, height_axis, height_values, new_figure, titled
 
 
 def figure_environment(records, label=""):
-    h = np.array([r["altitude_m"] for r in records])
-    unit, k = pick_unit(h, "length")
-    h = h / k
+    """The profiles against the height above the site: over more than two decades of height (the boundary layer
+    and the upper atmosphere) the height axis is logarithmic, so the wind near the ground is resolved."""
+    h, unit, log = height_values([r["altitude_m"] for r in records])
     speed = np.array([r["wind_speed_mps"] for r in records])
     fig, axes = new_figure(1, 4, figsize=(13, 4.5), sharey=True)
-    temperature = [r["temperature_k"] for r in records]
+    temperature = np.array([r["temperature_k"] for r in records])
+    shown = np.isfinite(h)
     axes[0].plot(temperature, h)
-    fit(axes[0], temperature, h)
+    fit(axes[0], temperature[shown])
     axes[0].set_xlabel("temperature [K]")
-    rho = [r["density_kgm3"] for r in records]
+    rho = np.array([r["density_kgm3"] for r in records])
     axes[1].plot(rho, h)
-    density_axis(axes[1], rho)
+    density_axis(axes[1], rho[shown])
     axes[1].set_xlabel("density [kg/m³]")
     axes[2].plot(speed, h)
-    fit(axes[2], speed, x_low=0.0)
+    fit(axes[2], speed[shown], x_low=0.0)
     axes[2].set_xlabel("wind speed [m/s]")
     frm = np.array([r["wind_from_deg"] for r in records])
     axes[3].plot(np.where(speed > 1e-6, frm, np.nan), h, ".", ms=2)
     axes[3].set_xlabel("wind from [deg]")
     axes[3].set_xlim(0, 360)
     axes[3].set_xticks(range(0, 361, 90))
-    axes[0].set_ylabel(f"height above site [{unit}]")
+    height_axis(axes[0], h, "height above site", log, unit)
     for ax in axes:
         ax.grid(alpha=0.3)
+        if log:
+            ax.grid(alpha=0.12, which="minor", axis="y")
     fig.suptitle(titled("environment", label))
     return fig
 

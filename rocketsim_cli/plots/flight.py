@@ -6,14 +6,15 @@ import textwrap
 
 import numpy as np
 
-from rocketsim_cli.plots.style import (density_axis, file_stem, finish, fit, fit_equal, new_figure, pick_unit,
-                                      titled)
+from rocketsim_cli.constants import G0_MPS2 as G0
+from rocketsim_cli.plots.style import (density_axis, file_stem, finish, fit, fit_equal, height_axis, height_values,
+                                      new_figure, pick_unit, titled)
 
-G0 = 9.80665
 EVENT_KINDS_SHOWN = ("liftoff", "rail_exit", "burnout", "ignition", "apogee", "deployment", "drop_body",
                      "drop_connector", "drop_boosters", "landing")
 EVENT_KINDS_MARKED = ("burnout", "ignition", "apogee", "deployment", "drop_body", "drop_connector", "drop_boosters")
 CD_Q_SHARE = 0.02  # the CD axis is fitted to the samples above this share of the ascent's peak dynamic pressure
+WHOLE_FLIGHT_PANELS = (0, 5)  # altitude and flight path angle to landing; the others over the ascent only
 MERGE_SHARE = 0.03  # 3-D event markers closer than this share of the box are one marker
 
 
@@ -46,10 +47,28 @@ def _event_label(n, names, t0, t1):
     return textwrap.fill(f"{n}  {' / '.join(names)} ({when})", 44, subsequent_indent="    ")
 
 
+EVENT_WORDS = {"burnout": "burnout", "ignition": "ignition", "apogee": "apogee", "deployment": "deployment",
+               "drop_body": "stage drop", "drop_connector": "stage drop", "drop_boosters": "booster drop"}
+EVENT_LINE = {"color": "0.6", "lw": 0.7, "ls": ":"}
+
+
 def _mark_events(ax, result, t_max=np.inf):
     for e in result.events:
         if e.kind in EVENT_KINDS_MARKED and e.time_s <= t_max:
-            ax.axvline(e.time_s, color="0.7", lw=0.6, ls=":", gid="event")
+            ax.axvline(e.time_s, gid="event", **EVENT_LINE)
+
+
+def _event_key(ax, result, **legend):
+    """A legend saying what the dotted lines are: the kinds of event marked in this flight, in flight order."""
+    from matplotlib.lines import Line2D
+
+    marked = sorted((e for e in result.events if e.kind in EVENT_KINDS_MARKED), key=lambda e: e.time_s)
+    kinds = list(dict.fromkeys(EVENT_WORDS[e.kind] for e in marked))
+    if not kinds:
+        return None
+    text = textwrap.fill("dotted lines: events (" + ", ".join(kinds) + ")", 40, subsequent_indent="  ")
+    handle = Line2D([], [], **{**EVENT_LINE, "lw": 1.2, "color": "0.4"})
+    return ax.legend([handle], [text], fontsize=8, framealpha=0.9, **legend)
 
 
 def _cube(ax, pts):
@@ -146,7 +165,7 @@ def _cd_panel(ax, t, cd, significant):
     ax.plot(t, np.where(significant, np.nan, cd), lw=0.8, color="0.6", label=f"q < {share} of max q", gid="context")
     ax.plot(t, np.where(significant, cd, np.nan), lw=1.2, color="C0", label="CD")
     fit(ax, t, cd[significant] if significant.any() else cd)
-    ax.set_title(f"axis fitted to q ≥ {share} of max q (grey: below)", loc="right", fontsize=8, color="0.35")
+    ax.set_title(f"axis fitted to q ≥ {share} of max q (grey)", loc="right", fontsize=8, color="0.35")
 
 
 def figure_flight_data(result):
@@ -173,6 +192,7 @@ def figure_flight_data(result):
         (t[up], s["dynamic_pressure"][up] / q_k, f"dynamic pressure [{q_unit}]"),
     ]
     for n, (ax, (x, y, ylabel)) in enumerate(zip(axes.flat, panels)):
+        whole = n in WHOLE_FLIGHT_PANELS
         if n == 6:
             _cd_panel(ax, x, y, q_sig)
             fit(ax, t[up])
@@ -183,7 +203,12 @@ def figure_flight_data(result):
         ax.set_xlabel("time [s]")
         ax.set_ylabel(ylabel)
         ax.set_title(f"({'abcdefgh'[n]})", loc="left", fontsize=10)
+        scope = "whole flight, to landing" if whole else "ascent, to just past apogee"
+        note = ax.get_title(loc="right")
+        ax.set_title(f"{scope}; {note}" if note else scope, loc="right", fontsize=8,
+                     color="C0" if whole else "0.35")
         ax.grid(alpha=0.3)
+    _event_key(axes.flat[0], result, loc="best")
     fig.suptitle(titled("flight data", result.name))
     return fig
 
@@ -225,39 +250,65 @@ def figure_properties(result):
 
 
 def figure_environment(result):
-    """The air the rocket flew through: density and wind against altitude (Figs. 5.9-5.12 along the path)."""
+    """The air the rocket flew through: density and wind against altitude (Figs. 5.9-5.12 along the path), the
+    altitude axis logarithmic over more than two decades so that the wind near the ground is resolved."""
     s = result.series
     order = np.argsort(s["altitude"])
-    unit, k = pick_unit(s["altitude"], "length")
-    z = s["altitude"][order] / k
+    z, unit, log = height_values(s["altitude"][order])
+    shown = np.isfinite(z)
     fig, axes = new_figure(1, 3, figsize=(11, 4.5), sharey=True)
     rho = s["air_density"][order]
     axes[0].plot(rho, z)
-    density_axis(axes[0], rho)
+    density_axis(axes[0], rho[shown])
     axes[0].set_xlabel("air density [kg/m³]")
     speed = np.hypot(s["wind_east"], s["wind_north"])[order]
     axes[1].plot(speed, z)
-    fit(axes[1], speed, x_low=0.0)
+    fit(axes[1], speed[shown], x_low=0.0)
     axes[1].set_xlabel("wind speed [m/s]")
     frm = (np.degrees(np.arctan2(-s["wind_east"], -s["wind_north"])) % 360)[order]
     axes[2].plot(np.where(speed > 1e-6, frm, np.nan), z, ".", ms=2)
     axes[2].set_xlabel("wind from [deg]")
     axes[2].set_xlim(0, 360)
     axes[2].set_xticks(range(0, 361, 90))
-    fit(axes[0], None, z)
-    axes[0].set_ylabel(f"altitude [{unit}]")
+    height_axis(axes[0], z, "altitude", log, unit)
     for ax in axes:
         ax.grid(alpha=0.3)
+        if log:
+            ax.grid(alpha=0.12, which="minor", axis="y")
     fig.suptitle(titled("environment along the flight", result.name))
     return fig
 
 
 def figure_compare(results):
-    """Several flights' profiles on one figure (the stability series of Figs. 6.10 and 6.12)."""
-    fig, ax = new_figure(figsize=(9, 5.5))
-    _profiles(ax, results)
-    ax.set_title("trajectory profiles")
-    ax.legend(fontsize=8, loc="best")
+    """Several flights on one figure (the stability series of Figs. 6.10 and 6.12): (a) altitude against time,
+    (b) the ground tracks, east against north to scale, each flight's landing point crossed. Both panels have
+    one meaning for every flight (a profile along each flight's own landing direction would not)."""
+    fig, (ax_z, ax_g) = new_figure(1, 2, figsize=(13, 5.8), gridspec_kw={"width_ratios": (1.35, 1)})
+    z_unit, z_k = pick_unit(np.concatenate([r.series["altitude"] for r in results]), "length")
+    en = np.concatenate([np.r_[r.series["east"], r.series["north"]] for r in results])
+    g_unit, g_k = pick_unit(en, "length")
+    for n, r in enumerate(results):
+        s, color = r.series, f"C{n % 10}"
+        ax_z.plot(s["time"], s["altitude"] / z_k, lw=1.4, color=color, label=r.name)
+        ax_g.plot(s["east"] / g_k, s["north"] / g_k, lw=1.4, color=color, label="_" + r.name)
+        ax_g.plot([s["east"][-1] / g_k], [s["north"][-1] / g_k], "x", ms=8, mew=1.6, color=color, label="_landing")
+    ax_g.plot([], [], "x", ms=8, mew=1.6, color="0.3", label="landing points")
+    ax_g.plot([0], [0], "k^", label="launch site")
+    fit(ax_z, np.concatenate([r.series["time"] for r in results]),
+        np.concatenate([r.series["altitude"] for r in results]) / z_k, x_low=0.0, y_low=0.0)
+    fit_equal(ax_g, np.concatenate([r.series["east"] for r in results] + [[0.0]]) / g_k,
+              np.concatenate([r.series["north"] for r in results] + [[0.0]]) / g_k)
+    ax_z.set_xlabel("time [s]")
+    ax_z.set_ylabel(f"altitude [{z_unit}]")
+    ax_z.set_title("(a) climb and descent", loc="left", fontsize=10)
+    ax_z.legend(fontsize=8, loc="best")
+    ax_g.set_xlabel(f"east [{g_unit}]")
+    ax_g.set_ylabel(f"north [{g_unit}]")
+    ax_g.set_title("(b) ground tracks, to scale", loc="left", fontsize=10)
+    ax_g.legend(fontsize=8, loc="best")
+    for ax in (ax_z, ax_g):
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"{len(results)} flights compared")
     return fig
 
 

@@ -94,6 +94,63 @@ def density_axis(ax, rho, axis: str = "x"):
         set_lim(*span(v))
 
 
+HEIGHT_FLOOR_M = 0.5  # the bottom of a logarithmic height axis: below it the wind profile means little
+LOG_HEIGHT_DECADES = 2.0  # heights spanning more than this many decades get a logarithmic axis
+
+
+def metres(value, _pos=None) -> str:
+    """A length in metres as `0.5 m`, `300 m`, `3 km`: the tick labels of a logarithmic height axis."""
+    return f"{value / 1000:g} km" if abs(value) >= 1000 else f"{value:g} m"
+
+
+def height_values(heights):
+    """(values to draw, unit, log) for heights above the ground in metres. Over more than two decades (the
+    boundary layer and the upper air) the axis is logarithmic in metres, the heights below its bottom (the
+    ground itself) left out as NaN; otherwise linear in the length unit that fits, the values in that unit."""
+    h = np.asarray(heights, dtype=float)
+    pos = finite(h)
+    pos = pos[pos > 0]
+    if pos.size:
+        bottom = max(float(pos.min()), HEIGHT_FLOOR_M)
+        if pos.max() > bottom and np.log10(pos.max() / bottom) > LOG_HEIGHT_DECADES:
+            return np.where(h >= bottom, h, np.nan), "m", True
+    unit, k = pick_unit(h, "length")
+    return h / k, unit, False
+
+
+def height_axis(ax, values, label: str, log: bool, unit: str):
+    """The y axis of heights drawn as `height_values` returned them: on a log axis ticks at 1, 2, 5 (or 1, 3) per
+    decade labelled in m and km, the label saying the scale; on a linear one the unit in the label. Limits fitted."""
+    if not log:
+        fit(ax, None, values)
+        ax.set_ylabel(f"{label} [{unit}]")
+        return
+    v = finite(values)
+    v = v[v > 0]
+    lo, hi = float(v.min()), float(v.max())
+    decades = np.log10(hi / lo)
+    ax.set_yscale("log")
+    subs = (1.0, 2.0, 5.0) if decades <= 3.5 else (1.0, 3.0) if decades <= 6 else (1.0,)
+    ax.yaxis.set_major_locator(ticker.LogLocator(subs=subs, numticks=30))
+    ax.yaxis.set_major_formatter(ticker.FuncFormatter(metres))
+    ax.yaxis.set_minor_locator(ticker.LogLocator(subs="auto", numticks=30))
+    ax.yaxis.set_minor_formatter(ticker.NullFormatter())
+    pad = (hi / lo) ** 0.03
+    ax.set_ylim(lo / pad, hi * pad)
+    ax.set_ylabel(f"{label} (log scale)")
+
+
+def power_unit(peak: float, unit: str, low: int = -2, high: int = 3) -> tuple[str, float]:
+    """(`unit` or `10⁻⁵ unit`, scale) so that values up to `peak` read between 1 and 1000 without an offset."""
+    if not np.isfinite(peak) or peak <= 0:
+        return unit, 1.0
+    p = int(np.floor(np.log10(peak)))
+    if low <= p <= high:
+        return unit, 1.0
+    sup = str(p).translate(str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹"))
+    return (f"10{sup}/{unit[2:]}" if unit.startswith("1/") else f"10{sup} {unit}"), 10.0**p
+
+
 def titled(what: str, name: str = "") -> str:
     """`what: name`, or the name alone when it already says what the figure is."""
     if not name:
@@ -123,6 +180,29 @@ def _titles(fig) -> str:
     return " ".join(texts)
 
 
+def layout_rect(fig):
+    """The rectangle `prepare` lays the axes out in: the whole figure but the footer."""
+    return (0, FOOTER_PT / 72 / fig.get_figheight(), 1, 1)
+
+
+def shrink_to_box(fig, ax, rounds: int = 4, min_size=(5.0, 3.6)):
+    """Trim the figure to an equal-aspect axes: after the layout, the width (or height) the axes' box leaves
+    empty in its slot is cut from the figure, so no blank band sits beside the box or its colour bar. The figure
+    keeps `min_size` inches for its title and legend; a box still narrower than its slot then sits against the
+    colour bar (the blank on the far side)."""
+    ax.set_anchor("E")
+    for _ in range(rounds):
+        fig.tight_layout(rect=layout_rect(fig))
+        ax.apply_aspect()
+        full, box = ax.get_position(original=True), ax.get_position(original=False)
+        w, h = fig.get_size_inches()
+        dw, dh = (full.width - box.width) * w, (full.height - box.height) * h
+        size = (max(w - dw, min_size[0]), max(h - dh, min_size[1]))
+        if abs(size[0] - w) < 0.02 and abs(size[1] - h) < 0.02:
+            break
+        fig.set_size_inches(*size)
+
+
 def prepare(fig, label: str = ""):
     """The corner note (the label only when no title shows it), plain ticks and the layout, the footer kept free."""
     note = "" if label and label in _titles(fig) else label
@@ -130,7 +210,7 @@ def prepare(fig, label: str = ""):
              color="0.4")
     plain_ticks(fig)
     if all(ax.get_subplotspec() is not None for ax in fig.axes):  # a figure laid out by hand keeps its layout
-        fig.tight_layout(rect=(0, FOOTER_PT / 72 / fig.get_figheight(), 1, 1))
+        fig.tight_layout(rect=layout_rect(fig))
     return fig
 
 

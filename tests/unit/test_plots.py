@@ -222,6 +222,25 @@ def test_flight_data_panel_has_the_eight_quantities_of_fig_6_4(drawn):
 
 
 @pytest.mark.parametrize("flight", ["dual", "sounding"])
+def test_flight_data_says_which_panels_show_the_whole_flight_and_what_the_dotted_lines_are(flight, drawn):
+    r, fig, renderer = drawn(flight, "flight_data")
+    landing = r.events[-1].time_s
+    for ax in fig.axes:
+        scope = ax.get_title(loc="right")
+        whole = ax.get_xlim()[1] >= 0.9 * landing
+        assert scope.startswith("whole flight" if whole else "ascent"), (ax.get_ylabel(), scope)
+    assert [ax.get_title(loc="right").startswith("whole") for ax in fig.axes] == [n in (0, 5) for n in range(8)]
+    keys = [t.get_text() for ax in fig.axes if ax.get_legend() for t in ax.get_legend().get_texts()]
+    key = next(k for k in keys if "dotted" in k)
+    for kind in ("burnout", "apogee", "deployment"):
+        assert kind in key
+    assert not any(ax.get_legend() and _overlapping([ax.get_legend().get_texts()[0], ax.title, ax._right_title,
+                                                       ax._left_title], renderer) for ax in fig.axes)
+    dotted = [ln for ax in fig.axes for ln in ax.get_lines() if ln.get_gid() == "event"]
+    assert dotted and all(ln.get_linestyle() == ":" for ln in dotted)
+
+
+@pytest.mark.parametrize("flight", ["dual", "sounding"])
 def test_titles_do_not_repeat_the_axis_labels_or_the_figure_title(flight, drawn):
     for fig in [drawn(flight, name)[1] for name in pf.FLIGHT_FIGURES]:
         sup = fig.get_suptitle()
@@ -310,26 +329,86 @@ def test_profile_axis_limits_contain_the_apogee(result):
     assert ax.get_legend() is not None
 
 
-def test_compare_overlays_one_line_per_flight(result, sounding):
+def test_compare_has_altitude_against_time_and_the_ground_tracks_to_scale(result, sounding):
     fig = pf.figure_compare([result, sounding])
+    renderer = _finished(fig, "comparison")
+    profile, track = _plot_axes(fig)
+    assert profile.get_xlabel() == "time [s]" and profile.get_ylabel() == "altitude [km]"
+    flights = [ln for ln in profile.get_lines() if not ln.get_label().startswith("_")]
+    assert [ln.get_label() for ln in flights] == [result.name, sounding.name]
+    assert np.allclose(flights[1].get_xdata(), sounding.series["time"])
+    _assert_panel_shows_its_data(profile)
+    # the ground track: east against north, equal scale, every flight's whole track
+    assert track.get_xlabel() == "east [km]" and track.get_ylabel() == "north [km]"
+    assert track.get_aspect() == 1.0
+    for r in (result, sounding):
+        assert any(len(ln.get_xdata()) == len(r.series["east"]) and np.allclose(ln.get_xdata(), r.series["east"] / 1e3)
+                   and np.allclose(ln.get_ydata(), r.series["north"] / 1e3) for ln in track.get_lines())
+    _assert_panel_shows_its_data(track)
+    _assert_readable(fig, renderer)
+
+
+def _profile_records(heights):
+    """An atmosphere with a logarithmic wind profile (z0 = 1 cm) below 600 m and a constant wind above."""
+    def wind(z):
+        return 4.7 * np.log(max(min(z, 600.0), 0.011) / 0.01) / np.log(600.0 / 0.01)
+
+    return [{"altitude_m": z, "temperature_k": 288.15 - 0.0065 * min(z, 11000), "density_kgm3":
+             1.225 * np.exp(-z / 8500), "wind_speed_mps": wind(z), "wind_from_deg": 270.0} for z in heights]
+
+
+@pytest.mark.parametrize("heights, density_scale, height_scale, unit", [
+    (np.linspace(0.0, 1000.0, 200), "linear", "log", None),  # 5 m to 1 km: more than two decades
+    (np.linspace(0.0, 80000.0, 200), "log", "log", None),
+    (np.linspace(100.0, 5000.0, 200), "linear", "linear", "km"),  # under two decades: linear, in km
+    (np.linspace(20.0, 1500.0, 200), "linear", "linear", "m"),
+])
+def test_environment_axes_are_log_where_the_range_is_wide(heights, density_scale, height_scale, unit):
+    fig = figure_environment(_profile_records(heights), "site")
+    renderer = _finished(fig)
+    assert fig.axes[1].get_xscale() == density_scale
+    _assert_readable(fig, renderer)
     ax = fig.axes[0]
-    assert len(ax.get_lines()) == 3  # two flights and the launch site marker
-    assert ax.get_ylabel() == "altitude [km]"
-    _assert_panel_shows_its_data(ax)
+    assert ax.get_yscale() == height_scale
+    for a in fig.axes[:3]:
+        _assert_fits(_data(a)[1], a.get_ylim(), "height", log=height_scale == "log")
+    if height_scale == "log":  # the unit on every tick, none in the label
+        ticks = [t.get_text() for t in ax.get_yticklabels() if _inside(ax, ax.yaxis, t)]
+        assert len(ticks) >= 3 and all(re.fullmatch(r"[\d.]+ (m|km)", t) for t in ticks), ticks
+        assert "[" not in ax.get_ylabel()
+    else:
+        assert ax.get_ylabel().endswith(f"[{unit}]")
 
 
-def test_environment_density_axis_is_plain_for_a_narrow_range_and_log_for_a_wide_one():
-    for top, scale in ((1000.0, "linear"), (80000.0, "log")):
-        h = np.linspace(0.0, top, 200)
-        records = [{"altitude_m": z, "temperature_k": 288.15 - 0.0065 * min(z, 11000), "density_kgm3":
-                    1.225 * np.exp(-z / 8500), "wind_speed_mps": 5.0, "wind_from_deg": 270.0} for z in h]
-        fig = figure_environment(records, "site")
-        renderer = _finished(fig)
-        assert fig.axes[1].get_xscale() == scale
-        _assert_readable(fig, renderer)
-        for ax in fig.axes[:3]:
-            _assert_fits(_data(ax)[1], ax.get_ylim(), "height")
-        assert fig.axes[0].get_ylabel().endswith("[km]" if top > 2000 else "[m]")
+def _share_of_axes_height(ax, low, high):
+    """The share of the axes' height between two heights (in the axis' data units)."""
+    y = ax.transData.transform([[0.0, low], [0.0, high]])[:, 1]
+    return (y[1] - y[0]) / ax.get_window_extent().height
+
+
+def test_environment_resolves_the_wind_near_the_ground_under_an_80_km_profile():
+    """The heights `rocketsim environment --plot` asks for: 0 and 0.5 m to 80 km. The boundary layer (below
+    600 m here) takes a good part of the axis and its wind shear shows as many distinct points."""
+    heights = np.unique(np.r_[np.geomspace(0.5, 80000.0, 300), 0.0])
+    fig = figure_environment(_profile_records(heights), "site")
+    _finished(fig)
+    wind = fig.axes[2]
+    assert wind.get_yscale() == "log"
+    assert _share_of_axes_height(wind, 0.5, 600.0) > 0.4
+    assert _share_of_axes_height(wind, 0.5, 10.0) > 0.15  # the lowest 10 m alone: not squashed into a pixel
+    x, y = _data(wind)
+    low = y < 600.0
+    assert np.ptp(x[low]) > 2.0 and low.sum() > 50
+    first = fig.axes[0]  # the shared height axis is labelled on the left
+    ticks = [t.get_text() for t in first.get_yticklabels() if _inside(first, first.yaxis, t)]
+    assert "1 m" in ticks and "10 km" in ticks
+
+
+def test_flight_environment_resolves_the_wind_near_the_ground(drawn):
+    sounding, fig, _ = drawn("sounding", "environment")
+    wind = next(ax for ax in fig.axes if ax.get_xlabel().startswith("wind speed"))
+    assert sounding.summary["apogee_m"] > 50000 and wind.get_yscale() == "log"
+    assert _share_of_axes_height(wind, 1.0, 1000.0) > 0.4
 
 
 @pytest.mark.parametrize("peak, unit", [(14.0, "N"), (2125.0, "kN")])
@@ -410,6 +489,166 @@ def test_sensitivity_bars_fit():
     _assert_readable(fig, renderer)
 
 
+@pytest.fixture(scope="module")
+def near_landings():
+    """Landings a few hundred metres from the pad: the maps in metres."""
+    from rocketsim_cli.dispersion.stats import landing_statistics
+
+    rng = np.random.default_rng(3)
+    e, n = rng.normal(320, 110, 200), rng.normal(20, 60, 200)
+    st = {"landing": landing_statistics(e, n),
+          "outside_recovery_area": float(np.mean(np.hypot(e, n) > 400.0))}
+    return e, n, st
+
+
+def _recovery_line(ax):
+    lines = [ln for ln in ax.get_lines() if ln.get_gid() == "recovery_area"]
+    assert len(lines) <= 1
+    return lines[0] if lines else None
+
+
+def _legend_texts(ax):
+    return [t.get_text() for t in ax.get_legend().get_texts()]
+
+
+def test_landing_map_draws_the_recovery_circle_with_p_outside(near_landings):
+    e, n, st = near_landings
+    fig = pd.figure_landing(e, n, st, recovery_area={"radius_m": 400.0})
+    renderer = _finished(fig)
+    ax = fig.axes[0]
+    line = _recovery_line(ax)
+    assert line is not None and ax.get_xlabel() == "east [m]"
+    x, y = np.asarray(line.get_xdata()), np.asarray(line.get_ydata())
+    assert np.allclose(np.hypot(x, y), 400.0) and np.ptp(x) > 790 and np.ptp(y) > 790  # the whole circle
+    label = line.get_label()
+    assert "400 m" in label and f"P(outside) {100 * st['outside_recovery_area']:.1f} %" in label
+    assert label in _legend_texts(ax)
+    _assert_panel_shows_its_data(ax)  # the circle within the limits too
+    _assert_readable(fig, renderer)
+
+
+def test_landing_map_draws_a_recovery_polygon_closed(near_landings):
+    e, n, st = near_landings
+    poly = [[-100.0, -200.0], [700.0, -200.0], [700.0, 250.0], [-100.0, 250.0]]
+    ax = pd.figure_landing(e, n, st, recovery_area={"polygon_en": poly}).axes[0]
+    line = _recovery_line(ax)
+    xy = np.column_stack([line.get_xdata(), line.get_ydata()])
+    assert np.allclose(xy[:-1], poly) and np.allclose(xy[-1], poly[0])
+    assert "P(outside)" in line.get_label()
+
+
+def test_landing_map_without_a_recovery_area_draws_none_and_no_p_without_statistics(near_landings):
+    e, n, st = near_landings
+    assert _recovery_line(pd.figure_landing(e, n, st).axes[0]) is None
+    line = _recovery_line(pd.figure_landing(e, n, {"landing": st["landing"]}, recovery_area={"radius_m": 400}).axes[0])
+    assert line is not None and "P(outside)" not in line.get_label()
+
+
+def test_plot_dispersion_passes_the_recovery_area_on(near_landings, tmp_path, monkeypatch):
+    e, n, st = near_landings
+    figs = []
+    monkeypatch.setattr(pd, "finish", lambda fig, path, label="": figs.append(fig))
+    pd.plot_dispersion(e, n, e * 0 + 300.0, np.hypot(e, n), st, tmp_path, "t", recovery_area={"radius_m": 400.0})
+    landing, density, _ = figs
+    assert _recovery_line(landing.axes[0]) is not None and _recovery_line(_plot_axes(density)[0]) is not None
+
+
+@pytest.mark.parametrize("scale", ["m", "km"])
+def test_ellipse_legend_is_in_the_axes_unit(scale, near_landings, landings):
+    e, n, st = near_landings if scale == "m" else landings[:3]
+    ax = pd.figure_landing(e, n, st).axes[0]
+    unit = ax.get_xlabel().split("[")[1].rstrip("]")
+    assert unit == scale
+    ellipses = [t for t in _legend_texts(ax) if "ellipse" in t]
+    assert len(ellipses) == 3
+    for text, el in zip(ellipses, st["landing"]["ellipses"]):
+        value = float(re.fullmatch(rf"\d+ % ellipse, ([\d.]+) {unit} major axis", text).group(1))
+        assert value == pytest.approx(2 * el["semi_major_m"] / (1000.0 if unit == "km" else 1.0), rel=5e-3)
+
+
+@pytest.mark.parametrize("which", ["near", "far"])
+def test_density_colour_bar_is_per_square_of_the_axes_unit_and_the_figure_has_no_blank_margin(which, near_landings,
+                                                                                               landings):
+    from rocketsim_cli.dispersion.stats import landing_density
+
+    e, n = (near_landings if which == "near" else landings)[:2]
+    fig = pd.figure_density(e, n)
+    renderer = _finished(fig)
+    ax = _plot_axes(fig)[0]
+    cbar = next(a for a in fig.axes if a.get_label() == "<colorbar>")
+    unit = ax.get_xlabel().split("[")[1].rstrip("]")
+    label = cbar.get_ylabel()
+    m = re.fullmatch(rf"probability density \[(10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)?(1)?/{unit}²\]", label)
+    assert m, label
+    # the colour bar's values are the density per square of the axes' unit
+    ge, gn, dens = landing_density(e, n)
+    k = 1000.0 if unit == "km" else 1.0
+    digits = str.maketrans("⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "-0123456789")
+    power = 10.0 ** int(m.group(1)[2:].translate(digits)) if m.group(1) else 1.0
+    assert max(cbar.get_ylim()) * power == pytest.approx(dens.max() * k**2, rel=0.2)
+    # no blank band: the axes' box fills its slot, the colour bar sits next to it, the figure ends after it
+    ax.apply_aspect()
+    full, box = ax.get_position(original=True), ax.get_position(original=False)
+    w, h = fig.get_size_inches()
+    assert (full.width - box.width) * w < 0.1 and (full.height - box.height) * h < 0.1
+    gap = (cbar.get_position().x0 - box.x1) * w
+    assert 0 < gap < 0.5
+    right = cbar.get_tightbbox(renderer).x1 / fig.dpi
+    assert w - right < 0.4
+    _assert_readable(fig, renderer)
+
+
+@pytest.mark.parametrize("tallest", ["left", "right", "middle"])
+def test_histogram_legends_cover_no_bar(tallest):
+    rng = np.random.default_rng(4)
+    base = rng.uniform(300.0, 350.0, 200)
+    peak = {"left": 300.5, "right": 349.5, "middle": 325.0}[tallest]
+    apogee = np.r_[base, np.full(120, peak)]
+    fig = pd.figure_histograms(apogee, np.r_[base, np.full(120, peak)] + 100.0)
+    renderer = _finished(fig)
+    for ax in fig.axes:
+        legend = ax.get_legend().get_window_extent(renderer)
+        bars = [p.get_window_extent(renderer) for p in ax.patches if isinstance(p, Rectangle) and p.get_height() > 0
+                and p.get_data_transform() is ax.transData]
+        assert bars and not [b for b in bars if legend.overlaps(b)], tallest
+        assert legend.y0 >= ax.get_window_extent(renderer).y1 - 1  # above the plotting area
+        assert not _overlapping([fig._suptitle, *ax.get_legend().get_texts()], renderer)
+
+
+def test_sensitivity_shows_every_share_column_as_grouped_bars_with_values():
+    shares = [{"parameter": "environment.wind.speed", "share_landing_east_m": 0.95, "share_landing_north_m": 0.01,
+               "share_landing_distance_m": 0.97},
+              {"parameter": "environment.wind.from_direction", "share_landing_east_m": 0.0,
+               "share_landing_north_m": 0.87, "share_landing_distance_m": 0.001},
+              {"parameter": "rocket.drag.scale", "share_landing_east_m": 0.013, "share_landing_north_m": 0.0,
+               "share_landing_distance_m": 0.012}]
+    fig = pd.figure_sensitivity(shares)
+    renderer = _finished(fig)
+    ax = fig.axes[0]
+    keys = ["share_landing_east_m", "share_landing_north_m", "share_landing_distance_m"]
+    for key in keys:
+        bars = [p for p in ax.patches if p.get_gid() == key]
+        assert [round(b.get_width(), 6) for b in bars] == [round(100 * s[key], 6) for s in shares], key
+    texts = {t.get_text() for t in ax.texts}
+    assert {"87.0 %", "95.0 %", "97.0 %", "0.0 %", "1.3 %"} <= texts  # each value written on its bar
+    assert _legend_texts(ax) == ["landing east", "landing north", "landing distance"]
+    assert [t.get_text() for t in ax.get_yticklabels()] == [s["parameter"] for s in shares]
+    assert "variance" in ax.get_title() and "sensitivity" in ax.get_title()
+    # the bars of one parameter sit together, apart from the next parameter's
+    centres = {key: [p.get_y() + p.get_height() / 2 for p in ax.patches if p.get_gid() == key] for key in keys}
+    for i in range(len(shares)):
+        group = [centres[k][i] for k in keys]
+        assert np.ptp(group) < 0.9 and all(abs(c - i) < 0.45 for c in group)
+    _assert_panel_shows_its_data(ax)
+    _assert_readable(fig, renderer)
+    assert not _overlapping(list(ax.texts), renderer)
+
+
+def test_sensitivity_of_one_column_still_works():
+    fig = pd.figure_sensitivity([{"parameter": "a", "share_landing_distance_m": 0.7}], key="share_landing_distance_m")
+    assert [p.get_width() for p in fig.axes[0].patches if p.get_gid()] == [pytest.approx(70.0)]
+
+
 def _optimization(parameters):
     t = np.linspace(0.0, 100.0, 50)
     evs = []
@@ -445,6 +684,38 @@ def test_optimization_shows_failed_designs_and_marks_the_best(parameters):
     else:
         assert space.get_ylabel() == "apogee [km]"
         _assert_fits(marks["flown (3)"].get_offsets()[:, 1], space.get_ylim(), "apogee")
+    _assert_readable(fig, renderer)
+
+
+def test_optimization_axis_labels_leave_out_an_unknown_unit():
+    res = _optimization(2)
+    res.parameters[1] = ("rocket.drag.scale", "", 0.9, 1.1)
+    fig = pd.figure_optimization(res, "test")
+    labels = [ax.get_xlabel() for ax in fig.axes] + [ax.get_ylabel() for ax in fig.axes]
+    assert "drag.scale" in labels and "body.length [m]" in labels
+    assert not any("config units" in lab or "[]" in lab for lab in labels)
+
+
+@pytest.mark.parametrize("parameters", [1, 2])
+def test_optimization_for_landing_distance_shows_each_designs_landing_distance(parameters):
+    res = _optimization(parameters)
+    for e, d in zip(res.evaluations, (40.0, 12.0, 25.0)):
+        e.landing_distance_m, e.objective = d, d
+    res.best, res.objective = res.evaluations[1], "minimize_landing_distance"
+    fig = pd.figure_optimization(res, "test")
+    renderer = _finished(fig, "test")
+    first, space = _plot_axes(fig)
+    assert first.get_ylabel().startswith("landing distance") and first.get_ylabel().endswith("[m]")
+    assert "altitude" not in first.get_ylabel()
+    bars = [p for p in first.patches if isinstance(p, Rectangle)]
+    assert sorted(round(b.get_height(), 6) for b in bars) == [12.0, 25.0, 40.0]
+    best = next(b for b in bars if round(b.get_height(), 6) == 12.0)
+    assert all(b.get_facecolor() != best.get_facecolor() for b in bars if b is not best)
+    legend = " | ".join(_legend_texts(first))
+    assert "best: length 2 m" in legend and "landing distance 12 m" in legend and "failed designs (1)" in legend
+    _assert_panel_shows_its_data(first)
+    if parameters == 1:
+        assert space.get_ylabel() == "landing distance [m]"
     _assert_readable(fig, renderer)
 
 
