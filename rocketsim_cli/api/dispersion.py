@@ -76,7 +76,14 @@ class Dispersion:
         r = self.result
         return plot_dispersion(r.column("landing_east_m"), r.column("landing_north_m"), r.column("apogee_m"),
                                r.column("landing_distance_m"), r.statistics, Path(out_dir), r.name, fmt, only,
-                               stem=self.stem)
+                               stem=self.stem, recovery_area=self.recovery_area)
+
+    @property
+    def recovery_area(self) -> dict | None:
+        """The recovery area in east/north metres ({"radius_m"} or {"polygon_en"}), if the config gives one."""
+        from rocketsim_cli.dispersion.batch import recovery_area_en
+
+        return recovery_area_en(self.case.config.dispersion, self.site)
 
     def sample_flights(self, count: int):
         """Full flights of the first ``count`` samples that flew (flown again with the same draws)."""
@@ -88,7 +95,8 @@ class Dispersion:
         from rocketsim_cli.io.dispersion_files import write_dispersion_hdf5
 
         cp = str(self.case.path) if self.case.path else None
-        write_dispersion_hdf5(self.result, Path(path), self.case.config_text(), self.site, trajectories, cp)
+        write_dispersion_hdf5(self.result, Path(path), self.case.config_text(), self.site, trajectories, cp,
+                              self.recovery_area)
         return Path(path)
 
     def write_csv(self, path) -> Path:

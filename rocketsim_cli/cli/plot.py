@@ -58,7 +58,7 @@ def make_plots(paths: list[Path], out: Path, fmt: str, only: list[str] | None) -
             if not only or set(only) & set(DISPERSION_FIGURES):
                 stem = _stem(p) if stems.count(_stem(p)) == 1 else f"{p.parent.name}-{_stem(p)}"
                 written += plot_dispersion(d["east"], d["north"], d["apogee"], d["distance"], d["statistics"], out,
-                                           d["name"], fmt, only, stem=stem)
+                                           d["name"], fmt, only, stem=stem, recovery_area=d["recovery_area"])
         else:
             fail(f"{p}: not a rocketsim result file (HDF5 with /flight or /dispersion)")
     if len(flights) > 1 and (not only or "compare" in only):

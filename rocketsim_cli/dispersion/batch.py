@@ -165,19 +165,32 @@ def statistics_of(result: DispersionResult, spec, site: dict | None = None) -> d
     e, n = result.column("landing_east_m"), result.column("landing_north_m")
     out = {"landing": stats.landing_statistics(e, n), "summary": stats.summary_stats(result.values, FIELDS),
            "failures": len(result.failures)}
-    area = getattr(spec, "recovery_area", None)
+    area = recovery_area_en(spec, site)
     if area is not None and np.isfinite(e).any():
         ok = np.isfinite(e)
-        poly = area.polygon
-        if area.polygon_latlon is not None and site is not None:
-            from rocketsim_cli.environment.earth import geodetic_to_enu
-
-            lat, lon = (np.array(c, float) for c in zip(*area.polygon_latlon))
-            pe, pn, _ = geodetic_to_enu(lat, lon, np.full(len(lat), site["altitude_m"]), site["latitude_deg"],
-                                        site["longitude_deg"], site["altitude_m"])
-            poly = np.column_stack([pe, pn])
-        out["outside_recovery_area"] = stats.outside_probability(e[ok], n[ok], area.radius, poly)
+        poly = np.array(area["polygon_en"]) if "polygon_en" in area else None
+        out["outside_recovery_area"] = stats.outside_probability(e[ok], n[ok], area.get("radius_m"), poly)
     return out
+
+
+def recovery_area_en(spec, site: dict | None) -> dict | None:
+    """The recovery area in the site's east/north metres: {"radius_m": r} or {"polygon_en": [[e, n], ...]}."""
+    area = getattr(spec, "recovery_area", None)
+    if area is None:
+        return None
+    if area.radius is not None:
+        return {"radius_m": float(area.radius)}
+    poly = area.polygon
+    if area.polygon_latlon is not None:
+        if site is None:
+            return None
+        from rocketsim_cli.environment.earth import geodetic_to_enu
+
+        lat, lon = (np.array(c, float) for c in zip(*area.polygon_latlon))
+        pe, pn, _ = geodetic_to_enu(lat, lon, np.full(len(lat), site["altitude_m"]), site["latitude_deg"],
+                                    site["longitude_deg"], site["altitude_m"])
+        poly = np.column_stack([pe, pn])
+    return {"polygon_en": np.asarray(poly, float).tolist()}
 
 
 def _fingerprint(doc, runs: int, seed: int) -> str:

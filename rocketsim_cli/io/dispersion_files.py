@@ -29,7 +29,7 @@ def column_units(result) -> tuple[list[str], list[str]]:
 
 
 def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None = None, trajectories=(),
-                          config_path: str | None = None) -> None:
+                          config_path: str | None = None, recovery_area: dict | None = None) -> None:
     import h5py
 
     from rocketsim_cli.dispersion.run import FIELDS
@@ -39,7 +39,7 @@ def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None
                         "runs": result.runs, "seed": result.seed, "executor": result.executor,
                         "elapsed_s": result.elapsed_s, "config": config_text,
                         "statistics_json": json.dumps(result.statistics), "site_json": json.dumps(site or {}),
-                        "config_path": config_path or ""})
+                        "config_path": config_path or "", "recovery_area_json": json.dumps(recovery_area)})
         g = f.create_group("dispersion")
         s = g.create_group("samples")
         for j, p in enumerate(result.parameters):
@@ -92,6 +92,7 @@ def read_dispersion_hdf5(path) -> dict:
             land = g["landing"][()]
             return {"name": str(f.attrs["name"]), "east": land[:, 0], "north": land[:, 1],
                     "apogee": g["apogee"][()], "distance": g["per_sample/landing_distance_m"][()],
-                    "statistics": json.loads(f.attrs["statistics_json"]), "site": json.loads(f.attrs["site_json"])}
+                    "statistics": json.loads(f.attrs["statistics_json"]), "site": json.loads(f.attrs["site_json"]),
+                    "recovery_area": json.loads(f.attrs.get("recovery_area_json", "null"))}
     except (OSError, KeyError) as exc:
         raise OutputError(f"{path} is not a rocketsim dispersion file: {exc}") from None

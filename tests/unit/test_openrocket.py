@@ -345,7 +345,8 @@ def test_free_form_fins_keep_their_outline_centroid_and_tip():
 
 
 def test_engine_blocks_are_rings_and_rail_buttons_weigh_their_shape():
-    from rocketsim_cli.io.openrocket import _internal_mass, _lug, read_ork_xml
+    from rocketsim_cli.io.openrocket.components import _internal_mass, _lug
+    from rocketsim_cli.io.openrocket.reader import read_ork_xml
 
     root = read_ork_xml(DATA / "base-drag-hack-boattail.ork")
     block = next(root.iter("engineblock"))  # auto radius in a 24 mm tube: a 0.88 mm ring, 6.35 mm long

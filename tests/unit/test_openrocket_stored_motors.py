@@ -5,8 +5,9 @@ import pytest
 
 from rocketsim_cli.config.issues import validate
 from rocketsim_cli.config.loader import RawDocument
-from rocketsim_cli.io.openrocket import _mounts, import_ork, read_ork_xml
-from rocketsim_cli.io.openrocket_stored_motors import recover_motors, stored_series
+from rocketsim_cli.io.openrocket import import_ork, read_ork_xml
+from rocketsim_cli.io.openrocket.motors import _mounts
+from rocketsim_cli.io.openrocket.stored_motors import recover_motors, stored_series
 from rocketsim_cli.propulsion.library import MotorLibrary
 from tests.conftest import ROOT
 
