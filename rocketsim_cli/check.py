@@ -31,6 +31,7 @@ class Case:
     expectations: dict  # metric -> Expectation
     in_config: bool
     error: str | None = None  # the config or its expectations could not be read: the case fails with this
+    lands: bool = True  # `complete: false` in the expectations: a flight stopped on purpose (max_time)
 
 
 @dataclass
@@ -74,9 +75,12 @@ def load_expectations(path: Path) -> dict:
 
 
 def _expectations(raw) -> dict:
+    """metric -> Expectation; ``complete: true|false`` (whether the flight must land) is kept as the key
+    "complete" with a bool."""
     from pydantic import RootModel
 
     from rocketsim_cli.config.issues import validate
+    from rocketsim_cli.config.loader import RawDocument
     from rocketsim_cli.config.models.expect import Expectation
     from rocketsim_cli.flight.solve import SUMMARY_NUMBERS
 
@@ -84,6 +88,15 @@ def _expectations(raw) -> dict:
         pass
 
     issues = []
+    lands = None
+    if isinstance(raw.data, dict) and "complete" in raw.data:
+        data = dict(raw.data)
+        lands = data.pop("complete")
+        if not isinstance(lands, bool):
+            file, line, col = raw.locate(("complete",))
+            issues.append(ConfigIssue(file, line, col, "complete", "true or false (whether the flight must land)",
+                                      repr(lands)))
+        raw = RawDocument(data, raw.source, raw.path)
     for metric in raw.data if isinstance(raw.data, dict) else []:
         if metric not in SUMMARY_NUMBERS:
             import difflib
@@ -100,7 +113,10 @@ def _expectations(raw) -> dict:
         raise ConfigError(issues + exc.issues) from None
     if issues:
         raise ConfigError(issues)
-    return dict(model.root)
+    out = dict(model.root)
+    if lands is not None:
+        out["complete"] = lands
+    return out
 
 
 def find_cases(paths: list[Path], pattern: str | None = None) -> tuple[list[Case], list[Path]]:
@@ -122,13 +138,15 @@ def find_cases(paths: list[Path], pattern: str | None = None) -> tuple[list[Case
         side = sidecar_of(f)
         try:
             if side.exists():
-                cases.append(Case(f, side, load_expectations(side), False))
+                exp = load_expectations(side)
+                cases.append(Case(f, side, exp, False, lands=exp.pop("complete", True)))
                 continue
             doc = load_document(f)
             if doc.data.get("expect"):
                 raw_expect = RawDocument(doc.data["expect"], {k[1:]: v for k, v in doc.source.items()
                                                               if k[:1] == ("expect",)}, f)
-                cases.append(Case(f, f, _expectations(raw_expect), True))
+                exp = _expectations(raw_expect)
+                cases.append(Case(f, f, exp, True, lands=exp.pop("complete", True)))
             else:
                 skipped.append(f)
         except ConfigError as exc:  # one broken file fails its own case; the others still run
@@ -216,7 +234,7 @@ def run_cases(cases: list[Case], workers: int | None = None) -> list[Outcome]:
         for note in summary.get("table_range", []):  # a result computed outside the model's tables
             rows.append(Row(str(case.config), "table_range", "a flight within the model's tables", None, "-",
                             False, None, note))
-        if not summary.get("complete", True):
+        if case.lands and not summary.get("complete", True):
             rows.append(Row(str(case.config), "complete", "a flight that lands", None, "-", False, None,
                             f"flight incomplete: {summary.get('reason') or summary.get('status')}"))
         outcomes.append(Outcome(case, summary, rows))

@@ -308,21 +308,49 @@ def lug_piece(lug, body, x_body_top: float, stage: int, name: str) -> Piece:
 
 def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
              drag_options: dict | None = None) -> Assembly:
-    """Build the timeline of a rocket. ``resolve_motor(motor_ref) -> (label, MotorTables)``."""
+    """Build the timeline of a rocket. ``resolve_motor(motor_ref) -> (label, MotorTables)``: the geometry from
+    the tip down, the parts attached to each stage, the stage overrides, the timeline of motors and drops, and
+    one configuration per set of parts flying."""
     stages = rocket.stages
-    n = len(stages)
     warnings: list[str] = []
+    names = _stage_names(stages)
+    ref_diameter_nose = (stages[-1].nose.diameter or stages[-1].body.outer_diameter)
+    pieces, body_tops, body_bottoms, length = _geometry(stages, names, ref_diameter_nose)
+    pieces += _attached_parts(rocket, names, body_tops, ref_diameter_nose)
+    _apply_stage_overrides(stages, pieces, body_tops)
+    motors, events, motor_ejection, last_burnout = _timeline(stages, names, body_tops, resolve_motor, warnings)
+    if rocket.boosters is not None:
+        piece, booster_motors, booster_events = _boosters(rocket.boosters, stages, body_tops, ref_diameter_nose,
+                                                          resolve_motor)
+        pieces.append(piece)
+        motors += booster_motors
+        events += booster_events
+    if motor_ejection is not None:
+        events.append(Event(motor_ejection, "motor ejection charge", "ejection"))
+    events.sort(key=lambda e: (e.time_s, e.kind != "burnout"))
+    configurations, segments = _configurations_and_segments(pieces, motors, events, stages, body_bottoms,
+                                                            transition_reynolds, drag_options)
+    _check_proportions_and_stability(rocket, length, configurations, segments, warnings)
+    return Assembly(configurations, segments, events, names, float(segments[0].mass[0]), motor_ejection,
+                    last_burnout, length, warnings=warnings)
+
+
+def _stage_names(stages) -> list[str]:
+    n = len(stages)
     names = [st.name or (f"stage {i + 1}" if n > 1 else "rocket") for i, st in enumerate(stages)]
     for i, nm in enumerate(names):  # event names must tell stages apart
         if names.count(nm) > 1:
             names[i] = f"{nm} {i + 1}"
-    ref_diameter_nose = (stages[-1].nose.diameter or stages[-1].body.outer_diameter)
+    return names
+
+
+def _geometry(stages, names, ref_diameter_nose):
+    """The external parts from the tip downward: nose, last body, then (connector, body) of each lower stage;
+    returns the pieces, each body's top and bottom from the tip, and the rocket's length."""
+    n = len(stages)
     pieces: list[Piece] = []
-    motors: list[MotorPlacement] = []
     body_tops = [0.0] * n
     body_bottoms = [0.0] * n
-
-    # geometry from the tip downward: nose, last body, then (connector, body) of each lower stage
     x = 0.0
     for k in range(n - 1, -1, -1):
         st = stages[k]
@@ -352,7 +380,14 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
                 raise DesignError(f"{names[k]}: a boat tail is only possible on the first (bottom) stage")
             x = bt.x_bottom
     length = x
+    return pieces, body_tops, body_bottoms, length
 
+
+def _attached_parts(rocket, names, body_tops, ref_diameter_nose) -> list[Piece]:
+    """Fins, tube fins, lugs and point masses of each stage, and the recovery devices' masses."""
+    stages = rocket.stages
+    n = len(stages)
+    pieces: list[Piece] = []
     for k, st in enumerate(stages):
         x_top = body_tops[k]
         fin_sets = st.fins if isinstance(st.fins, list) else ([st.fins] if st.fins is not None else [])
@@ -378,7 +413,11 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
         if dev.mass > 0:
             k = n - 1
             pieces.append(Piece(dev.name, k, "structure", dev.mass, body_tops[k] + dev.position, 0.0))
+    return pieces
 
+
+def _apply_stage_overrides(stages, pieces, body_tops) -> None:
+    """A stage's measured mass, CM, inertia or CD replace those of its parts (eq. 4.14)."""
     for k, st in enumerate(stages):
         if st.override is None:
             continue
@@ -398,7 +437,12 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
             for j, p in enumerate(stage_parts):
                 p.drag = [replace(c, cd_override=ov.cd if (j == 0 and i == 0) else 0.0) for i, c in enumerate(p.drag)]
 
-    # timeline: ignitions, burnouts, drops (Fig. 5.7)
+
+def _timeline(stages, names, body_tops, resolve_motor, warnings):
+    """Ignitions, burnouts and drops (Fig. 5.7): the motors placed, the events, the motor's ejection time and
+    the last burnout."""
+    n = len(stages)
+    motors: list[MotorPlacement] = []
     events: list[Event] = []
     t_ign = 0.0
     motor_ejection = None
@@ -460,42 +504,49 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
             elif d.body + d.connector + d.next_ignition > 0:
                 motor_ejection = tb + d.body + d.connector + d.next_ignition  # section 5.2: sum of the delays
 
-    if rocket.boosters is not None:
-        b = rocket.boosters
-        label, tables = resolve_motor(b.motor) if b.motor is not None else ("", None)
-        r_axis = b.radial_distance or (stages[0].body.outer_diameter / 2 + b.diameter / 2)
-        x_b = body_tops[0] + b.position
-        mass = b.mass * b.count
-        inertia = mass * (3 * (b.diameter / 2) ** 2 + b.length**2) / 12 + ring_inertia(mass, r_axis)
-        comp = dragmod.DragComponent("booster", "boosters", length=b.length,
-                                     wetted_area=b.count * math.pi * b.diameter * b.length,
-                                     pressure_area=b.count * math.pi * b.diameter**2 / 4 if b.nose_length > 0 else 0,
-                                     half_angle_deg=math.degrees(math.atan(b.diameter / 2 / b.nose_length))
-                                     if b.nose_length > 0 else 0.0,
-                                     count=b.count, frontal_area=b.count * math.pi * b.diameter**2 / 4)
-        drag = [comp]
-        if b.fins is not None:
-            f = b.fins
-            n_f = f.count * b.count
-            drag.append(dragmod.DragComponent(
-                "fins", "booster fins", length=0.5 * (f.root_chord + f.tip_chord),
-                wetted_area=n_f * 0.5 * (f.root_chord + f.tip_chord) * f.span, thickness=f.thickness,
-                root_chord=f.root_chord, body_radius=b.diameter / 2, count=n_f, roughness=f.roughness, edges=f.edges,
-                frontal_area=n_f * f.span * f.thickness, sweep_cos2=f.span**2 / (f.span**2 + f.sweep_length**2)))
-        pieces.append(Piece("boosters", -1, "booster", mass, x_b + b.length / 2, inertia,
-                            cna_area=b.count * b.cna * math.pi * ref_diameter_nose**2 / 4, cp=x_b + b.cp, drag=drag,
-                            x_top=x_b, x_bottom=x_b + b.length))
-        if tables is not None:
-            mpb = MotorPlacement(f"{label} booster x{b.count}", -1, b.count, tables,
-                                 x_b + b.length - tables.length_m, 0.0, r_axis)
-            motors.append(mpb)
-            events.append(Event(mpb.burnout_s, "boosters burnout", "burnout"))
-            if b.separates:
-                events.append(Event(mpb.burnout_s + b.drop_delay, "boosters dropped", "drop_boosters"))
-    if motor_ejection is not None:
-        events.append(Event(motor_ejection, "motor ejection charge", "ejection"))
-    events.sort(key=lambda e: (e.time_s, e.kind != "burnout"))
+    return motors, events, motor_ejection, last_burnout
 
+
+def _boosters(b, stages, body_tops, ref_diameter_nose, resolve_motor):
+    """External boosters: one piece for all of them (mass, inertia about the axis, CNa, drag), their motors
+    and their burnout and drop."""
+    motors, events = [], []
+    label, tables = resolve_motor(b.motor) if b.motor is not None else ("", None)
+    r_axis = b.radial_distance or (stages[0].body.outer_diameter / 2 + b.diameter / 2)
+    x_b = body_tops[0] + b.position
+    mass = b.mass * b.count
+    inertia = mass * (3 * (b.diameter / 2) ** 2 + b.length**2) / 12 + ring_inertia(mass, r_axis)
+    comp = dragmod.DragComponent("booster", "boosters", length=b.length,
+                                 wetted_area=b.count * math.pi * b.diameter * b.length,
+                                 pressure_area=b.count * math.pi * b.diameter**2 / 4 if b.nose_length > 0 else 0,
+                                 half_angle_deg=math.degrees(math.atan(b.diameter / 2 / b.nose_length))
+                                 if b.nose_length > 0 else 0.0,
+                                 count=b.count, frontal_area=b.count * math.pi * b.diameter**2 / 4)
+    drag = [comp]
+    if b.fins is not None:
+        f = b.fins
+        n_f = f.count * b.count
+        drag.append(dragmod.DragComponent(
+            "fins", "booster fins", length=0.5 * (f.root_chord + f.tip_chord),
+            wetted_area=n_f * 0.5 * (f.root_chord + f.tip_chord) * f.span, thickness=f.thickness,
+            root_chord=f.root_chord, body_radius=b.diameter / 2, count=n_f, roughness=f.roughness, edges=f.edges,
+            frontal_area=n_f * f.span * f.thickness, sweep_cos2=f.span**2 / (f.span**2 + f.sweep_length**2)))
+    piece = Piece("boosters", -1, "booster", mass, x_b + b.length / 2, inertia,
+                  cna_area=b.count * b.cna * math.pi * ref_diameter_nose**2 / 4, cp=x_b + b.cp, drag=drag,
+                  x_top=x_b, x_bottom=x_b + b.length)
+    if tables is not None:
+        mpb = MotorPlacement(f"{label} booster x{b.count}", -1, b.count, tables,
+                             x_b + b.length - tables.length_m, 0.0, r_axis)
+        motors.append(mpb)
+        events.append(Event(mpb.burnout_s, "boosters burnout", "burnout"))
+        if b.separates:
+            events.append(Event(mpb.burnout_s + b.drop_delay, "boosters dropped", "drop_boosters"))
+    return piece, motors, events
+
+
+def _configurations_and_segments(pieces, motors, events, stages, body_bottoms, transition_reynolds, drag_options):
+    """One configuration per set of parts flying (from lift-off and each drop) and the segments between
+    consecutive event times, each with its configuration."""
     def present(t):
         """Pieces and motors flying at time t (drops at their event time are already gone)."""
         gone_body = {e.stage for e in events if e.kind == "drop_body" and e.time_s <= t + 1e-12}
@@ -526,8 +577,10 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
         ci = max(j for tt, j in config_at.items() if tt <= t0 + 1e-12)
         ps, ms = present(t0 + 1e-9)
         segments.append(_segment(t0, t1, ci, configurations[ci], ps, ms))
+    return configurations, segments
 
-    gross = float(segments[0].mass[0])
+
+def _check_proportions_and_stability(rocket, length, configurations, segments, warnings) -> None:
     fineness = length / configurations[0].reference_diameter
     if fineness > MAX_FINENESS:  # a length meant in cm written as a plain number (plain numbers are metres)
         warnings.append(f"the rocket is {length:.3g} m long and {configurations[0].reference_diameter * 1000:.3g} mm "
@@ -539,8 +592,6 @@ def assemble(rocket, resolve_motor, transition_reynolds: float | None = None,
             f"{segments[0].cm[0] * 100:.1f} cm from the nose tip (static margin "
             f"{(segments[0].cp[0] - segments[0].cm[0]) / c.reference_diameter:.2f} cal); enlarge the fins, add nose "
             f"weight, or set rocket.allow_unstable: true").at("rocket")
-    return Assembly(configurations, segments, events, names, gross, motor_ejection, last_burnout, length,
-                    warnings=warnings)
 
 
 def _configuration(ps, ms, start, re_tr, stages, body_bottoms, drag_options=None) -> Configuration:

@@ -18,7 +18,8 @@ from rocketsim_cli.flight.result import FlightEvent, FlightResult
 EVENT_NAMES = {L.EV_LIFTOFF: "lift-off", L.EV_RAIL_EXIT: "rail exit", L.EV_APOGEE: "apogee", L.EV_LANDING: "landing",
                L.EV_MAXTIME: "time limit"}
 STATUS_WORDS = {L.ST_LANDED: "landed", L.ST_MAX_TIME: "max_time", L.ST_STEP_TOO_SMALL: "solver_failed",
-                L.ST_RAIL_STALL: "rail_stall", L.ST_BUFFER_FULL: "buffer_full", L.ST_NOT_FINITE: "not_finite"}
+                L.ST_RAIL_STALL: "rail_stall", L.ST_BUFFER_FULL: "buffer_full", L.ST_NOT_FINITE: "not_finite",
+                L.ST_TOO_MANY_STEPS: "too_many_steps"}
 
 
 def run_kernel(model):

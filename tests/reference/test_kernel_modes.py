@@ -89,3 +89,16 @@ def test_a_flight_beyond_the_tables_says_so():
     notes = outside_tables(wild)
     assert len(notes) == 3 and "Mach 7.50 is beyond the drag tables (Mach 6)" in notes[0]
     assert "250 km is above the atmosphere table (200 km)" in notes[2]
+
+
+def test_the_kernel_stops_a_flight_that_would_not_end(monkeypatch):
+    """A guard on the number of steps (a flight with a fixed step far too small for its time): it stops with its
+    reason instead of running for hours. The guard's count is a compile-time constant; here a tiny fixed step
+    over a long flight reaches it."""
+    from rocketsim_cli.api import load
+    from rocketsim_cli.flight.kernel import layout as L
+
+    case = load(CONFIGS / "examples" / "model-rocket.yaml", {"simulation.step": "1e-5 s", "simulation.output_rate": 1})
+    flight = case.fly()
+    assert not flight.complete and flight.status == "too_many_steps"
+    assert f"{L.MAX_STEPS:,} steps" in flight.reason and flight.series["time"][-1] < 30.0

@@ -419,3 +419,19 @@ def test_a_motor_must_fit_its_body_tube(tmp_path):
                               "        radial_distance: 8 mm\n"))
     with pytest.raises(DesignError, match=r"at 8.0 mm from the axis is wider than its body tube"):
         build_assembly(load_config(p)[0])
+
+
+def test_a_side_body_s_cna_and_cp_by_hand():
+    from rocketsim_cli.design.side_body import side_body_aerodynamics
+
+    # a conical nose alone, radius 1 cm beside a 2 cm core: CNa 2 (r/R)^2 = 0.5 on the core's area (eq. 4.42),
+    # CP at 2/3 of the cone's length (eq. 4.43)
+    cna, cp = side_body_aerodynamics("conical", 0.06, 0.01, 0.02, [])
+    assert cna == pytest.approx(0.5) and cp == pytest.approx(0.04)
+    # with four fins: the fins' CNa (eq. 4.47, on the core's diameter, body interference with the side body's
+    # radius) adds at the fins' own CP behind the leading edge
+    g = finmod.FinGeometry(4, 0.04, 0.02, 0.03, 0.02, 0.002)
+    cna_f = finmod.barrowman_cna(g, 0.01, 0.04)
+    cna2, cp2 = side_body_aerodynamics("conical", 0.06, 0.01, 0.02, [(4, 0.04, 0.02, 0.03, 0.02, 0.002, 0.2)])
+    assert cna2 == pytest.approx(0.5 + cna_f)
+    assert cp2 == pytest.approx((0.5 * 0.04 + cna_f * (0.2 + finmod.barrowman_cp(g))) / (0.5 + cna_f))

@@ -23,5 +23,6 @@ class Config(Model):
     simulation: Simulation = Field(default_factory=Simulation, description="solver and output options")
     dispersion: Dispersion | None = Field(None, description="Monte Carlo dispersion (`rocketsim dispersion`)")
     optimize: Optimize | None = Field(None, description="design optimization (`rocketsim optimize`)")
-    expect: dict[str, Expectation] = Field(default_factory=dict, description="metric -> expectation for "
-                                                                             "`rocketsim check`")
+    expect: dict[str, Expectation | bool] = Field(
+        default_factory=dict, description="metric -> expectation for `rocketsim check`; `complete: false` for a "
+                                          "flight stopped on purpose (the default requires it to land)")

@@ -19,7 +19,8 @@ from rocketsim_cli.flight.kernel.layout import (
     A_RHO, A_WE, A_WN, P_MASS, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT,
     ATT_PITCH, ATT_THESIS, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_ATTITUDE, PR_EL_X, PR_EL_Y,
     PR_EL_Z, PR_DU, PR_H0, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
-    ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, TR_ALTITUDE, TR_APOGEE, TR_DYNQ, TR_MOTOR, TR_TIME,
+    ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, MAX_STEPS, TR_ALTITUDE, TR_APOGEE, TR_DYNQ,
+    TR_MOTOR, TR_TIME,
 )
 
 # state events
@@ -203,7 +204,12 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     rejected = False
     g0_valid = False
     status = ST_MAX_TIME
+    n_steps = 0
     while True:
+        n_steps += 1
+        if n_steps > MAX_STEPS:
+            status = ST_TOO_MANY_STEPS
+            break
         if t >= tmax - 1e-12:
             status = ST_MAX_TIME
             n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_MAXTIME), np.int64(0), y)

@@ -37,7 +37,9 @@ TR_APOGEE, TR_ALTITUDE, TR_DYNQ, TR_TIME, TR_MOTOR = range(5)
 EV_LIFTOFF, EV_RAIL_EXIT, EV_APOGEE, EV_DEPLOY, EV_LANDING, EV_SEGMENT, EV_GUST, EV_MAXTIME = range(8)
 
 # status
-ST_LANDED, ST_MAX_TIME, ST_STEP_TOO_SMALL, ST_RAIL_STALL, ST_BUFFER_FULL, ST_NOT_FINITE = range(6)
+(ST_LANDED, ST_MAX_TIME, ST_STEP_TOO_SMALL, ST_RAIL_STALL, ST_BUFFER_FULL, ST_NOT_FINITE,
+ ST_TOO_MANY_STEPS) = range(7)
+MAX_STEPS = 2_000_000  # the kernel's guard against a flight that would not end (a few seconds of steps)
 STATUS_TEXT = {
     ST_LANDED: "landed",
     ST_MAX_TIME: "the maximum simulation time was reached before landing",
@@ -45,6 +47,7 @@ STATUS_TEXT = {
     ST_RAIL_STALL: "the rocket stopped on the rail and slid back: the motor does not lift it off the rail",
     ST_BUFFER_FULL: "the output buffer was full",
     ST_NOT_FINITE: "the state became NaN or infinite",
+    ST_TOO_MANY_STEPS: f"the solver took {MAX_STEPS:,} steps without finishing (equations too stiff or chattering)",
 }
 
 

@@ -392,8 +392,7 @@ def _parallel_boosters(ps, rel, configid, core_radius, w, stage_name):
     """An OpenRocket parallel stage as rocketsim's external boosters: its nose, tube, fins and internals give
     the structure mass, Barrowman's nose and fin CNa (on the core's reference area) and CP; its motor and
     separation give the motor and the drop delay."""
-    from rocketsim_cli.design import fins as finmod
-    from rocketsim_cli.design.nose import NOSE_CNA, barrowman_cp
+    from rocketsim_cli.design.side_body import side_body_aerodynamics
 
     comps = list(ps.find("subcomponents") or [])
     nose = next((c for c in comps if c.tag == "nosecone"), None)
@@ -404,13 +403,10 @@ def _parallel_boosters(ps, rel, configid, core_radius, w, stage_name):
     nose_len = _ext_length(nose) if nose is not None else 0.0
     tube_len = _ext_length(tube)
     mass = _density(tube) * math.pi * (r**2 - max(r - _f(tube, "thickness", 0.001), 0.0) ** 2) * tube_len
-    cna = cp_moment = 0.0
+    shape = None
     if nose is not None:
         mass += _nose_mass(nose, nose_len, r)[0]
-        cna_n = NOSE_CNA * (r / core_radius) ** 2  # eq. 4.42 on the core's reference area
         shape = SHAPES.get((nose.findtext("shape") or "ogive").strip(), "ogive")
-        cna += cna_n
-        cp_moment += cna_n * barrowman_cp(shape, nose_len, r)
     motor, prev = None, 0.0
     quiet = _Quiet()
     fin_sets = []
@@ -428,13 +424,12 @@ def _parallel_boosters(ps, rel, configid, core_radius, w, stage_name):
                 motor = _motor(s, mm, configid, front, own, quiet, {}, stage_name)
             for inner in s.find("subcomponents") or []:
                 mass += _internal_mass(inner, _f(s, "outerradius", r) - _f(s, "thickness", 0.0005))
+    geometry = [(f["count"], f["root_chord"], f["tip_chord"], f["span"], f["sweep_length"], f["thickness"],
+                 nose_len + f["position"]) for f in fin_sets]
+    cna, cp = side_body_aerodynamics(shape, nose_len, r, core_radius, geometry)
     for f in fin_sets:
-        sweep = f["sweep_length"]
-        g4 = finmod.FinGeometry(4, f["root_chord"], f["tip_chord"], f["span"], sweep, f["thickness"])
-        cna_f = finmod.barrowman_cna(g4, r, 2 * core_radius) / 4 * f["count"]  # per fin of a planar set
-        cna += cna_f
-        cp_moment += cna_f * (nose_len + f["position"] + finmod.barrowman_cp(g4))
-        mass += (f["density"] * f["thickness"] * g4.area + f.get("_tab", 0.0)) * f["count"]
+        area = 0.5 * (f["root_chord"] + f["tip_chord"]) * f["span"]  # a trapezoid's, per fin
+        mass += (f["density"] * f["thickness"] * area + f.get("_tab", 0.0)) * f["count"]
     event = _separation_event(ps, configid, "burnout")
     drop = _f(ps, "separationdelay", 0.0) or 0.0
     extra = {}
@@ -455,7 +450,7 @@ def _parallel_boosters(ps, rel, configid, core_radius, w, stage_name):
     return {"count": max(int(_f(ps, "instancecount", 2) or 2), 2), **extra, "position": round(max(rel, 0.0), 6),
             "length": round(nose_len + tube_len, 6), "diameter": round(2 * r, 6), "nose_length": round(nose_len, 6),
             "radial_distance": round(core_radius + r + offset, 6), "mass": round(mass, 9),
-            "cna": round(cna, 6), "cp": round(cp_moment / cna if cna else (nose_len + tube_len) / 2, 6),
+            "cna": round(cna, 6), "cp": round(cp if cna else (nose_len + tube_len) / 2, 6),
             "drop_delay": drop}
 
 
