@@ -83,7 +83,7 @@ def _compose_yaml(text: str, filename: str) -> tuple[object, dict]:
             raise issue(n.start_mark, key, "a plain value (no YAML tags)", f"the tag {n.tag}")
         try:
             return constructor.construct_object(n, deep=True)
-        except (yaml.constructor.ConstructorError, ValueError, TypeError) as exc:
+        except (yaml.constructor.ConstructorError, ValueError, TypeError, IndexError) as exc:
             problem = getattr(exc, "problem", None) or str(exc)
             raise issue(n.start_mark, key, "a plain value (no YAML tags)", problem) from None
 
@@ -164,14 +164,25 @@ def _parse_file(path: Path) -> tuple[dict, dict]:
     return data, source
 
 
+def _absolute(base: Path, name: str) -> str:
+    """``name`` relative to ``base``; a name the file system cannot resolve stays as written (reading the
+    file later names the problem)."""
+    if Path(name).is_absolute():
+        return name
+    try:
+        return str((base / name).resolve())
+    except (OSError, RuntimeError):
+        return str(base / name)
+
+
 def _absolutize(data, base: Path, key=()):
     """Make file references absolute relative to the folder of the file they appear in."""
     if isinstance(data, dict):
         for k, v in data.items():
             if k in FILE_KEYS and isinstance(v, str):
-                data[k] = str((base / v).resolve()) if not Path(v).is_absolute() else v
+                data[k] = _absolute(base, v)
             elif k == "motors" and key == () and isinstance(v, list):
-                data[k] = [str((base / p).resolve()) if isinstance(p, str) else p for p in v]
+                data[k] = [_absolute(base, p) if isinstance(p, str) else p for p in v]
             else:
                 _absolutize(v, base, key + (k,))
     elif isinstance(data, list):
@@ -211,7 +222,11 @@ def load_document(path: str | Path, _chain: tuple = ()) -> RawDocument:
         f, line, col = source.get(("extends",), (str(path), None, None))
         raise ConfigError([ConfigIssue(f, line, col, "extends", "a file name", repr(parent))])
     base_path = (path.parent / parent)
-    if not base_path.exists():
+    try:
+        found = base_path.is_file()
+    except OSError:  # a name the file system cannot hold (too long)
+        found = False
+    if not found:
         f, line, col = source.get(("extends",), (str(path), None, None))
         raise ConfigError([ConfigIssue(f, line, col, "extends", "an existing file", str(base_path))])
     base = load_document(base_path, _chain + (path,))

@@ -114,9 +114,13 @@ def read_motor_text(path) -> str:
     from rocketsim_cli.errors import MotorFileError
 
     path = Path(path)
-    if not path.exists():
+    try:
+        exists, is_file = path.exists(), path.is_file()
+    except OSError as exc:  # a name the file system cannot hold
+        raise MotorFileError(str(path)[:200], None, f"cannot be opened: {exc.strerror or exc}") from None
+    if not exists:
         raise MotorFileError(str(path), None, "no such file")
-    if not path.is_file():
+    if not is_file:
         raise MotorFileError(str(path), None, "expected a motor file, found a folder or a device")
     try:
         if path.stat().st_size > MAX_MOTOR_FILE_BYTES:

@@ -76,7 +76,11 @@ class MotorLibrary:
         extra = [(Path(p), ENV_VAR) for p in os.environ.get(ENV_VAR, "").split(os.pathsep) if p]
         extra += [(Path(p), "motor folders") for p in (folders or [])]
         for p, origin in extra:
-            if not p.exists():  # a typo in a motor path would otherwise go unnoticed
+            try:
+                exists = p.exists()
+            except OSError:
+                exists = False
+            if not exists:  # a typo in a motor path would otherwise go unnoticed
                 raise MotorFileError(str(p), None, f"no such motor folder or file (from {origin})")
         paths += [p for p, _ in extra]
         self.paths = paths

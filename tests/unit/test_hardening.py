@@ -286,3 +286,17 @@ def test_the_package_exports_its_errors():
     with pytest.raises(rs.ConfigError):
         rs.load(EXAMPLE, {"site.rail.length": "-1 m"})
     assert issubclass(rs.ConfigError, rs.RocketsimError) and issubclass(rs.DesignError, rs.RocketsimError)
+
+
+def test_names_the_file_system_cannot_hold_are_messages(tmp_path):
+    long = "1" * 300
+    p = tmp_path / "long.yaml"
+    p.write_text(f"extends: {long}.yaml\nname: x\n")
+    with pytest.raises(ConfigError, match="expected an existing file"):
+        load(p)
+    with pytest.raises(ConfigError) as exc:
+        load(EXAMPLE, {"rocket.stages[0].motor": {"file": long + ".eng"}}).build()
+    assert "cannot be opened" in exc.value.issues[0].message
+    p.write_text("name: !!int\n")
+    with pytest.raises(ConfigError, match="expected a plain value"):
+        load(p)
