@@ -225,3 +225,34 @@ def test_plot_of_two_flights_with_one_stem_keeps_both_figures(tmp_path):
     assert r.returncode == 0, r.stderr
     assert {p.name for p in (tmp_path / "figs").iterdir()} == {"a-model-rocket-profile.png",
                                                                 "b-model-rocket-profile.png"}
+
+
+@pytest.fixture
+def full_disk(tmp_path):
+    """A 200 kB tmpfs (where this machine lets root mount one): writing results there runs out of space."""
+    mount = tmp_path / "small"
+    mount.mkdir()
+    r = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=200k", "tmpfs", str(mount)], capture_output=True)
+    if r.returncode != 0:
+        pytest.skip("cannot mount a tmpfs here")
+    yield mount
+    subprocess.run(["umount", str(mount)], capture_output=True)
+
+
+def test_a_full_disk_is_a_message_and_leaves_nothing_half_written(full_disk):
+    r = run("fly", str(CONFIGS / "examples" / "model-rocket.yaml"), "--out", str(full_disk / "out"))
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert "no space left on the device" in r.stderr
+    assert not [p for p in (full_disk / "out").iterdir()]  # no temporary or truncated file left
+    (full_disk / "disp").mkdir()
+    with open(full_disk / "filler", "wb", buffering=0) as fh:  # take what is left
+        try:
+            while True:
+                fh.write(b"\0" * 4096)
+                fh.flush()
+        except OSError:
+            pass
+    r = run("dispersion", str(ROOT / "tests" / "data" / "dispersion-small.yaml"), "--runs", "6", "--serial",
+            "--out", str(full_disk / "disp"), "--json")
+    assert r.returncode == 2 and json.loads(r.stdout)["runs"] == 6  # the answer is shown before the files fail
+    assert "no space left on the device" in r.stderr and "Traceback" not in r.stderr
