@@ -19,7 +19,9 @@ from pathlib import Path
 
 import yaml
 
-from rocketsim_cli.errors import ConfigError, ConfigIssue, RocketsimError
+from rocketsim_cli.errors import (
+    ConfigError, ConfigIssue, DesignError, EnvironmentModelError, MotorFileError, MotorNotFoundError, RocketsimError,
+)
 
 CONFIG_SUFFIXES = (".yaml", ".yml", ".toml")
 
@@ -52,6 +54,7 @@ class Outcome:
     summary: dict | None
     rows: list[Row] = field(default_factory=list)
     error: str | None = None
+    bad_input: bool = False  # the files are wrong (exit 2), not the flight (exit 1)
 
 
 def sidecar_of(config: Path) -> Path:
@@ -150,7 +153,7 @@ def find_cases(paths: list[Path], pattern: str | None = None) -> tuple[list[Case
             else:
                 skipped.append(f)
         except ConfigError as exc:  # one broken file fails its own case; the others still run
-            text = "; ".join(i.format() for i in exc.issues)
+            text = "\n".join(i.format() for i in exc.issues)
             cases.append(Case(f, side if side.exists() else f, {}, not side.exists(), text))
     return cases, skipped
 
@@ -166,7 +169,9 @@ def run_config(path: str) -> dict:
         result = solve(build_flight_model(cfg))
         return {"summary": result.summary}
     except ConfigError as exc:
-        return {"error": "; ".join(i.format() for i in exc.issues)}
+        return {"error": "\n".join(i.format() for i in exc.issues), "bad_input": True}
+    except (DesignError, MotorNotFoundError, MotorFileError, EnvironmentModelError) as exc:
+        return {"error": f"{type(exc).__name__}: {exc}", "bad_input": True}
     except RocketsimError as exc:
         return {"error": f"{type(exc).__name__}: {exc}"}
     except Exception as exc:  # a bug: report it on this config and go on with the others
@@ -222,12 +227,14 @@ def run_cases(cases: list[Case], workers: int | None = None) -> list[Outcome]:
     by_case = dict(zip(map(id, runnable), results))
     outcomes = []
     for case in cases:
-        res = {"error": case.error} if case.error is not None else by_case[id(case)]
+        res = {"error": case.error, "bad_input": True} if case.error is not None else by_case[id(case)]
         if "error" in res:
-            rows = [Row(str(case.config), m, _expected_text(e), None, "-", False, e.why, res["error"])
+            bad = res.get("bad_input", False)
+            short = "bad input, see below" if bad else res["error"]
+            rows = [Row(str(case.config), m, _expected_text(e), None, "-", False, e.why, short)
                     for m, e in case.expectations.items()]
             outcomes.append(Outcome(case, None, rows or [Row(str(case.config), "(config)", "a config that flies",
-                                                             None, "-", False, None, res["error"])], res["error"]))
+                                                             None, "-", False, None, short)], res["error"], bad))
             continue
         summary = res["summary"]
         rows = [compare(m, e, summary, str(case.config)) for m, e in case.expectations.items()]

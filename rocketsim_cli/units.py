@@ -31,6 +31,7 @@ DIMENSIONS = {
 
 MAX_TEXT = 100  # a quantity string longer than this is not a quantity (pint's parser is quadratic in it)
 MAX_MAGNITUDE = 1e15  # no quantity of a rocket flight comes near it; beyond it arithmetic overflows
+MIN_MAGNITUDE = 1e-30  # nor this small (other than 0); below it squares and products underflow
 
 
 def _a(word: str) -> str:
@@ -62,16 +63,18 @@ def to_si(value, dimension: str) -> float:
             v = float(value)
         except OverflowError:
             v = math.inf
-        if not (abs(v) <= MAX_MAGNITUDE):
-            raise UnitError(f"a finite {dimension} of magnitude at most {MAX_MAGNITUDE:g}")
+        if not (abs(v) <= MAX_MAGNITUDE and (v == 0 or abs(v) >= MIN_MAGNITUDE)):
+            raise UnitError(f"a finite {dimension} of magnitude between {MIN_MAGNITUDE:g} and {MAX_MAGNITUDE:g}, "
+                            "or 0")
         return math.radians(v) if dimension == "angle" else v
     if not isinstance(value, str):
         raise UnitError(f"{_a(dimension)} (number or string with units)")
     if len(value) > MAX_TEXT:
         raise UnitError(f"{_a(dimension)} written in at most {MAX_TEXT} characters")
     v = _parse_cached(value.strip(), dimension)
-    if not (abs(v) <= MAX_MAGNITUDE):
-        raise UnitError(f"a finite {dimension} of magnitude at most {MAX_MAGNITUDE:g} in SI units")
+    if not (abs(v) <= MAX_MAGNITUDE and (v == 0 or abs(v) >= MIN_MAGNITUDE)):
+        raise UnitError(f"a finite {dimension} of magnitude between {MIN_MAGNITUDE:g} and {MAX_MAGNITUDE:g} in SI "
+                        "units, or 0")
     return v
 
 

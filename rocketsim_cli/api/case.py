@@ -120,7 +120,7 @@ class Case:
             from rocketsim_cli.dispersion.optimize import bounds_of
 
             try:
-                centres = {path: (f"{(lo + hi) / 2!r} {unit}" if unit else (lo + hi) / 2)
+                centres = {path: [f"{x!r} {unit}" if unit else x for x in (lo, hi)]
                            for path, unit, lo, hi in bounds_of(cfg.optimize)}
                 check_parameters(self.document, centres, "optimize")
             except ConfigError as exc:

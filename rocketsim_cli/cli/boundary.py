@@ -15,19 +15,25 @@ _KINDS = {errors.DesignError: "design", errors.MotorFileError: "motor file", err
           errors.EnvironmentModelError: "environment", errors.OutputError: "output"}
 
 
+def escape(text: str) -> str:
+    from rich.markup import escape as rich_escape
+
+    return rich_escape(text)
+
+
 def report(exc: BaseException, label: str | None = None) -> ExitStatus:
     """Print a library error; ``label`` names the file in the closing count when several are checked."""
     if isinstance(exc, errors.ConfigError):
         n = len(exc.issues)
-        for issue in exc.issues:
-            err_console().print(f"[red]error:[/red] {issue.format()}", markup=True, highlight=False)
+        for issue in exc.issues:  # the user's text may hold [brackets]: never rich markup
+            err_console().print(f"[red]error:[/red] {escape(issue.format())}", markup=True, highlight=False)
         err_console().print(f"{n} problem{'s' if n != 1 else ''} found" + (f" in {label}." if label else "."))
         return ExitStatus.BAD_INPUT
     if type(exc) in _KINDS:
-        err_console().print(f"[red]{_KINDS[type(exc)]} error:[/red] {exc}")
+        err_console().print(f"[red]{_KINDS[type(exc)]} error:[/red] {escape(str(exc))}")
         return ExitStatus.BAD_INPUT
     if isinstance(exc, errors.IntegrationError):
-        err_console().print(f"[red]flight failed:[/red] {exc}")
+        err_console().print(f"[red]flight failed:[/red] {escape(str(exc))}")
         return ExitStatus.SIMULATION_FAILED
     if isinstance(exc, KeyboardInterrupt):
         err_console().print("interrupted")
@@ -53,5 +59,5 @@ def guarded(func):
 
 
 def fail(message: str, status: ExitStatus = ExitStatus.BAD_INPUT):
-    err_console().print(f"[red]error:[/red] {message}")
+    err_console().print(f"[red]error:[/red] {escape(message)}")
     raise typer.Exit(int(status))

@@ -67,6 +67,17 @@ def check_command(paths: list[Path] = typer.Argument(..., metavar="PATH...", sho
                           "not marked reference: true were rewritten")
         else:
             console.print(f"{len(rows) - len(failed)} passed, {len(failed)} failed")
+    bad = [o for o in outcomes if o.bad_input]
+    if bad:  # bad input is exit 2, one line per problem, so that CI tells it from a regression
+        from rich.markup import escape
+
+        from rocketsim_cli.cli.render import err_console
+
+        for o in bad:
+            for line in o.error.splitlines():
+                err_console().print(f"[red]error:[/red] {escape(line)}")
+        err_console().print(f"{len(bad)} config{'s' if len(bad) != 1 else ''} with bad input.")
+        raise typer.Exit(int(ExitStatus.BAD_INPUT))
     if failed and not update:
         raise typer.Exit(int(ExitStatus.CHECK_FAILED))
 

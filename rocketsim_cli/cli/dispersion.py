@@ -44,6 +44,9 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
 
     opt.check_format(fmt)
     console = _console()
+    from rocketsim_cli.io.atomic import ensure_folder
+
+    ensure_folder(out)  # before any flight: a file given as --out is a mistake to hear about at once
     case = load(file, set_, motors, origin="--set")
     cfg = case.config
     executor = "serial" if serial else ("dask" if (scheduler or dask_local) else "processes")
@@ -61,6 +64,10 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
 
         disp = case.dispersion(runs, seed, executor, workers, scheduler, checkpoint, resume, report)
     result = disp.result
+    n_failed = len(result.failures)
+    if 0 < n_failed < result.runs:
+        result.warnings.append(f"{n_failed} of {result.runs} samples failed ({summary_reason(result)}); the "
+                               "statistics are of the others")
     print_warnings(result.warnings)
     st = result.statistics
     land = st["landing"]
@@ -88,6 +95,11 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
 
         fail(f"every one of the {result.runs} samples failed: {summary['failure_reasons'][0]}",
              ExitStatus.SIMULATION_FAILED)
+
+
+def summary_reason(result) -> str:
+    reasons = sorted({s for _, s in result.failures})
+    return reasons[0] + (f" and {len(reasons) - 1} other reasons" if len(reasons) > 1 else "")
 
 
 def print_table(console, result, summary, land, executor) -> None:

@@ -79,10 +79,17 @@ def environment_command(file: Path = opt.config_file(),
     for r in recs:
         t.add_row(f"{r['altitude_m']:g}", f"{r['temperature_k']:.2f}", f"{r['pressure_pa']:.6g}",
                   f"{r['density_kgm3']:.5g}", f"{r['speed_of_sound_mps']:.2f}", f"{r['wind_speed_mps']:.3f}",
-                  f"{r['wind_from_deg']:.1f}", f"{r['wind_east_mps']:.3f}", f"{r['wind_north_mps']:.3f}")
+                  f"{r['wind_from_deg']:.1f}" if r["wind_speed_mps"] > 0 else "calm",
+                  _signed(r["wind_east_mps"]), _signed(r["wind_north_mps"]))
     console.print(t)
     if "stability" in recs[0]:
         r = recs[0]
         L = r["obukhov_length_m"]
         console.print(f"boundary layer: {r['stability']}, L = {'inf' if L is None else f'{L:g} m'}, "
                       f"u* = {r['friction_velocity_mps']:.4f} m/s, depth h = {r['abl_depth_m']:.1f} m")
+
+
+def _signed(v: float) -> str:
+    """Three decimals without a -0.000 for a value that rounds to zero."""
+    text = f"{v:.3f}"
+    return "0.000" if text == "-0.000" else text

@@ -52,7 +52,7 @@ def print_summary(s: dict, events) -> None:
     e.add_column("event")
     e.add_column("altitude m", justify="right")
     for ev in events:
-        e.add_row(f"{ev['time_s']:.3f}", ev["name"], f"{ev['altitude_m']:.1f}")
+        e.add_row(f"{ev['time_s']:.3f}", ev["name"], f"{ev['altitude_m'] + 0.0:.1f}".replace("-0.0", "0.0"))
     console().print(e)
 
 

@@ -33,6 +33,10 @@ def optimize_command(file: Path = opt.config_file("config file with an optimize:
 
     opt.check_format(fmt)
     console = _console()
+    if plot:
+        from rocketsim_cli.io.atomic import ensure_folder
+
+        ensure_folder(out)  # before the flights
     case = load(file, set_, motors, origin="--set")
     if case.config.optimize is None:
         fail(f"{file}: expected an optimize: section (parameters with bounds and an objective)")

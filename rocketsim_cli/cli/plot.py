@@ -42,7 +42,7 @@ def make_plots(paths: list[Path], out: Path, fmt: str, only: list[str] | None) -
     from rocketsim_cli.plots.flight import FLIGHT_FIGURES, figure_compare
     from rocketsim_cli.plots.style import finish
 
-    written, flights = [], []
+    written, flights, flight_stems = [], [], []
     stems = [_stem(p) for p in dict.fromkeys(Path(x).resolve() for x in paths)]  # the same file twice: one stem
     for p in paths:
         kind = _kind(p)
@@ -51,6 +51,7 @@ def make_plots(paths: list[Path], out: Path, fmt: str, only: list[str] | None) -
             if stems.count(_stem(p)) > 1:  # out/a/model-rocket.h5 and out/b/model-rocket.h5: a-model-rocket-...
                 flight.stem = f"{p.parent.name}-{_stem(p)}"
             flights.append(flight.result)
+            flight_stems.append(flight.stem)
             if not only or set(only) & set(FLIGHT_FIGURES):
                 written += flight.plot(out, fmt, [n for n in only if n in FLIGHT_FIGURES] if only else None)
         elif kind == "dispersion":
@@ -61,6 +62,10 @@ def make_plots(paths: list[Path], out: Path, fmt: str, only: list[str] | None) -
                                            d["name"], fmt, only, stem=stem, recovery_area=d["recovery_area"])
         else:
             fail(f"{p}: not a rocketsim result file (HDF5 with /flight or /dispersion)")
+    names = [f.name for f in flights]
+    for f, stem in zip(flights, flight_stems):  # flights of one name are told apart by their files
+        if names.count(f.name) > 1:
+            f.name = f"{f.name} ({stem})"
     if len(flights) > 1 and (not only or "compare" in only):
         path = out / f"compare.{fmt}"
         finish(figure_compare(flights), path, "comparison")

@@ -22,4 +22,6 @@ def err_console():
 
 def print_warnings(warnings) -> None:
     for w in dict.fromkeys(warnings):
-        err_console().print(f"[yellow]warning:[/yellow] {w}", markup=True, highlight=False)
+        from rich.markup import escape
+
+        err_console().print(f"[yellow]warning:[/yellow] {escape(w)}", markup=True, highlight=False)

@@ -29,6 +29,5 @@ def schema_command(out: Path = typer.Option(None, "--out", metavar="DIR", show_d
         return
     from rocketsim_cli.io.atomic import atomic_write_text
 
-    out.mkdir(parents=True, exist_ok=True)
     atomic_write_text(out / "rocketsim.schema.json", text)
     typer.echo(f"wrote {out / 'rocketsim.schema.json'}")

@@ -37,6 +37,10 @@ def sensitivity_command(file: Path = opt.config_file("config file with a dispers
 
     opt.check_format(fmt)
     console = _console()
+    if plot:
+        from rocketsim_cli.io.atomic import ensure_folder
+
+        ensure_folder(out)  # before the flights
     case = load(file, set_, motors, origin="--set")
     if seed is not None:
         case = case.with_overrides({"dispersion.seed": seed}, origin="--seed")

@@ -64,6 +64,36 @@ def _clean_loc(loc: tuple, data) -> tuple:
     return tuple(out)
 
 
+@functools.lru_cache(maxsize=1)
+def _angle_fields() -> frozenset:
+    """Names of the config's angle fields (converted to radians on reading), to state their limits in degrees."""
+    import typing
+
+    from rocketsim_cli.config.models import Config
+
+    names, seen = set(), set()
+
+    def is_angle(tp) -> bool:
+        meta = getattr(tp, "__metadata__", ())
+        if any(str(getattr(m, "json_schema", {}).get("description", "")).startswith("angle") for m in meta):
+            return True
+        return any(is_angle(a) for a in typing.get_args(tp))
+
+    def walk(tp):
+        for a in typing.get_args(tp):
+            walk(a)
+        if isinstance(tp, type) and issubclass(tp, BaseModel) and tp not in seen:
+            seen.add(tp)
+            for name, f in tp.model_fields.items():
+                if is_angle(f.annotation) or any(str(getattr(m, "json_schema", {}).get("description", ""))
+                                                 .startswith("angle") for m in f.metadata):
+                    names.add(name)
+                walk(f.annotation)
+
+    walk(Config)
+    return frozenset(names)
+
+
 @functools.lru_cache(maxsize=4)
 def _schema(model: type[BaseModel]) -> dict:
     return model.model_json_schema()
@@ -177,6 +207,13 @@ def issues_from_validation(exc: ValidationError, doc: RawDocument, model: type[B
         elif etype in ("greater_than", "greater_than_equal", "less_than", "less_than_equal"):
             expected = "a value " + msg.replace("Input should be ", "")
             found = _found(err.get("input"))
+            bound = next(iter(err.get("ctx", {}).values()), None)
+            if key and key[-1] in _angle_fields() and isinstance(bound, (int, float)):
+                # angles are radians inside; the file gives degrees
+                import math
+
+                words = msg.replace("Input should be ", "").rsplit(" ", 1)[0]
+                expected = f"an angle {words} {math.degrees(bound):.4g} deg"
         elif etype == "value_error":
             text = msg.removeprefix("Value error, ")
             expected = text.removeprefix("expected ")
@@ -196,10 +233,20 @@ def issues_from_validation(exc: ValidationError, doc: RawDocument, model: type[B
         seen.add(ident)
         file, line, col = doc.locate(key)
         issues.append(ConfigIssue(file, line, col, format_path(key), expected, found, suggestion))
-    return issues
+    return _one_line_per_typo(issues)
+
+
+def _one_line_per_typo(issues: list[ConfigIssue]) -> list[ConfigIssue]:
+    """A misspelt required key is one problem: keep "unknown key 'root_chrod' (did you mean 'root_chord'?)" and
+    drop the "required field 'root_chord'" it causes at the same place."""
+    meant = {(i.path.rsplit(".", 1)[0] if "." in i.path else "", i.suggestion.split("'")[1])
+             for i in issues if i.suggestion and i.suggestion.startswith("did you mean '")}
+    return [i for i in issues if not (i.expected.startswith("the required field '")
+                                      and (i.path, i.expected.split("'")[1]) in meant)]
 
 
 MAX_MAGNITUDE = 1e15  # no quantity of a rocket flight comes near it; beyond it arithmetic overflows
+MIN_MAGNITUDE = 1e-30  # nor this small (other than 0); below it squares and products underflow to 0
 
 
 def _number_issues(doc: RawDocument, node=_MISSING, key=()) -> list[ConfigIssue]:
@@ -212,10 +259,12 @@ def _number_issues(doc: RawDocument, node=_MISSING, key=()) -> list[ConfigIssue]
     elif isinstance(node, list):
         for i, v in enumerate(node):
             out += _number_issues(doc, v, key + (i,))
-    elif isinstance(node, (int, float)) and not isinstance(node, bool) and not (abs(node) <= MAX_MAGNITUDE):
+    elif isinstance(node, (int, float)) and not isinstance(node, bool) and not (
+            abs(node) <= MAX_MAGNITUDE and (node == 0 or abs(node) >= MIN_MAGNITUDE)):
         file, line, col = doc.locate(key)
-        out.append(ConfigIssue(file, line, col, format_path(key), f"a finite number of magnitude at most "
-                                                                  f"{MAX_MAGNITUDE:g}", repr(node)))
+        out.append(ConfigIssue(file, line, col, format_path(key), f"a finite number of magnitude between "
+                                                                  f"{MIN_MAGNITUDE:g} and {MAX_MAGNITUDE:g}, or 0",
+                               repr(node)))
     return out
 
 

@@ -240,6 +240,13 @@ def load_document(path: str | Path, _chain: tuple = ()) -> RawDocument:
 _SET_RE = re.compile(r"^([A-Za-z_][\w]*(?:\[\d+\])?(?:\.[A-Za-z_][\w]*(?:\[\d+\])?)*)=(.*)$", re.S)
 
 
+SECTIONS = ("name", "description", "rocket", "site", "environment", "simulation", "dispersion", "optimize", "motors", "expect")
+SECTION_KEYS = {"rocket": ("stages", "recovery", "boosters", "drag", "allow_unstable"),
+                "site": ("rail", "latitude", "longitude", "altitude"),
+                "environment": ("atmosphere", "wind", "gusts", "date", "month"),
+                "simulation": ("max_time", "output_rate", "attitude", "rtol", "atol", "step", "max_step")}
+
+
 def parse_set_path(text: str) -> PathKey:
     key: list = []
     for part in text.split("."):
@@ -294,11 +301,18 @@ def set_path(data: dict, key: PathKey, value) -> None:
 
 
 def parse_scalar(text: str):
-    """A --set value: a plain number directly (dispersion applies thousands), else YAML."""
+    """A --set value: a plain number directly (dispersion applies thousands), else YAML, else the text itself
+    (``name=[test] flight`` is a name, not broken YAML)."""
     try:
         return float(text) if any(c in text for c in ".eE") else int(text)
     except ValueError:
-        return yaml.safe_load(text) if text.strip() else ""
+        pass
+    if not text.strip():
+        return ""
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError:
+        return text
 
 
 def apply_overrides(doc: RawDocument, overrides, origin: str = "--set") -> RawDocument:
@@ -314,10 +328,11 @@ def apply_overrides(doc: RawDocument, overrides, origin: str = "--set") -> RawDo
             m = _SET_RE.match(item.strip())
             if not m:
                 head = item.split("=", 1)[0]
-                if "=" in item and re.search(r"\.\d", head):
+                if "=" in item:  # a value was given: the path is what is wrong
+                    hint = " (list entries in brackets: stages[0], not stages.0)" if re.search(r"\.\d", head) \
+                        else " (list indices are numbers from 0: stages[0])" if "[" in head else ""
                     issues.append(ConfigIssue(origin, None, None, head, "a config path such as "
-                                              "rocket.stages[0].body.length", f"{head} (list entries in brackets: "
-                                              "stages[0], not stages.0)"))
+                                              "rocket.stages[0].body.length", head + hint))
                 else:
                     issues.append(ConfigIssue(origin, None, None, item, "path=value, e.g. site.rail.length=2m", item))
                 continue
@@ -331,11 +346,18 @@ def apply_overrides(doc: RawDocument, overrides, origin: str = "--set") -> RawDo
             issues.append(ConfigIssue(origin, None, None, path_text,
                                       "a config path such as rocket.stages[0].body.length", path_text + hint))
             continue
+        if key and key[0] not in SECTIONS:
+            home = next((s for s, keys in SECTION_KEYS.items() if key[0] in keys), None)
+            issues.append(ConfigIssue(origin, None, None, path_text, "a path from a section of the config ("
+                                      + ", ".join(SECTIONS) + ")", path_text,
+                                      f"did you mean '{home}.{path_text}'?" if home else None))
+            continue
         try:
             value = parse_scalar(value_text) if parse else value_text
             set_path(data, key, value)
-        except yaml.YAMLError as exc:
-            issues.append(ConfigIssue(origin, None, None, path_text, "a value", f"{value_text!r} ({exc.problem})"))
+        except yaml.YAMLError:
+            issues.append(ConfigIssue(origin, None, None, path_text, "a value (a number, a text, a quantity with "
+                                      "units, or YAML like [1, 2] or {a: 1})", repr(value_text)))
             continue
         except PathError as exc:
             issues.append(ConfigIssue(origin, None, None, path_text, "a path into the config's mappings and "

@@ -202,6 +202,7 @@ def transition_piece(tr, x_top: float, stage: int, name: str, group: str) -> Pie
                  diameter=max(df, da), x_top=x_top, x_bottom=x_top + L, aft_diameter=da)
 
 
+MAX_SPAN_CALIBERS = 6.0  # fin span over body diameter: 1-2 on most rockets
 MAX_FINENESS = 60.0  # length/diameter of the slenderest rockets flown is about 30
 MOUNT_TOLERANCE = 0.5e-3  # a motor may be this much wider than the bore it sits in (catalogue diameters round)
 
@@ -464,8 +465,9 @@ def _timeline(stages, names, body_tops, resolve_motor, warnings):
             raise exc.at("rocket", "stages", k, "motor")
         pos = st.motor.position if st.motor.position is not None else st.body.length - tables.length_m
         if pos < -1e-9:
+            above = "the stage above" if k < n - 1 else "the nose"
             raise DesignError(f"{names[k]}: the motor {label} ({tables.length_m * 100:.1f} cm) is longer than its "
-                              f"body ({st.body.length * 100:.1f} cm) and would reach into the stage above").at(
+                              f"body ({st.body.length * 100:.1f} cm) and would reach into {above}").at(
                 "rocket", "stages", k, "motor")
         mp = MotorPlacement(label, k, 1, tables, body_tops[k] + pos, t_ign)
         motors.append(mp)
@@ -581,6 +583,12 @@ def _configurations_and_segments(pieces, motors, events, stages, body_bottoms, t
 
 
 def _check_proportions_and_stability(rocket, length, configurations, segments, warnings) -> None:
+    """A warning for proportions no rocket has (a length in cm written as metres); an error if unstable."""
+    for st in rocket.stages:
+        for fins in (st.fins if isinstance(st.fins, list) else [st.fins] if st.fins is not None else []):
+            if fins.span > MAX_SPAN_CALIBERS * st.body.outer_diameter:
+                warnings.append(f"fins of {fins.span:.3g} m span on a {st.body.outer_diameter * 1000:.3g} mm body "
+                                f"({fins.span / st.body.outer_diameter:.0f} calibers); plain numbers are SI: metres")
     fineness = length / configurations[0].reference_diameter
     if fineness > MAX_FINENESS:  # a length meant in cm written as a plain number (plain numbers are metres)
         warnings.append(f"the rocket is {length:.3g} m long and {configurations[0].reference_diameter * 1000:.3g} mm "

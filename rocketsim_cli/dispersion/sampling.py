@@ -154,29 +154,49 @@ def overrides_for(params: list[Parameter], values: list[float]) -> list[str]:
     return [f"{p.path}={float(p.format(float(x)))!r}" for p, x in zip(params, values)]
 
 
-def check_parameters(doc, centres: dict, section: str) -> None:
+def check_parameters(doc, candidates: dict, section: str) -> None:
     """Each varied path and its unit against the config, before anything flies: the config with the parameter
-    at ``centres[path]`` (a number with its unit) must validate. Problems point at the parameter's line in the
-    ``dispersion:`` or ``optimize:`` section; problems of the config itself are left to its own validation."""
+    at each of ``candidates[path]`` (numbers with their unit) must validate. Problems point at the parameter's
+    line in the ``dispersion:`` or ``optimize:`` section; problems of the config itself are left to its own
+    validation."""
     from rocketsim_cli.config.issues import validate
     from rocketsim_cli.config.loader import apply_overrides
 
     issues = []
-    for path, value in centres.items():
+    for path, values in candidates.items():
         file, line, col = doc.locate((section, "parameters", path))
-        try:
-            validate(apply_overrides(doc, {path: value}, origin=section))
-        except ConfigError as exc:
-            issues += [ConfigIssue(file, line, col, f"{section}.parameters.{path}", i.expected,
-                                   f"{i.found} (as {i.path})" if i.path != path else i.found, i.suggestion)
-                       for i in exc.issues if i.file == section]
+        for value in values if isinstance(values, list) else [values]:
+            try:
+                validate(apply_overrides(doc, {path: value}, origin=section))
+            except ConfigError as exc:
+                mine = [i for i in exc.issues if i.file == section]
+                issues += [ConfigIssue(file, line, col, f"{section}.parameters.{path}", i.expected,
+                                       f"{i.found} (as {i.path})" if i.path != path else i.found, i.suggestion)
+                           for i in mine]
+                if mine:
+                    break  # one problem per parameter
     if issues:
         raise ConfigError(issues)
 
 
 def central_values(params: list[Parameter]) -> dict:
-    """Each parameter's mean, as a number with its unit (what the config would be given)."""
-    return {p.path: (f"{p.mean!r} {p.unit}" if p.unit else p.mean) for p in params}
+    """The values of each parameter that must all be valid, as numbers with their unit (what the config would
+    be given): every value of a choice, both ends of a bounded distribution, the mean of a normal one."""
+    out = {}
+    for p in params:
+        a = p.args
+        if p.kind in ("choice", "values"):
+            xs = list(a)
+        elif p.kind == "uniform":
+            xs = [a[0], a[1]]
+        elif p.kind == "triangular":
+            xs = [a[0], a[1], a[2]]
+        elif p.kind == "truncnormal":
+            xs = [a[0], max(a[2], a[0] - 3 * a[1]), min(a[3], a[0] + 3 * a[1])]
+        else:
+            xs = [p.mean]
+        out[p.path] = [f"{x!r} {p.unit}" if p.unit else x for x in xs]
+    return out
 
 
 def located(exc: ConfigError, doc, section: str) -> ConfigError:

@@ -117,8 +117,13 @@ def solve(model, config_text: str = "") -> FlightResult:
     reason = L.STATUS_TEXT[status] + (f": {non_finite}" if non_finite else "")
     summary["reason"] = reason
     summary["table_range"] = outside_tables(s)
+    deployed = {e.name for e in events if e.kind == "deployment"}
+    summary["not_deployed"] = [d for d in model.device_names if f"{d} deployed" not in deployed] \
+        if status == L.ST_LANDED else []
+    unopened = [f"the {d} never deployed (its trigger was not reached before landing: an altitude above the "
+                "apogee, a time after landing?)" for d in summary["not_deployed"]]
     return FlightResult(model.name, s, events, summary, status == L.ST_LANDED, STATUS_WORDS[status], reason,
-                        config_text, list(model.warnings) + list(asm.warnings) + summary["table_range"])
+                        config_text, list(model.warnings) + list(asm.warnings) + summary["table_range"] + unopened)
 
 
 def outside_tables(s: dict) -> list[str]:

@@ -203,14 +203,22 @@ def figure_flight_data(result):
         ax.set_xlabel("time [s]")
         ax.set_ylabel(ylabel)
         ax.set_title(f"({'abcdefgh'[n]})", loc="left", fontsize=10)
-        scope = "whole flight, to landing" if whole else "ascent, to just past apogee"
+        end = "to landing" if result.complete else f"to its stop at {t[-1]:.1f} s"
+        scope = f"whole flight, {end}" if whole else (
+            "ascent, to just past apogee" if result.complete or _has_apogee(result) else f"ascent, {end}")
         note = ax.get_title(loc="right")
         ax.set_title(f"{scope}; {note}" if note else scope, loc="right", fontsize=8,
                      color="C0" if whole else "0.35")
         ax.grid(alpha=0.3)
     _event_key(axes.flat[0], result, loc="best")
-    fig.suptitle(titled("flight data", result.name))
+    title = titled("flight data", result.name)
+    fig.suptitle(title if result.complete else f"{title}\nINCOMPLETE: {result.reason}",
+                 color="black" if result.complete else "C3")
     return fig
+
+
+def _has_apogee(result) -> bool:
+    return any(e.kind == "apogee" for e in result.events)
 
 
 def figure_properties(result):

@@ -32,7 +32,7 @@ def test_validate_good_and_bad(tmp_path):
     assert "Traceback" not in r.stderr
     assert f"{bad}:" in r.stderr and "rocket.stages[0].fins.spam" in r.stderr and "did you mean 'span'?" in r.stderr
     assert "rocket.stages[0].body.length: expected a value greater than 0, found '-40 cm'" in r.stderr
-    assert f"3 problems found in {bad}." in r.stderr  # unknown key, missing span, negative length
+    assert f"2 problems found in {bad}." in r.stderr  # the misspelt span (one problem, not two), negative length
 
 
 def test_schema_prints_json():

@@ -43,10 +43,11 @@ def test_failing_suite_exits_1_and_junit_counts_the_cases(tmp_path):
 def test_an_unknown_metric_is_a_problem_of_the_file_not_of_the_flight(tmp_path):
     _suite(tmp_path, "apogee_m: {value: 1000, rel: 0.01}\nbogus_metric: {value: 1, abs: 1}\napogee_mm: {range: [1, 2]}\n")
     r = run("check", str(tmp_path), "--json")
-    assert r.returncode == 1
+    assert r.returncode == 2  # bad input, told apart from a regression (1)
     (row,) = json.loads(r.stdout)["results"]
-    assert row["metric"] == "(config)" and "unknown metric 'bogus_metric'" in row["error"]
-    assert "did you mean 'apogee_m'?" in row["error"]
+    assert row["metric"] == "(config)" and row["error"] == "bad input, see below"
+    lines = [ln for ln in r.stderr.splitlines() if ln.startswith("error:")]
+    assert len(lines) == 2 and "unknown metric 'bogus_metric'" in lines[0] and "did you mean 'apogee_m'?" in lines[1]
     r = run("validate", str(tmp_path / "rocket.expect.yaml"))
     assert r.returncode == 2 and "bogus_metric" in r.stderr and "apogee_mm" in r.stderr
 

@@ -46,7 +46,9 @@ def test_documents_that_would_blow_up_are_refused(tmp_path, text, message):
 
 
 @pytest.mark.parametrize("override, message", [
-    ({"rocket.stages[0].body.length": 1.8e308}, "magnitude at most"),
+    ({"rocket.stages[0].body.length": 1.8e308}, "magnitude between"),
+    ({"rocket.stages[0].fins.span": 1e-300}, "magnitude between 1e-30"),
+    ({"rocket.stages[0].fins.span": "1e-300 m"}, "magnitude between 1e-30"),
     ({"rocket.stages[0].body.length": float("nan")}, "finite number"),
     ({"rocket.stages[0].body.length": "1e400 cm"}, "finite length"),
     ({"rocket.stages[0].body.length": "nan m"}, "finite length"),

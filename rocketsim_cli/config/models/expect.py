@@ -20,4 +20,6 @@ class Expectation(Model):
     def _tolerance(self):
         if self.range is None and (self.value is None or (self.abs is None and self.rel is None)):
             raise ValueError("expected a range, or a value with abs or rel")
+        if self.range is not None and not self.range[0] <= self.range[1]:
+            raise ValueError(f"expected a range [low, high] with low <= high, found {list(self.range)}")
         return self

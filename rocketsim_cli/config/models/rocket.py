@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from typing import Annotated, Literal, Union
 
 from pydantic import Discriminator, Tag, WithJsonSchema, field_validator, model_validator
@@ -81,7 +83,7 @@ class FinSet(Model):
     tip_chord: Length = Field(ge=0, description="tip chord [m]")
     span: Length = Field(gt=0, description="semi-span from the body surface to the tip [m]")
     sweep_length: Length | None = Field(None, description="leading-edge sweep length s [m]")
-    sweep_angle: Angle | None = Field(None, gt=-1.5, lt=1.5, description="leading-edge sweep angle [deg]")
+    sweep_angle: Angle | None = Field(None, gt=-math.radians(86.0), lt=math.radians(86.0), description="leading-edge sweep angle [deg]")
     thickness: Length = Field(2e-3, gt=0, description="fin thickness [m]")
     edges: Literal["thin", "square", "rounded", "airfoil"] = Field(
         "thin", description="edge profile for the pressure drag of the leading and trailing edges (Hoerner, on span "

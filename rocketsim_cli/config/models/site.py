@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
+import math
+
 from rocketsim_cli.config.models.base import Angle, Field, Length, Model
 
 
 class Rail(Model):
     length: Length = Field(1.0, gt=0, le=100, description="distance the rocket travels guided by the rail or rod [m] "
                                                           "(thesis section 6.3: not the full rod length)")
-    elevation: Angle = Field(90.0, ge=0.17, le=1.5707963267948966 + 1e-12,
+    elevation: Angle = Field(90.0, ge=math.radians(10.0), le=math.radians(90.0) + 1e-12,
                              description="rail elevation above the horizon [deg]; 90 = vertical")
-    azimuth: Angle = Field(0.0, ge=-6.2832, le=6.2832, description="rail azimuth from north, clockwise [deg]")
+    azimuth: Angle = Field(0.0, ge=-math.radians(360.0), le=math.radians(360.0), description="rail azimuth from north, clockwise [deg]")
 
 
 class Site(Model):
