@@ -256,3 +256,18 @@ def test_a_full_disk_is_a_message_and_leaves_nothing_half_written(full_disk):
             "--out", str(full_disk / "disp"), "--json")
     assert r.returncode == 2 and json.loads(r.stdout)["runs"] == 6  # the answer is shown before the files fail
     assert "no space left on the device" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_a_read_only_folder_is_a_message(tmp_path):
+    """A read-only file system (a tmpfs mounted read-only, where this machine lets root mount one; root writes
+    through permission bits, so a chmod would not do)."""
+    mount = tmp_path / "ro"
+    mount.mkdir()
+    r = subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=100k", "tmpfs", str(mount)], capture_output=True)
+    if r.returncode != 0:
+        pytest.skip("cannot mount a tmpfs here")
+    try:
+        r = run("fly", str(CONFIGS / "examples" / "model-rocket.yaml"), "--out", str(mount))
+        assert r.returncode == 2 and "Traceback" not in r.stderr and "read-only" in r.stderr
+    finally:
+        subprocess.run(["umount", str(mount)], capture_output=True)
