@@ -70,6 +70,10 @@ def _local_pool(workers):
 
 
 def _run_processes(tasks, workers):
+    if tasks and "fork" in multiprocessing.get_all_start_methods():
+        # warm the parent before forking: the imports, numba's cached kernel and the model factory are then
+        # inherited by every worker instead of being loaded by each (about 0.6 s of CPU per worker)
+        run_chunk(dict(tasks[0], indices=tasks[0]["indices"][:1]))
     pending = {i: t for i, t in enumerate(tasks)}
     for attempt in range(3):
         try:
