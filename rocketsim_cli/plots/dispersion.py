@@ -70,7 +70,11 @@ def figure_landing(east, north, statistics, name="", recovery_area=None):
     ax.set_ylabel(f"north [{unit}]")
     ax.set_title(titled("landing dispersion", name))
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="best", framealpha=0.9)
+    # below the map: on it, the legend hid the launch site or the recovery area's edge
+    leg = ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=2, framealpha=0.9)
+    dots = leg.legend_handles[0]  # the landing points' marker, legible in the legend
+    dots.set_markersize(6)
+    dots.set_alpha(1.0)
     return fig
 
 

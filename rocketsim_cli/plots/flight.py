@@ -243,7 +243,7 @@ def figure_properties(result):
         ax.set_ylabel(ylabel)
     ax = axes[1, 0]
     ax.plot(tb, s["cm"][burn] / x_k, lw=1.3, label="CM")
-    ax.plot(tb, s["cp"][burn] / x_k, "--", lw=1.3, label="CP")
+    ax.plot(tb, s["cp"][burn] / x_k, "--", lw=1.3, color="C3", label="CP")  # the design figure's colour
     fit(ax, None, np.r_[s["cm"][burn], s["cp"][burn]] / x_k)
     ax.set_ylabel(f"from the nose tip [{x_unit}]")
     ax.legend(fontsize=8, loc="best")
