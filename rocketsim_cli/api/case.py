@@ -151,16 +151,23 @@ class Case:
 
     def dispersion(self, runs: int | None = None, seed: int | None = None, executor: str = "processes",
                    workers: int | None = None, scheduler: str | None = None, checkpoint=None, resume: bool = False,
-                   progress=None):
+                   progress=None, until: float | None = None, confidence: float = 0.95,
+                   max_runs: int | None = None):
         """The Monte Carlo dispersion of the config's ``dispersion:`` section (`rocketsim dispersion`).
-        ``executor``: "serial", "processes" or "dask" (``scheduler`` an address, or None for a local cluster)."""
+        ``executor``: "serial", "processes" or "dask" (``scheduler`` an address, or None for a local cluster).
+        ``until``: instead of a count, fly until the 95 % ellipse's axes (and P(outside)) are known to this
+        relative precision at ``confidence`` (``runs`` is then the first round's size, ``max_runs`` the cap)."""
         from rocketsim_cli.api.dispersion import Dispersion
-        from rocketsim_cli.dispersion.batch import run_dispersion
+        from rocketsim_cli.dispersion.batch import run_dispersion, run_until
 
         self.check_sections()
-
-        result = run_dispersion(self.document, self.config, runs, seed, executor, workers, scheduler,
-                                Path(checkpoint) if checkpoint is not None else None, resume, progress, self.motors)
+        if until is not None:
+            result = run_until(self.document, self.config, until, confidence, max_runs, runs, seed, executor,
+                               workers, scheduler, progress, self.motors)
+        else:
+            result = run_dispersion(self.document, self.config, runs, seed, executor, workers, scheduler,
+                                    Path(checkpoint) if checkpoint is not None else None, resume, progress,
+                                    self.motors)
         site = {"latitude_deg": self.config.site.latitude, "longitude_deg": self.config.site.longitude,
                 "altitude_m": self.config.site.altitude}
         return Dispersion(result, self, site)

@@ -48,6 +48,8 @@ class Dispersion:
                "executor": r.executor, "seed": r.seed}
         for e in out["ellipses"]:
             out[f"ellipse{int(round(e['level'] * 100))}_semi_major_m"] = e["semi_major_m"]
+        if "convergence" in st:
+            out["convergence"] = st["convergence"]
         return {k: _none_if_nan(v) for k, v in out.items()}
 
     # ------------------------------------------------------------------ frames

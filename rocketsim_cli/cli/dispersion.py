@@ -29,6 +29,15 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
                        plot: bool = opt.plot("the dispersion figures"),
                        fmt: str = opt.figure_format(),
                        kml: bool = opt.kml("the landing ellipses"),
+                       until: float = typer.Option(None, "--until", metavar="PRECISION", show_default=False,
+                                                   min=1e-4, max=1.0,
+                                                   help="instead of a count, fly until the 95 % ellipse's axes and "
+                                                        "P(outside the recovery area) are known to this relative "
+                                                        "precision, e.g. 0.02 (--runs: the first round)"),
+                       confidence: float = typer.Option(0.95, "--confidence", metavar="LEVEL", min=0.5, max=0.999,
+                                                        help="confidence of the --until intervals"),
+                       max_runs: int = typer.Option(1_000_000, "--max-runs", metavar="N", min=10,
+                                                    help="the most runs --until may fly"),
                        keep_trajectories: int = typer.Option(0, "--keep-trajectories", metavar="N",
                                                              help="store the full trajectories of the first N "
                                                                   "samples in the HDF5 file")):
@@ -62,7 +71,12 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
             rate = done / max(time.perf_counter() - t0, 1e-9)
             progress.update(task, completed=done, total=total, rate=f"{rate:,.0f} flights/s")
 
-        disp = case.dispersion(runs, seed, executor, workers, scheduler, checkpoint, resume, report)
+        if until is not None and resume:
+            from rocketsim_cli.cli.boundary import fail
+
+            fail("--resume works with a fixed --runs, not with --until")
+        disp = case.dispersion(runs, seed, executor, workers, scheduler, checkpoint, resume, report, until,
+                               confidence, max_runs)
     result = disp.result
     n_failed = len(result.failures)
     if 0 < n_failed < result.runs:
@@ -122,6 +136,14 @@ def print_table(console, result, summary, land, executor) -> None:
     if summary["outside_recovery_area"] is not None:
         t.add_row("P(outside recovery area)", f"{summary['outside_recovery_area'] * 100:.2f} %")
     t.add_row("failed samples", str(summary["failures"]))
+    conv = summary.get("convergence")
+    if conv:
+        for name, c in conv["intervals"].items():
+            t.add_row(f"{name} ({c['confidence'] * 100:g} % interval)",
+                      f"{c['estimate']:.4g} [{c['low']:.4g}, {c['high']:.4g}], ±{c['relative_half_width'] * 100:.1f} %")
+        t.add_row("precision " + ("reached" if conv["converged"] else "NOT reached"),
+                  f"±{conv['precision'] * 100:g} % asked; {conv['runs']} runs flown"
+                  + ("" if conv["converged"] else f", about {conv['runs_needed']} needed"))
     console.print(t)
     for r in summary["failure_reasons"][:5]:
         console.print(f"[yellow]failure:[/yellow] {r}")

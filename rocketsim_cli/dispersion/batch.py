@@ -18,6 +18,7 @@ from rocketsim_cli.dispersion.sampling import factorial_values, parameters_of
 from rocketsim_cli.errors import ConfigError, ConfigIssue, OutputError
 
 CHUNK = 40
+MAX_UNTIL_RUNS = 1_000_000
 CHECKPOINT_EVERY_S = 5.0
 
 
@@ -99,7 +100,10 @@ def _run_dask(tasks, scheduler, local, workers):
 
 def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers=None, scheduler=None,
                    checkpoint: Path | None = None, resume=False, progress=None, motors=(),
-                   chunk=CHUNK) -> DispersionResult:
+                   chunk=CHUNK, previous: DispersionResult | None = None) -> DispersionResult:
+    """Fly ``runs`` samples (default: the section's). ``previous``: a result of the same dispersion with fewer
+    runs, whose samples are kept (sample i is the same whatever the total), so a run grows without flying again
+    what it has."""
     spec = cfg.dispersion
     if spec is None:
         raise ConfigError([ConfigIssue(str(doc.path), None, None, "dispersion", "a dispersion: section",
@@ -120,6 +124,10 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
     fingerprint = _fingerprint(doc, runs, spec.seed)
     if resume and checkpoint is not None and checkpoint.exists():
         values, drawn, status, done = _read_checkpoint(checkpoint, runs, len(params), fingerprint)
+    if previous is not None and table is None:
+        k = min(previous.runs, runs)
+        values[:k], drawn[:k], done[:k] = previous.values[:k], previous.drawn[:k], True
+        status[:k] = previous.status[:k]
     tasks = [t for t in _tasks(doc, spec, params, runs, table, chunk, motors)
              if not done[t["indices"]].all()]
     t0 = time.perf_counter()
@@ -147,7 +155,7 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
             last_ck = time.perf_counter()
         if progress is not None:
             progress(int(done.sum()), runs)
-    elapsed = time.perf_counter() - t0
+    elapsed = time.perf_counter() - t0 + (previous.elapsed_s if previous is not None else 0.0)
     if checkpoint is not None:
         save_checkpoint()
     result = DispersionResult(cfg.name or cfg.rocket.name, runs, spec.seed, params, values, drawn, status, elapsed,
@@ -155,6 +163,39 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
     site = {"latitude_deg": cfg.site.latitude, "longitude_deg": cfg.site.longitude, "altitude_m": cfg.site.altitude}
     result.statistics = statistics_of(result, spec, site)
     return result
+
+
+def run_until(doc, cfg, precision: float, confidence: float = 0.95, max_runs: int | None = None,
+              first_runs: int | None = None, seed=None, executor="processes", workers=None, scheduler=None,
+              progress=None, motors=()) -> DispersionResult:
+    """Fly rounds of samples until the 95 % ellipse's semi-axes (and P(outside the recovery area), if there is
+    one) are known to ``precision`` (relative half-width of their ``confidence`` interval), or ``max_runs``.
+    Each round keeps the samples flown (sample i is the same in any round), so the result is the fixed-count run
+    of its final size, bit for bit; statistics["convergence"] holds the intervals."""
+    from rocketsim_cli.dispersion.convergence import intervals, runs_needed
+
+    spec = cfg.dispersion
+    if spec is None:
+        raise ConfigError([ConfigIssue(str(doc.path), None, None, "dispersion", "a dispersion: section",
+                                       "none")])
+    master = spec.seed if seed is None else seed
+    site = {"latitude_deg": cfg.site.latitude, "longitude_deg": cfg.site.longitude, "altitude_m": cfg.site.altitude}
+    area = recovery_area_en(spec, site)
+    max_runs = max_runs or MAX_UNTIL_RUNS
+    n = min(first_runs or min(spec.runs, 1000), max_runs)
+    result = None
+    while True:
+        result = run_dispersion(doc, cfg, n, seed, executor, workers, scheduler, progress=progress, motors=motors,
+                                previous=result)
+        ci = intervals(result.column("landing_east_m"), result.column("landing_north_m"), area, master, confidence)
+        worst = max((c["relative_half_width"] for c in ci.values()), default=float("inf"))
+        converged = worst <= precision
+        needed = runs_needed(n, ci, precision)
+        result.statistics["convergence"] = {"precision": precision, "confidence": confidence, "runs": n,
+                                            "converged": converged, "runs_needed": needed, "intervals": ci}
+        if converged or n >= max_runs:
+            return result
+        n = min(max_runs, max(int(n * 1.5), min(needed, 4 * n)))  # grow by half at least, by four at most
 
 
 def _store(res: ChunkResult, values, drawn, status, done):

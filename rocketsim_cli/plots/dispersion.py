@@ -60,9 +60,12 @@ def figure_landing(east, north, statistics, name="", recovery_area=None):
     unit, k = pick_unit(np.r_[all_e, all_n], "length")
     fig, ax = new_figure(figsize=(7.5, 7.5))
     ax.plot(east[ok] / k, north[ok] / k, ".", ms=2, alpha=0.5, color="C1", label=f"landing points ({ok.sum()})")
+    conv = statistics.get("convergence", {}).get("intervals", {}).get("ellipse95_semi_major_m")
     for e, poly, color in zip(statistics["landing"].get("ellipses", []), polys, ("C0", "C2", "C3")):
+        known = f" (±{conv['relative_half_width'] * 100:.1f} % at {conv['confidence'] * 100:g} %)" \
+            if conv and abs(e["level"] - 0.95) < 1e-9 else ""
         ax.plot(poly[:, 0] / k, poly[:, 1] / k, color=color, lw=1.5,
-                label=f"{e['level'] * 100:.0f} % ellipse, {2 * e['semi_major_m'] / k:.3g} {unit} major axis")
+                label=f"{e['level'] * 100:.0f} % ellipse, {2 * e['semi_major_m'] / k:.3g} {unit} major axis{known}")
     _draw_recovery_area(ax, recovery_area, statistics, unit, k)
     ax.plot([0], [0], "k^", ms=8, label="launch site")
     fit_equal(ax, all_e / k, all_n / k, margin=0.06)

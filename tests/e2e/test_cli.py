@@ -271,3 +271,14 @@ def test_a_read_only_folder_is_a_message(tmp_path):
         assert r.returncode == 2 and "Traceback" not in r.stderr and "read-only" in r.stderr
     finally:
         subprocess.run(["umount", str(mount)], capture_output=True)
+
+
+def test_dispersion_until_a_precision_reports_its_intervals(tmp_path):
+    r = run("dispersion", str(ROOT / "tests" / "data" / "dispersion-small.yaml"), "--until", "0.3", "--runs", "30",
+            "--serial", "--out", str(tmp_path), "--json")
+    assert r.returncode == 0, r.stderr
+    conv = json.loads(r.stdout)["convergence"]
+    assert conv["converged"] and conv["precision"] == 0.3 and conv["runs"] >= 30
+    assert conv["intervals"]["ellipse95_semi_major_m"]["relative_half_width"] <= 0.3
+    with h5py.File(tmp_path / "dispersion-small.dispersion.h5") as f:
+        assert "convergence" in json.loads(f.attrs["statistics_json"])

@@ -188,3 +188,34 @@ def test_optimization_finds_the_smallest_tube_highest_fig_7_4():
     assert res.best.x == [1.0, 7.5]  # the shortest, thinnest tube flies highest (thesis Fig. 7.4)
     ok = [e for e in res.evaluations if e.status == "ok"]
     assert max(ok, key=lambda e: e.apogee_m) is res.best
+
+
+def test_a_run_grown_from_a_smaller_one_is_the_fixed_run_of_its_size(small, serial_result):
+    cfg, doc = small
+    first = batch.run_dispersion(doc, cfg, runs=10, executor="serial", chunk=5)
+    grown = batch.run_dispersion(doc, cfg, runs=24, executor="serial", chunk=5, previous=first)
+    assert np.array_equal(grown.values, serial_result.values, equal_nan=True)
+    assert np.array_equal(grown.drawn, serial_result.drawn)
+
+
+def test_until_a_precision_flies_rounds_until_the_intervals_are_that_narrow(small):
+    from rocketsim_cli.dispersion.convergence import intervals
+
+    cfg, doc = small
+    loose = batch.run_until(doc, cfg, precision=0.5, first_runs=40, executor="serial")
+    conv = loose.statistics["convergence"]
+    assert loose.runs == 40 and conv["converged"] and set(conv["intervals"]) == {
+        "ellipse95_semi_major_m", "ellipse95_semi_minor_m", "outside_recovery_area"}
+    tight = batch.run_until(doc, cfg, precision=0.06, first_runs=40, executor="serial", max_runs=2000)
+    c = tight.statistics["convergence"]
+    assert tight.runs > 40 and (c["converged"] or tight.runs == 2000)
+    for k, ci in c["intervals"].items():
+        assert ci["low"] <= ci["estimate"] <= ci["high"], k
+        assert ci["relative_half_width"] <= 0.06 or not c["converged"]
+    # the intervals are a function of the samples and the master seed: the same bit for bit
+    again = intervals(tight.column("landing_east_m"), tight.column("landing_north_m"), {"radius_m": 400.0},
+                      7, 0.95)
+    assert again == c["intervals"]
+    # and the grown run is the fixed-count run of its size
+    fixed = batch.run_dispersion(doc, cfg, runs=tight.runs, executor="serial")
+    assert np.array_equal(fixed.values, tight.values, equal_nan=True)
