@@ -69,16 +69,15 @@ def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None
 def write_dispersion_csv(result, path) -> None:
     """One row per sample: ``sample``, the drawn parameters and the results, each header ``name [unit]``,
     and the sample's status (``ok`` or the reason it failed)."""
-    from rocketsim_cli.io.csv_writer import format_rows
+    from rocketsim_cli.io.csv_writer import write_rows
 
     names, units = column_units(result)
     header = ["sample"] + [f"{n} [{u}]" for n, u in zip(names, units)] + ["status"]
     data = np.column_stack([np.arange(result.runs), result.drawn, result.values])
-    lines = format_rows(data).splitlines()
     with atomic_path(path) as tmp:
         with open(tmp, "w", newline="") as fh:
             fh.write(",".join(header) + "\n")
-            fh.writelines(f"{line},{json.dumps(s)}\n" for line, s in zip(lines, result.status))
+            write_rows(fh, data, [json.dumps(s) for s in result.status])
 
 
 def read_dispersion_hdf5(path) -> dict:

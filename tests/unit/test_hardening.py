@@ -302,3 +302,23 @@ def test_names_the_file_system_cannot_hold_are_messages(tmp_path):
     p.write_text("name: !!int\n")
     with pytest.raises(ConfigError, match="expected a plain value"):
         load(p)
+
+
+def test_csv_rows_are_written_in_blocks_with_the_same_text(monkeypatch):
+    """A million-row dispersion CSV is formatted block by block (memory stays flat), to the same text."""
+    import io
+
+    import numpy as np
+
+    from rocketsim_cli.io import csv_writer
+
+    data = np.random.default_rng(1).random((50, 4)) * 1e3
+    whole = csv_writer.format_rows(data)
+    monkeypatch.setattr(csv_writer, "ROWS_PER_WRITE", 7)
+    out = io.StringIO()
+    csv_writer.write_rows(out, data)
+    assert out.getvalue() == whole
+    out = io.StringIO()
+    csv_writer.write_rows(out, data, [f'"s{i}"' for i in range(50)])
+    lines = out.getvalue().splitlines()
+    assert len(lines) == 50 and lines[49] == whole.splitlines()[49] + ',"s49"'
