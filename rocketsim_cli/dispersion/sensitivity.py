@@ -3,8 +3,8 @@
 One at a time: each parameter is drawn from its distribution with the others held at their means; the
 landing point's mean and standard deviation are reported per parameter. Variance shares: the landing
 east and north coordinates of a full Monte Carlo run are regressed linearly on the standardized drawn
-parameters; the squared standardized coefficients are the first-order shares of a linear model (their
-sum is R^2; the rest is interaction and non-linearity).
+parameters; the squared standardized coefficients, scaled to sum to the regression's R^2, are the
+first-order shares of a linear model (the rest, 1 - R^2, is interaction and non-linearity).
 """
 
 from __future__ import annotations
@@ -63,7 +63,12 @@ def variance_shares(result) -> list[dict]:
             continue
         yz = (y - y.mean()) / y.std(ddof=1)
         beta, *_ = np.linalg.lstsq(z, yz, rcond=None)
-        shares[name] = beta**2
+        # the squared standardized coefficients sum to R^2 only for uncorrelated draws; a finite sample's
+        # correlations can push one past 100 %: scale them to sum to the regression's R^2
+        resid = yz - z @ beta
+        r2 = max(0.0, 1.0 - float(resid @ resid) / float(yz @ yz))
+        b2 = beta**2
+        shares[name] = b2 * (r2 / b2.sum()) if b2.sum() > 0 else b2
     for j, p in enumerate(result.parameters):
         out.append({"parameter": p.path, **{f"share_{k}": float(v[j]) for k, v in shares.items()}})
     return out

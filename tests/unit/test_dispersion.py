@@ -219,3 +219,23 @@ def test_until_a_precision_flies_rounds_until_the_intervals_are_that_narrow(smal
     # and the grown run is the fixed-count run of its size
     fixed = batch.run_dispersion(doc, cfg, runs=tight.runs, executor="serial")
     assert np.array_equal(fixed.values, tight.values, equal_nan=True)
+
+
+def test_variance_shares_sum_to_r_squared_and_never_pass_100_percent():
+    """y = 2 x1 + x2 + noise over 40 draws (a finite sample's x1 and x2 are a little correlated): the shares of
+    every result sum to the regression's R^2 and each lies in [0, 1]; the exact shares are 4/5 and 1/5 of R^2."""
+    from types import SimpleNamespace
+
+    from rocketsim_cli.dispersion.run import FIELDS
+    from rocketsim_cli.dispersion.sensitivity import variance_shares
+
+    rng = np.random.default_rng(3)
+    x = rng.normal(size=(40, 2))
+    y = 2 * x[:, 0] + x[:, 1] + 0.3 * rng.normal(size=40)
+    values = np.tile(y[:, None], (1, len(FIELDS)))
+    fake = SimpleNamespace(drawn=x, parameters=[SimpleNamespace(path="a"), SimpleNamespace(path="b")],
+                           column=lambda name: values[:, FIELDS.index(name)])
+    rows = variance_shares(fake)
+    a, b = (r["share_landing_east_m"] for r in rows)
+    assert 0 <= a <= 1 and 0 <= b <= 1 and 0.9 < a + b <= 1.0
+    assert a / (a + b) == pytest.approx(0.8, abs=0.08)
