@@ -12,3 +12,6 @@ SUTHERLAND_C1 = 1.458e-6  # kg/(m s K^0.5) (thesis eq. 4.60)
 SUTHERLAND_S_K = 110.4  # K (thesis eq. 4.60)
 KAPPA_VON_KARMAN = 0.4  # thesis section 3.1.1
 BLACK_POWDER_DENSITY_KGM3 = 1750.0  # thesis section 4.2
+OMEGA_WGS84_RAD_S = 7.292115e-5  # WGS-84 Earth rotation rate (NIMA TR8350.2), the 6-DOF Earth's
+J2_EARTH = 1.08262982e-3  # second zonal harmonic (the value of NASA's NESC check-case set-up, TM-2015-218675)
+R_AUTHALIC_M = 6371007.1809  # radius of the sphere with the WGS-84 ellipsoid's area (the NESC round Earth)

@@ -1,7 +1,7 @@
 """The only module that touches the units library: "30 cm" -> 0.3 (SI float).
 
 Plain numbers are taken as SI, except angles, which are taken as degrees as in
-every rocketry tool; angles are returned in radians.
+every rocketry tool, and angular rates, taken as degrees per second; both are returned in radians.
 """
 
 from __future__ import annotations
@@ -24,6 +24,7 @@ DIMENSIONS = {
     "area": ("[length] ** 2", "m^2"),
     "inertia": ("[mass] * [length] ** 2", "kg*m^2"),
     "angle": ("", "rad"),
+    "angular_rate": ("1 / [time]", "rad/s"),
     "frequency": ("1 / [time]", "Hz"),
     "dimensionless": ("", ""),
 }
@@ -66,7 +67,7 @@ def to_si(value, dimension: str) -> float:
         if not (abs(v) <= MAX_MAGNITUDE and (v == 0 or abs(v) >= MIN_MAGNITUDE)):
             raise UnitError(f"a finite {dimension} of magnitude between {MIN_MAGNITUDE:g} and {MAX_MAGNITUDE:g}, "
                             "or 0")
-        return math.radians(v) if dimension == "angle" else v
+        return math.radians(v) if dimension in _DEGREES else v
     if not isinstance(value, str):
         raise UnitError(f"{_a(dimension)} (number or string with units)")
     if len(value) > MAX_TEXT:
@@ -99,7 +100,9 @@ _COMMON = {
     "angle": {"deg": math.pi / 180, "degree": math.pi / 180, "degrees": math.pi / 180, "°": math.pi / 180,
               "rad": 1.0, "radian": 1.0},
     "frequency": {"Hz": 1.0, "kHz": 1e3, "1/s": 1.0},
+    "angular_rate": {"deg/s": math.pi / 180, "rad/s": 1.0, "rpm": math.pi / 30},
 }
+_DEGREES = ("angle", "angular_rate")  # plain numbers in degrees (per second)
 _OFFSET_K = {"degC": 273.15, "°C": 273.15, "degF": 273.15 - 32 * 5 / 9, "°F": 273.15 - 32 * 5 / 9}
 _NUMBER_UNIT = re.compile(r"([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*)")
 
@@ -131,7 +134,7 @@ def _common(text: str, dimension: str) -> float | None:
 def _parse_cached(text: str, dimension: str) -> float:
     """Parsing with pint costs ~0.2 ms; configs and dispersion samples repeat the same strings."""
     try:
-        return float(text) if dimension != "angle" else math.radians(float(text))
+        return float(text) if dimension not in _DEGREES else math.radians(float(text))
     except ValueError:
         pass
     fast = _common(text, dimension)
@@ -148,6 +151,8 @@ def _parse_cached(text: str, dimension: str) -> float:
     try:
         if dimension == "angle":
             return float(q.to("radian").magnitude)
+        if dimension == "angular_rate":
+            return float(q.to("radian / second").magnitude)
         if dimension == "dimensionless":
             return float(q.to("dimensionless").magnitude)
         if dimension == "temperature":

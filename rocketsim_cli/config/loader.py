@@ -240,7 +240,8 @@ def load_document(path: str | Path, _chain: tuple = ()) -> RawDocument:
 _SET_RE = re.compile(r"^([A-Za-z_][\w]*(?:\[\d+\])?(?:\.[A-Za-z_][\w]*(?:\[\d+\])?)*)=(.*)$", re.S)
 
 
-SECTIONS = ("name", "description", "rocket", "site", "environment", "simulation", "dispersion", "optimize", "motors", "expect")
+SECTIONS = ("name", "description", "rocket", "body", "site", "start", "environment", "simulation", "dispersion", "optimize",
+            "motors", "expect")
 SECTION_KEYS = {"rocket": ("stages", "recovery", "boosters", "drag", "allow_unstable"),
                 "site": ("rail", "latitude", "longitude", "altitude"),
                 "environment": ("atmosphere", "wind", "gusts", "date", "month"),

@@ -123,6 +123,10 @@ def environment_warnings(cfg) -> list[str]:
 
 
 def build_flight_model(cfg, library=None) -> FlightModel:
+    if cfg.body is not None:
+        from rocketsim_cli.flight.build_body import build_body_model
+
+        return build_body_model(cfg)
     asm = build_assembly(cfg, library)
     env = build_environment(cfg)
     site = cfg.site
@@ -154,6 +158,9 @@ def build_flight_model(cfg, library=None) -> FlightModel:
         block[:, L.P_DAMP] = s.damping
         block[:, L.P_XNOZ] = s.x_nozzle
         block[:, L.P_AREF] = s.reference_area
+        block[:, L.P_IXX] = 0.0  # the 3-DOF models turn about transverse axes only
+        block[:, L.P_IZZ] = s.inertia
+        block[:, L.P_XREF] = s.cp
         rows.append(block)
         rows_t.append(s.time_s)
         off += n
@@ -208,7 +215,7 @@ def build_flight_model(cfg, library=None) -> FlightModel:
         props=np.ascontiguousarray(np.concatenate(rows)), cd=np.ascontiguousarray(cd), k_ind=k_ind,
         atm=np.ascontiguousarray(atm), dev_trigger=trig, dev_value=value, dev_delay=delay, dev_cda=cda,
         dev_replaces=_replacements(cfg.rocket.recovery),
-        gust_t=gt, gust_e=ge, gust_n=gn)
+        gust_t=gt, gust_e=ge, gust_n=gn, aero=np.zeros((1, L.NAERO)))
     y0 = np.zeros(L.NSTATE)
     y0[L.IZ] = nose_height
     y0[L.IBX], y0[L.IBY], y0[L.IBZ] = p[L.PR_EL_X], p[L.PR_EL_Y], p[L.PR_EL_Z]  # the body axis on the rail

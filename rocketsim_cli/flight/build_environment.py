@@ -1,7 +1,7 @@
 """Config -> atmosphere and wind, exact (for `rocketsim environment`) and tabulated (for the kernel).
 
 The kernel's altitude table is uniform in u = ln(1 + h/H0) with h the height above the site: spacing is
-a few millimetres at the ground, where the boundary-layer profile curves most, and 170 m at 100 km.
+a few millimetres at the ground, where the boundary-layer profile curves most, and 170 m at 100 km (to 1000 km).
 Interpolation error of the kernel's linear lookups on this grid, against the exact profiles at 6,000 random
 heights from 0.1 m to 100 km (tests/unit/test_tabulation.py): 6e-5 relative in density, 1 mK in temperature
 and 1.2 mm/s in the boundary-layer wind, far below the models' own errors.
@@ -24,8 +24,8 @@ from rocketsim_cli.environment.wind.profiles import Veer, WindProfile, constant_
 from rocketsim_cli.errors import EnvironmentModelError
 
 H0_M = 10.0
-N_GRID = 8001
-TOP_M = 200e3
+N_GRID = 9301  # u steps of 1.238e-3: 12 m at 10 km, 170 m at 100 km, 1.6 km at 1000 km
+TOP_M = 1000e3  # the top of US 1976 and of NRLMSIS's thermosphere
 
 
 @dataclass

@@ -16,6 +16,12 @@ SERIES_UNITS = {
     "cm": "m", "cp": "m", "static_margin": "cal", "reference_area": "m^2", "inertia": "kg m^2",
     "wind_east": "m/s", "wind_north": "m/s", "air_density": "kg/m^3", "air_speed": "m/s", "reynolds_per_m": "1/m",
     "phase": "1",
+    # 6-DOF (attitude: 6dof)
+    "yaw": "deg", "pitch": "deg", "roll": "deg", "roll_rate": "deg/s", "pitch_rate": "deg/s", "yaw_rate": "deg/s",
+    "quaternion_w": "1", "quaternion_x": "1", "quaternion_y": "1", "quaternion_z": "1", "alpha": "deg",
+    "sideslip": "deg", "aero_force_x": "N", "aero_force_y": "N", "aero_force_z": "N", "aero_moment_l": "N m",
+    "aero_moment_m": "N m", "aero_moment_n": "N m", "eci_x": "m", "eci_y": "m", "eci_z": "m",
+    "eci_velocity_x": "m/s", "eci_velocity_y": "m/s", "eci_velocity_z": "m/s",
 }
 
 

@@ -22,8 +22,18 @@ STATUS_WORDS = {L.ST_LANDED: "landed", L.ST_MAX_TIME: "max_time", L.ST_STEP_TOO_
                 L.ST_TOO_MANY_STEPS: "too_many_steps"}
 
 
+def is_6dof(model) -> bool:
+    return int(model.kernel.params[L.PR_ATTITUDE]) == L.ATT_6DOF
+
+
 def run_kernel(model):
-    from rocketsim_cli.flight.kernel.integrate import evaluate_outputs, integrate
+    if is_6dof(model):
+        from rocketsim_cli.flight.kernel.integrate_body import evaluate_body_outputs as evaluate_outputs
+        from rocketsim_cli.flight.kernel.integrate_body import integrate_body as integrate
+        from rocketsim_cli.flight.kernel.rigid_body import NDIAG6 as ndiag
+    else:
+        from rocketsim_cli.flight.kernel.integrate import evaluate_outputs, integrate
+        ndiag = NDIAG
 
     km = model.kernel
     dt = km.params[L.PR_OUTDT]
@@ -39,8 +49,11 @@ def run_kernel(model):
     ev_info = np.empty(ncap, np.int64)
     ev_y = np.empty((ncap, L.NSTATE))
     status, n, ne = integrate(km, model.y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y)
-    diag = np.empty((n, NDIAG))
-    evaluate_outputs(km, out_t, out_y, out_phase, out_seg, out_cda, n, diag)
+    diag = np.empty((n, ndiag))
+    if is_6dof(model):
+        evaluate_outputs(km, out_t, out_y, out_seg, n, diag)
+    else:
+        evaluate_outputs(km, out_t, out_y, out_phase, out_seg, out_cda, n, diag)
     return (int(status), out_t[:n], out_y[:n], out_phase[:n], diag,
             ev_t[:ne], ev_kind[:ne], ev_info[:ne], ev_y[:ne])
 
@@ -63,8 +76,17 @@ def solve(model, config_text: str = "") -> FlightResult:
         t, y, phase, diag = t[keep], y[keep], phase[keep], diag[keep]
     asm = model.assembly
     site = model.site
-    lat, lon, h_msl = enu_to_geodetic(y[:, L.IX], y[:, L.IY], y[:, L.IZ], site["latitude_deg"],
-                                      site["longitude_deg"], site["altitude_m"])
+    six = is_6dof(model)
+    if six:
+        from rocketsim_cli.flight.solve_body import body_diagnostics, body_states
+
+        y, body = body_states(model, t, y)
+        ev_y, ev_body = body_states(model, ev_t, ev_y)
+        body.update(body_diagnostics(diag))
+        lat, lon, h_msl = body.pop("latitude"), body.pop("longitude"), body.pop("altitude_msl")
+    else:
+        lat, lon, h_msl = enu_to_geodetic(y[:, L.IX], y[:, L.IY], y[:, L.IZ], site["latitude_deg"],
+                                          site["longitude_deg"], site["altitude_m"])
     v = y[:, L.IVX:L.IVZ + 1]
     speed = np.linalg.norm(v, axis=1)
     acc = diag[:, [D_AX, D_AY, D_AZ]]
@@ -85,6 +107,9 @@ def solve(model, config_text: str = "") -> FlightResult:
         "wind_north": diag[:, D_WN], "air_density": diag[:, D_RHO], "air_speed": diag[:, D_VAIR],
         "reynolds_per_m": diag[:, D_REUNIT], "phase": phase.astype(float),
     }
+    if six:
+        s.update(body)
+        s["angle_of_attack"] = np.degrees(diag[:, D_ALPHA])
     s, status, non_finite = _finite_part(s, status)
 
     events: list[FlightEvent] = []
@@ -114,9 +139,11 @@ def solve(model, config_text: str = "") -> FlightResult:
         keep = ev_t <= (s["time"][-1] if len(s["time"]) else -np.inf)
         ev_t, ev_kind, ev_y = ev_t[keep], ev_kind[keep], ev_y[keep]
     summary = summarize(model, s, events, ev_t, ev_kind, ev_y, status)
+    if six:
+        _body_summary(summary, s, ev_kind, ev_body)
     reason = L.STATUS_TEXT[status] + (f": {non_finite}" if non_finite else "")
     summary["reason"] = reason
-    summary["table_range"] = outside_tables(s, getattr(asm, "drag_mach_max", None))
+    summary["table_range"] = outside_tables(s, getattr(asm, "drag_mach_max", None), drag_tables=not six)
     deployed = {e.name for e in events if e.kind == "deployment"}
     summary["not_deployed"] = [d for d in model.device_names if f"{d} deployed" not in deployed] \
         if status == L.ST_LANDED else []
@@ -126,7 +153,18 @@ def solve(model, config_text: str = "") -> FlightResult:
                         config_text, list(model.warnings) + list(asm.warnings) + summary["table_range"] + unopened)
 
 
-def outside_tables(s: dict, drag_mach_max: float | None = None) -> list[str]:
+def _body_summary(summary: dict, s: dict, ev_kind, ev_body: dict) -> None:
+    """A body's summary: the landing point from its geodetic position, the attitude at the end, and no static
+    margin (a body has no CP of its own)."""
+    idx = np.flatnonzero(ev_kind == L.EV_LANDING)
+    if len(idx):
+        summary["landing_latitude_deg"] = float(ev_body["latitude"][idx[0]])
+        summary["landing_longitude_deg"] = float(ev_body["longitude"][idx[0]])
+    for k in ("min_static_margin_cal", "static_margin_rail_exit_cal"):
+        summary[k] = None
+
+
+def outside_tables(s: dict, drag_mach_max: float | None = None, drag_tables: bool = True) -> list[str]:
     """Where the flight left the range of the tables the kernel interpolates, which hold their end values
     beyond it (the drag above its last Mach number, the air above the atmosphere table's top): said, never
     silent. Low Reynolds numbers (the air at rest at apogee or on the pad) carry no drag and are not listed."""
@@ -134,14 +172,17 @@ def outside_tables(s: dict, drag_mach_max: float | None = None) -> list[str]:
     from rocketsim_cli.flight.build_environment import TOP_M
 
     notes = []
+    if not drag_tables:  # a body's coefficients do not depend on Mach or Reynolds numbers
+        s = {k: v for k, v in s.items() if k not in ("mach", "reynolds_per_m")}
     if drag_mach_max is not None and len(s["mach"]) and float(np.max(s["mach"])) > drag_mach_max + 1e-9:
         notes.append(f"Mach {float(np.max(s['mach'])):.2f} is beyond the drag table's last Mach number "
                      f"({drag_mach_max:g}): the CD above it is the table's last")
-    if len(s["mach"]) and float(np.max(s["mach"])) > MACH_GRID[-1]:
+    if "mach" in s and len(s["mach"]) and float(np.max(s["mach"])) > MACH_GRID[-1]:
         notes.append(f"Mach {float(np.max(s['mach'])):.2f} is beyond the drag tables (Mach {MACH_GRID[-1]:g}): "
                      f"the CD above it is the CD at Mach {MACH_GRID[-1]:g}")
-    if len(s["reynolds_per_m"]) and float(np.max(s["reynolds_per_m"])) > 10 ** LOG10_RE_GRID[-1]:
-        notes.append(f"a Reynolds number per metre of {float(np.max(s['reynolds_per_m'])):.3g} is beyond the drag "
+    re_max = float(np.max(s["reynolds_per_m"])) if len(s.get("reynolds_per_m", ())) else 0.0
+    if re_max > 10 ** LOG10_RE_GRID[-1]:
+        notes.append(f"a Reynolds number per metre of {re_max:.3g} is beyond the drag "
                      f"tables (1e{LOG10_RE_GRID[-1]:g}): the friction there is the table's last")
     if len(s["altitude"]) and float(np.max(s["altitude"])) > TOP_M:
         notes.append(f"an altitude of {float(np.max(s['altitude'])) / 1000:.0f} km is above the atmosphere table "
@@ -176,7 +217,17 @@ SUMMARY_NUMBERS = (
     "landing_latitude_deg", "landing_longitude_deg", "descent_speed_mps", "ground_hit_speed_mps",
     "min_static_margin_cal", "static_margin_rail_exit_cal", "burnout_time_s", "optimum_delay_s",
     "max_angle_of_attack_deg",
+    # the state at the last sample (landing, or where max_time stopped the flight); attitude and rates in 6dof
+    "end_time_s", "end_altitude_m", "end_altitude_msl_m", "end_latitude_deg", "end_longitude_deg",
+    "end_velocity_east_mps", "end_velocity_north_mps", "end_velocity_up_mps", "end_yaw_deg", "end_pitch_deg",
+    "end_roll_deg", "end_roll_rate_dps", "end_pitch_rate_dps", "end_yaw_rate_dps",
 )
+END_SERIES = {"end_time_s": "time", "end_altitude_m": "altitude", "end_altitude_msl_m": "altitude_msl",
+              "end_latitude_deg": "latitude", "end_longitude_deg": "longitude",
+              "end_velocity_east_mps": "velocity_east", "end_velocity_north_mps": "velocity_north",
+              "end_velocity_up_mps": "velocity_up", "end_yaw_deg": "yaw", "end_pitch_deg": "pitch",
+              "end_roll_deg": "roll", "end_roll_rate_dps": "roll_rate", "end_pitch_rate_dps": "pitch_rate",
+              "end_yaw_rate_dps": "yaw_rate"}
 
 
 def _event_state(ev_t, ev_kind, ev_y, kind):
@@ -229,6 +280,8 @@ def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
         "max_angle_of_attack_deg": float(np.max(np.abs(s["angle_of_attack"]))),
         "events": [{"name": e.name, "time_s": e.time_s, "altitude_m": e.altitude_m} for e in events],
     }
+    for key, name in END_SERIES.items():
+        out[key] = float(s[name][-1]) if name in s and len(s[name]) else None
     if y_land is not None:
         lat, lon, _ = enu_to_geodetic(y_land[L.IX], y_land[L.IY], 0.0, site["latitude_deg"], site["longitude_deg"],
                                       site["altitude_m"])

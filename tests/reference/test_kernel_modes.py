@@ -85,10 +85,10 @@ def test_a_flight_beyond_the_tables_says_so():
 
     calm = {"mach": np.array([0.1, 2.0]), "reynolds_per_m": np.array([1e5, 1e7]), "altitude": np.array([0, 5e4])}
     assert outside_tables(calm) == []
-    wild = {"mach": np.array([0.1, 7.5]), "reynolds_per_m": np.array([1e5, 3e9]), "altitude": np.array([0, 2.5e5])}
+    wild = {"mach": np.array([0.1, 7.5]), "reynolds_per_m": np.array([1e5, 3e9]), "altitude": np.array([0, 1.2e6])}
     notes = outside_tables(wild)
     assert len(notes) == 3 and "Mach 7.50 is beyond the drag tables (Mach 6)" in notes[0]
-    assert "250 km is above the atmosphere table (200 km)" in notes[2]
+    assert "1200 km is above the atmosphere table (1000 km)" in notes[2]
 
 
 def test_the_kernel_stops_a_flight_that_would_not_end(monkeypatch):

@@ -21,7 +21,8 @@ def _quantity(dimension: str):
             raise ValueError(f"expected {exc}") from None
 
     unit = DIMENSIONS[dimension][1]
-    note = "degrees when a plain number" if dimension == "angle" else (unit or "dimensionless")
+    note = {"angle": "degrees when a plain number", "angular_rate": "deg/s when a plain number"}.get(
+        dimension, unit or "dimensionless")
     schema = {
         "anyOf": [{"type": "number"}, {"type": "string"}],
         "description": f"{dimension} [{note}]; a number or a string with units",
@@ -41,7 +42,8 @@ Area = _quantity("area")
 Inertia = _quantity("inertia")
 Angle = _quantity("angle")
 Frequency = _quantity("frequency")
+AngularRate = _quantity("angular_rate")
 Impulse = _quantity("impulse")
 
 __all__ = ["Model", "Field", "Length", "Mass", "Time", "Speed", "Force", "Pressure", "Temperature",
-           "Density", "Area", "Inertia", "Angle", "Frequency", "Impulse"]
+           "Density", "Area", "Inertia", "Angle", "AngularRate", "Frequency", "Impulse"]

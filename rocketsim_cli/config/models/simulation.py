@@ -25,20 +25,41 @@ class Simulation(Model):
     max_time: Time = Field(7200.0, gt=0, description="stop after this time [s] (flight incomplete)")
     output_rate: Frequency = Field(50.0, gt=0, le=10000, description="output samples per second [Hz]")
     earth_rotation: bool = Field(True, description="Coriolis and centripetal terms of eq. 3.29")
-    gravity: Literal["inverse_square", "constant"] = Field("inverse_square", description="mu/(R0+z)^2 (eq. 3.34) "
-                                                                                         "or constant g0")
-    attitude: Annotated[Literal["pitch", "thesis", "none"], WithJsonSchema(
-        {"anyOf": [{"enum": ["pitch", "thesis", "none"]}, {"type": "boolean"}]})] = Field(
+    gravity: Literal["inverse_square", "constant", "j2"] | None = Field(
+        None, description="mu/(R0+z)^2 (eq. 3.34), constant g0, or (6dof) the point mass with the J2 zonal term; "
+                          "default: j2 in 6dof on the WGS-84 Earth, inverse_square otherwise")
+    earth: Literal["wgs84", "sphere", "flat"] = Field(
+        "wgs84", description="6dof: the Earth the position is integrated on: the rotating WGS-84 ellipsoid, a sphere "
+                             "of the ellipsoid's area (radius 6,371,007.18 m), or the site's flat east/north/up plane "
+                             "(no rotation); the other attitude models fly on the site's tangent plane")
+    damping_rates: Literal["air", "inertial"] = Field(
+        "air", description="6dof with a body's damping derivatives: the body rates they act on, relative to the "
+                           "air (the turning Earth) or to inertial space")
+    attitude: Annotated[Literal["pitch", "thesis", "none", "6dof"], WithJsonSchema(
+        {"anyOf": [{"enum": ["pitch", "thesis", "none", "6dof"]}, {"type": "boolean"}]})] = Field(
         "pitch", description="pitch: the body axis turns under the restoring and damping moments (eq. 3.38-3.47 in "
         "vector form) and the thrust and normal force act along and across it; thesis: the oscillator of eq. "
-        "3.47 with the thrust T cos(alpha) along the air speed (eq. 3.32); none: thrust along the air speed "
-        "(true and false mean pitch and none)")
+        "3.47 with the thrust T cos(alpha) along the air speed (eq. 3.32); none: thrust along the air speed; 6dof: "
+        "a rigid body (quaternion attitude, Euler's equations) on the real Earth (earth, gravity) - a `body:` "
+        "flown from a `start:` state (true and false mean pitch and none)")
 
     @field_validator("attitude", mode="before")
     @classmethod
     def _attitude_bool(cls, v):
         return {True: "pitch", False: "none"}.get(v, v) if isinstance(v, bool) else v
     outputs: Outputs = Field(default_factory=Outputs, description="which result files `fly` writes")
+
+    @model_validator(mode="after")
+    def _earth(self):
+        if self.attitude != "6dof" and self.gravity == "j2":
+            raise ValueError("expected gravity inverse_square or constant: j2 needs attitude: 6dof (the other "
+                             "models fly on a tangent plane)")
+        if self.attitude == "6dof" and self.earth != "wgs84" and self.gravity == "j2":
+            raise ValueError(f"expected gravity inverse_square or constant on the {self.earth} Earth (J2 is the "
+                             "ellipsoid's)")
+        if self.attitude == "6dof" and self.earth == "flat" and self.earth_rotation:
+            raise ValueError("expected earth_rotation: false on the flat Earth")
+        return self
 
     @model_validator(mode="after")
     def _output_size(self):

@@ -5,7 +5,7 @@ import math
 import numpy as np
 
 from rocketsim_cli.flight.kernel.forces import derivatives, derivatives_once
-from rocketsim_cli.flight.kernel.jit import njit
+from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import IA, NSTATE
 
 # The angle of attack (and the body axis it comes from) enters as cos(alpha) on the thrust (eq. 3.32), alpha^2
@@ -36,13 +36,20 @@ D1, D3, D4 = -12715105075.0 / 11282082432.0, 87487479700.0 / 32700410799.0, -106
 D5, D6, D7 = 701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0
 
 
-@njit
-def step(P, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm,
-         rtol, atol, n):
-    """One step from (t, y) with k[0] = f(t, y) already known. Fills ynew, k[6] = f(t+h, ynew) and the dense
-    coefficients ``cont`` (5, NSTATE). Returns the scaled error norm. Only the first ``n`` components move
-    (the attitude states rest outside the phases and models that use them): the others are carried over."""
-    for i in range(n, NSTATE):
+@njit_inline
+def stage_state(y, k, s, h, n, dst):
+    """The argument of stage s: dst = y + h sum_j a_sj k_j over the first n components."""
+    for i in range(n):
+        acc = 0.0
+        for j in range(s):
+            acc += TABLEAU_A[s, j] * k[j, i]
+        dst[i] = y[i] + h * acc
+
+
+@njit_inline
+def carry(y, n, ytmp, ynew, cont):
+    """Components n.. rest: carried over into the stage arguments, the new state and the dense output."""
+    for i in range(n, y.shape[0]):
         ytmp[i] = y[i]
         ynew[i] = y[i]
         cont[0, i] = y[i]
@@ -50,20 +57,16 @@ def step(P, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, k, yt
         cont[2, i] = 0.0
         cont[3, i] = 0.0
         cont[4, i] = 0.0
-    # the six stages after k[0], one call site of the (inlined) right-hand side: numba compiles its body once
-    for s in range(1, 7):
-        dst = ytmp if s < 6 else ynew
-        for i in range(n):
-            acc = 0.0
-            for j in range(s):
-                acc += TABLEAU_A[s, j] * k[j, i]
-            dst[i] = y[i] + h * acc
-        derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s], diag,
-                    prop, atm)
+
+
+@njit_inline
+def error_and_dense(y, ynew, k, h, n, cont, rtol, atol, n_tight):
+    """The scaled RMS error of the embedded 4th-order solution over the first n components (those from n_tight on
+    with ALPHA_ATOL_FACTOR times atol) and the dense coefficients ``cont`` of the step."""
     err = 0.0
     for i in range(n):
         e = h * (E1 * k[0, i] + E3 * k[2, i] + E4 * k[3, i] + E5 * k[4, i] + E6 * k[5, i] + E7 * k[6, i])
-        sc = (atol if i < IA else atol * ALPHA_ATOL_FACTOR) + rtol * max(abs(y[i]), abs(ynew[i]))
+        sc = (atol if i < n_tight else atol * ALPHA_ATOL_FACTOR) + rtol * max(abs(y[i]), abs(ynew[i]))
         err += (e / sc) ** 2
         ydiff = ynew[i] - y[i]
         bspl = h * k[0, i] - ydiff
@@ -73,6 +76,22 @@ def step(P, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, k, yt
         cont[3, i] = ydiff - h * k[6, i] - bspl
         cont[4, i] = h * (D1 * k[0, i] + D3 * k[2, i] + D4 * k[3, i] + D5 * k[4, i] + D6 * k[5, i] + D7 * k[6, i])
     return math.sqrt(err / n)
+
+
+@njit
+def step(P, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm,
+         rtol, atol, n):
+    """One step from (t, y) with k[0] = f(t, y) already known. Fills ynew, k[6] = f(t+h, ynew) and the dense
+    coefficients ``cont`` (5, NSTATE). Returns the scaled error norm. Only the first ``n`` components move
+    (the attitude states rest outside the phases and models that use them): the others are carried over."""
+    carry(y, n, ytmp, ynew, cont)
+    # the six stages after k[0], one call site of the (inlined) right-hand side: numba compiles its body once
+    for s in range(1, 7):
+        dst = ytmp if s < 6 else ynew
+        stage_state(y, k, s, h, n, dst)
+        derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s], diag,
+                    prop, atm)
+    return error_and_dense(y, ynew, k, h, n, cont, rtol, atol, IA)
 
 
 @njit

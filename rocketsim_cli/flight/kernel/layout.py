@@ -9,13 +9,31 @@ import numpy as np
 # the body axis (a direction, ENU) and its angular velocity [rad/s] of the pitch model
 IX, IY, IZ, IVX, IVY, IVZ, IA, IAD, IBX, IBY, IBZ, IWX, IWY, IWZ = range(14)
 NSTATE = 14
+# the same vector in 6-DOF (attitude: 6dof, flight/kernel/rigid_body.py): position relative to the start point and
+# velocity, both in the Earth-centred inertial frame (ECI, aligned with the Earth-fixed frame at the start time);
+# the attitude quaternion body -> ECI (scalar first); the body's angular rates relative to inertial space, in body
+# axes (x forward along the rocket, y right, z down); the last component is unused
+JRX, JRY, JRZ, JVX, JVY, JVZ, JQ0, JQ1, JQ2, JQ3, JP, JQ, JR = range(13)
 
 # attitude models (params[PR_ATTITUDE])
-ATT_NONE, ATT_THESIS, ATT_PITCH = 0, 1, 2
+ATT_NONE, ATT_THESIS, ATT_PITCH, ATT_6DOF = 0, 1, 2, 3
+
+# 6-DOF Earth shapes (params[PR_EARTH]) and gravity models (params[PR_GRAVITY])
+EARTH_FLAT, EARTH_SPHERE, EARTH_WGS84 = 0, 1, 2
+GRAV_CONSTANT, GRAV_INVERSE_SQUARE, GRAV_J2 = 0, 1, 2
+# 6-DOF aerodynamics (params[PR_AERO]): the rocket's tables (drag, CNa at the CP, damping) or a rigid body's
+# coefficients (CD, CL, CY, Cm, Cn against angles, damping derivatives Clp, Cmq, Cnr; NASA's check-cases)
+AERO_ROCKET, AERO_COEFFICIENTS = 0, 1
+# columns of the coefficient table (KernelModel.aero) against a uniform angle grid [rad]: CD against the total
+# angle of attack, CL and Cm against alpha, CY and Cn against beta
+C_CD, C_CL, C_CY, C_CM, C_CN = range(5)
+NAERO = 5
 
 # rocket property columns, tabulated against time per segment
-P_MASS, P_CM, P_INERTIA, P_IDOT, P_THRUST, P_MDOT, P_CNA, P_CP, P_DAMP, P_XNOZ, P_AREF = range(11)
-NPROP = 11
+# (P_INERTIA is the transverse inertia about the CM; 6-DOF adds the axial one, P_IXX, and a second transverse one,
+# P_IZZ, equal to P_INERTIA for a rocket; P_XREF is the point aerodynamic moments are given about, from the nose)
+P_MASS, P_CM, P_INERTIA, P_IDOT, P_THRUST, P_MDOT, P_CNA, P_CP, P_DAMP, P_XNOZ, P_AREF, P_IXX, P_IZZ, P_XREF = range(14)
+NPROP = 14
 
 # atmosphere columns against u = ln(1 + h/H0)
 A_T, A_P, A_RHO, A_SOUND, A_MU, A_WE, A_WN = range(7)
@@ -24,8 +42,11 @@ NATM = 7
 # scalar parameters
 (PR_RAIL_LEN, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_OMX, PR_OMY, PR_OMZ, PR_R0, PR_MU, PR_GCONST, PR_ROTATION,
  PR_ATTITUDE, PR_Z0, PR_H0, PR_DU, PR_MACH0, PR_DMACH, PR_RE0, PR_DRE, PR_RTOL, PR_ATOL, PR_HMAX, PR_HFIX,
- PR_TMAX, PR_OUTDT, PR_T0, PR_ELEV, PR_FRAME_Z) = range(28)
-NPARAM = 28
+ PR_TMAX, PR_OUTDT, PR_T0, PR_ELEV, PR_FRAME_Z,
+ # 6-DOF: Earth, the start point in ECI, the ground, the body's reference lengths and damping derivatives
+ PR_EARTH, PR_GRAVITY, PR_OMEGA, PR_A_EARTH, PR_E2, PR_J2, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z, PR_GROUND_H,
+ PR_AERO, PR_SPAN, PR_CHORD, PR_CLP, PR_CMQ, PR_CNR, PR_DAMP_AIR, PR_ANG0, PR_DANG, PR_VMIN_DAMP) = range(48)
+NPARAM = 48
 
 # phases
 PH_RAIL, PH_FREE, PH_DESCENT, PH_ALIGNED = 1, 2, 3, 5  # ALIGNED: free flight, axis on the air speed
@@ -74,3 +95,4 @@ class KernelModel(NamedTuple):
     gust_t: np.ndarray  # (ngust,)
     gust_e: np.ndarray
     gust_n: np.ndarray
+    aero: np.ndarray  # (nangle, NAERO) a rigid body's coefficients in 6-DOF (one row of zeros otherwise)

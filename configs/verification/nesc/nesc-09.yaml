@@ -1,0 +1,27 @@
+# Check-case 9: the cannonball shot from sea level on the equator, 1000 ft/s east and 1000 ft/s up, level and
+# heading east, at rest in rotation relative to the Earth.
+name: NESC 09 eastward cannonball
+body:
+  name: cannonball                   # cannonball_inertia.dml and cannonball_aero.dml: 6 in sphere, 1 slug
+  mass: 1 slug
+  inertia: {xx: 3.6 slug*ft^2, yy: 3.6 slug*ft^2, zz: 3.6 slug*ft^2}
+  aero: {reference_area: 0.1963495 ft^2, cd: 0.1}
+site: {latitude: 0, longitude: 0, altitude: 0}
+start:
+  altitude: 0 ft
+  velocity: {north: 0 ft/s, east: 1000 ft/s, down: -1000 ft/s}
+  attitude: {yaw: 90 deg, pitch: 0 deg, roll: 0 deg}
+  rates_relative_to: earth
+environment:
+  atmosphere: {model: us1976}
+  wind: {model: none}
+simulation:
+  attitude: 6dof
+  earth: wgs84
+  earth_rotation: true
+  gravity: j2
+  damping_rates: air
+  max_time: 30 s
+  output_rate: 10 Hz
+  rtol: 1.0e-10
+  atol: 1.0e-9

@@ -1,0 +1,230 @@
+"""The 6-DOF phase loop: Dormand-Prince 5(4) steps of rigid_body.body_derivatives with the same step control,
+dense output and event location as the 3-DOF loop (integrate.py).
+
+Time events (segment boundaries: ignitions, burnouts, drops; the time limit) are hit exactly by clipping the
+step; state events (apogee: the climb rate through zero; landing: the geodetic height through the ground's)
+are located by the Illinois method on the dense output. The quaternion is renormalised after every step.
+"""
+
+import math
+
+import numpy as np
+
+from rocketsim_cli.flight.kernel.dopri54 import TABLEAU_C, carry, dense, error_and_dense, stage_state
+from rocketsim_cli.flight.kernel.integrate import FAC_MAX, _log, _record
+from rocketsim_cli.flight.kernel.jit import njit
+from rocketsim_cli.flight.kernel.layout import (
+    EV_APOGEE, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_SEGMENT, JQ0, JQ1, JQ2, JQ3, JR, MAX_STEPS, NATM, NPROP, NSTATE,
+    PH_FREE, PR_ATOL, PR_GROUND_H, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED,
+    ST_MAX_TIME, ST_NOT_FINITE, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS,
+)
+from rocketsim_cli.flight.kernel.rigid_body import NDIAG6, body_derivatives, body_derivatives_once, height_and_climb
+
+NMOVE = JR + 1  # the 13 components that move
+SE_APOGEE, SE_LANDING = 0, 1
+NSE = 2
+
+
+@njit
+def step_body(P, SO, SN, SD, PT, PR, AT, AE, t, y, h, seg, k, ytmp, ynew, cont, diag, prop, atm, rtol, atol):
+    """One Dormand-Prince step of the 6-DOF equations (as dopri54.step); returns the scaled error norm."""
+    carry(y, NMOVE, ytmp, ynew, cont)
+    for s in range(1, 7):
+        dst = ytmp if s < 6 else ynew
+        stage_state(y, k, s, h, NMOVE, dst)
+        body_derivatives(P, SO, SN, SD, PT, PR, AT, AE, t + TABLEAU_C[s] * h, dst, seg, k[s], diag, prop, atm)
+    return error_and_dense(y, ynew, k, h, NMOVE, cont, rtol, atol, NSTATE)
+
+
+@njit
+def _events(p, t, y, g):
+    h, climb = height_and_climb(p, t, y)
+    g[SE_APOGEE] = climb
+    g[SE_LANDING] = h - p[PR_GROUND_H]
+
+
+@njit
+def _normalise(y):
+    n = math.sqrt(y[JQ0] ** 2 + y[JQ1] ** 2 + y[JQ2] ** 2 + y[JQ3] ** 2)
+    if n > 0.0:
+        y[JQ0] /= n
+        y[JQ1] /= n
+        y[JQ2] /= n
+        y[JQ3] /= n
+
+
+@njit
+def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
+    """Fly the 6-DOF state y0 from params[PR_T0]. Returns (status, n_out, n_ev), as integrate.integrate."""
+    p = m.params
+    SO, SN, SD, PT, PR, AT, AE = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.aero
+    ST1 = m.seg_t1
+    t = p[PR_T0]
+    tmax = p[PR_TMAX]
+    rtol, atol = p[PR_RTOL], p[PR_ATOL]
+    hmax, hfix, dt_out = p[PR_HMAX], p[PR_HFIX], p[PR_OUTDT]
+    cap = out_t.shape[0]
+    y = y0.copy()
+    ynew = np.empty(NSTATE)
+    ytmp = np.empty(NSTATE)
+    yev = np.empty(NSTATE)
+    k = np.empty((7, NSTATE))
+    cont = np.empty((5, NSTATE))
+    diag = np.empty(NDIAG6)
+    prop = np.empty(NPROP)
+    atm = np.empty(NATM)
+    g0 = np.empty(NSE)
+    g1 = np.empty(NSE)
+    gm = np.empty(NSE)
+    nseg = ST1.shape[0]
+    seg = 0
+    while seg < nseg - 1 and ST1[seg] <= t:
+        seg += 1
+    phase = PH_FREE
+    apogee_found = False
+    n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, np.int64(0), t, y, phase, seg, 0.0)
+    n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
+    next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
+    body_derivatives_once(p, SO, SN, SD, PT, PR, AT, AE, t, y, seg, k[0], diag, prop, atm)
+    _events(p, t, y, g0)
+    h = hfix if hfix > 0 else min(1e-3, hmax)
+    err_old = 1e-4
+    rejected = False
+    status = ST_MAX_TIME
+    n_steps = 0
+    while True:
+        n_steps += 1
+        if n_steps > MAX_STEPS:
+            status = ST_TOO_MANY_STEPS
+            break
+        if t >= tmax - 1e-12:
+            status = ST_MAX_TIME
+            n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_MAXTIME), np.int64(0), y)
+            break
+        t_evt = min(tmax, ST1[seg])
+        hstep = min(hfix if hfix > 0 else h, hmax)
+        hit_time_event = False
+        if t + hstep >= t_evt - 1e-12:
+            hstep = t_evt - t
+            hit_time_event = True
+        if hstep > 0.0:
+            err = step_body(p, SO, SN, SD, PT, PR, AT, AE, t, y, hstep, seg, k, ytmp, ynew, cont, diag, prop, atm,
+                            rtol, atol)
+        else:
+            err = 0.0
+            carry(y, 0, ytmp, ynew, cont)
+            for i in range(NSTATE):
+                k[6, i] = k[0, i]
+        finite = True
+        for i in range(NSTATE):
+            if not math.isfinite(ynew[i]):
+                finite = False
+        if hfix <= 0.0 and (err > 1.0 or not finite):
+            rejected = True
+            h = hstep * (0.2 if not finite else max(0.2, 0.9 * err ** -0.2))
+            if h < 1e-12:
+                status = ST_STEP_TOO_SMALL if finite else ST_NOT_FINITE
+                break
+            continue
+        if not finite:
+            status = ST_NOT_FINITE
+            break
+        _events(p, t + hstep, ynew, g1)
+        best = -1
+        best_theta = 2.0
+        for j in range(NSE):
+            if j == SE_APOGEE and apogee_found:
+                continue
+            if not (g0[j] > 0.0 and g1[j] <= 0.0):
+                continue
+            a, b = 0.0, 1.0
+            fa, fb = g0[j], g1[j]
+            side = 0
+            for _ in range(80):
+                theta = (a * fb - b * fa) / (fb - fa) if fb != fa else 0.5 * (a + b)
+                if (b - a) * hstep < 1e-11:
+                    break
+                dense(cont, theta, yev)
+                _events(p, t + theta * hstep, yev, gm)
+                fm = gm[j]
+                if fm > 0.0:
+                    a, fa = theta, fm
+                    if side == -1:
+                        fb *= 0.5
+                    side = -1
+                else:
+                    b, fb = theta, fm
+                    if side == 1:
+                        fa *= 0.5
+                    side = 1
+                if fm == 0.0:
+                    break
+            if b < best_theta:
+                best_theta = b
+                best = j
+        t_end = t + hstep if best < 0 else t + best_theta * hstep
+        while next_out <= t_end + 1e-12 and next_out < tmax + 1e-9:
+            if n_out >= cap:
+                return ST_BUFFER_FULL, n_out, n_ev
+            theta = (next_out - t) / hstep if hstep > 0 else 0.0
+            dense(cont, min(max(theta, 0.0), 1.0), yev)
+            _normalise(yev)
+            n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, next_out, yev, phase, seg, 0.0)
+            next_out += dt_out
+        if best >= 0:
+            dense(cont, best_theta, y)
+        else:
+            for i in range(NSTATE):
+                y[i] = ynew[i]
+        t = t_end
+        _normalise(y)
+        restart = best >= 0
+        stop = False
+        if best == SE_APOGEE:
+            apogee_found = True
+            n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_APOGEE), np.int64(0), y)
+        elif best == SE_LANDING:
+            n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_LANDING), np.int64(0), y)
+            status = ST_LANDED
+            stop = True
+        if hit_time_event and best < 0 and seg < nseg - 1 and t >= ST1[seg] - 1e-12:
+            seg += 1
+            restart = True
+            n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_SEGMENT), seg, y)
+        if (restart or stop) and n_out < cap:
+            n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, 0.0)
+        if stop:
+            break
+        if restart:
+            body_derivatives_once(p, SO, SN, SD, PT, PR, AT, AE, t, y, seg, k[0], diag, prop, atm)
+            _events(p, t, y, g0)
+        else:  # first same as last (the quaternion's renormalisation moves it by the integration error only)
+            for i in range(NSTATE):
+                k[0, i] = k[6, i]
+            for j in range(NSE):
+                g0[j] = g1[j]
+        if hfix <= 0.0 and hstep > 0.0:
+            e = max(err, 1e-10)
+            fac = min(1.0 if rejected else FAC_MAX, max(0.2, 0.9 * e ** -0.17 * err_old ** 0.04))
+            err_old = max(err, 1e-4)
+            rejected = False
+            if best >= 0 or (hit_time_event and hstep < h):
+                h = max(h, 1e-6)
+            else:
+                h = hstep * fac
+    return status, n_out, n_ev
+
+
+@njit
+def evaluate_body_outputs(m, out_t, out_y, out_seg, n, diag_out):
+    """The 6-DOF diagnostics (rigid_body.D_*) at the output samples."""
+    dy = np.empty(NSTATE)
+    diag = np.empty(NDIAG6)
+    prop = np.empty(NPROP)
+    atm = np.empty(NATM)
+    p = m.params
+    for i in range(n):
+        body_derivatives(p, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.aero, out_t[i], out_y[i],
+                         out_seg[i], dy, diag, prop, atm)
+        for j in range(NDIAG6):
+            diag_out[i, j] = diag[j]

@@ -1,0 +1,223 @@
+"""The 6-DOF equations of motion: a rigid body with time-varying mass and inertia over a flat, spherical or
+WGS-84 Earth, rotating or not (attitude: 6dof).
+
+State (layout.JRX ...): position relative to the start point and velocity in the Earth-centred inertial frame
+(ECI, which is the Earth-fixed frame at the start time t0 and then stays put while the Earth turns at omega),
+the attitude quaternion q (body -> ECI, scalar first), and the body's angular rates p, q, r relative to
+inertial space in body axes (x forward, y right, z down).
+
+    r' = v                                      v' = g(r) + C(q) F_b / m
+    q' = 1/2 q (x) (0, w)                       I w' = M_b - w x (I w)        (Euler's equations, principal axes)
+
+with g the gravitation of geodesy.gravitation, F_b the aerodynamic and thrust forces and M_b the aerodynamic
+moments about the CM, in body axes. The air moves with the Earth (plus the wind, east and north at the
+geodetic height above the site): the air speed is v - Omega x r - w_wind. On a flat Earth the inertial frame
+is the site's east/north/up plane and the Earth does not turn.
+
+Rigid-body aerodynamics (AERO_COEFFICIENTS, the bodies of NASA's check-cases): with qbar = rho V^2 / 2 and the
+reference area S, drag D = qbar S CD(alpha_t) along the air speed, lift L = qbar S CL(alpha) normal to it in the
+plane of symmetry, side force Y = qbar S CY(beta) along the body y axis; moments about the moment reference point (P_XREF from the nose; moved to the CM, P_CM)
+L = qbar S b Clp p b/2V, M = qbar S c (Cm(alpha) + Cmq q c/2V), N = qbar S b (Cn(beta) + Cnr r b/2V), with the
+rates relative to the air (PR_DAMP_AIR) or to inertial space, and V no less than PR_VMIN_DAMP in the rate terms.
+Thrust acts along the body x axis through the CM.
+"""
+
+import math
+
+from rocketsim_cli.flight.kernel.geodesy import geodetic, gravitation, ned_axes
+from rocketsim_cli.flight.kernel.interp import atmosphere_rows, segment_rows
+from rocketsim_cli.flight.kernel.jit import njit, njit_inline
+from rocketsim_cli.flight.kernel.layout import (
+    A_MU, A_P, A_RHO, A_SOUND, A_T, A_WE, A_WN, C_CD, C_CL, C_CM, C_CN, C_CY, JP, JQ, JQ0, JQ1, JQ2, JQ3, JR, JRX, JRY,
+    JRZ, JVX, JVY, JVZ, NSTATE, P_AREF, P_CM, P_INERTIA, P_IXX, P_IZZ, P_MASS, P_THRUST, P_XREF, PR_A_EARTH, PR_ANG0,
+    PR_CHORD, PR_CLP, PR_CMQ, PR_CNR, PR_DAMP_AIR, PR_DANG, PR_DU, PR_E2, PR_EARTH, PR_GRAVITY, PR_GROUND_H, PR_H0,
+    PR_J2, PR_MU, PR_OMEGA, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z, PR_SPAN, PR_T0, PR_VMIN_DAMP,
+)
+
+# diagnostics: the first 21 as forces.D_* (the 3-DOF outputs' meaning), then the 6-DOF's own
+(D_MACH, D_Q, D_CD, D_THRUST, D_DRAG, D_RHO, D_WE, D_WN, D_AX, D_AY, D_AZ, D_ALONG, D_MASS, D_CM, D_CP, D_VAIR,
+ D_G, D_REUNIT, D_AREF, D_INERTIA, D_ALPHA, D_FX, D_FY, D_FZ, D_ML, D_MM, D_MN, D_AOA, D_BETA, D_LAT, D_LON, D_H,
+ D_TEMP, D_PRES, D_SOUND) = range(35)
+NDIAG6 = 35
+
+
+@njit_inline
+def coefficient(table, col, ang0, dang, x):
+    """Linear interpolation in a column of the coefficient table, holding the end values outside the grid."""
+    n = table.shape[0]
+    u = (x - ang0) / dang if dang > 0.0 else 0.0
+    if u <= 0.0 or n == 1:
+        return table[0, col]
+    if u >= n - 1:
+        return table[n - 1, col]
+    i = int(u)
+    w = u - i
+    return table[i, col] + w * (table[i + 1, col] - table[i, col])
+
+
+@njit_inline
+def attitude_matrix(y):
+    """C (body -> ECI) of the quaternion in y, normalised on the way (its length drifts with the integration)."""
+    q0, q1, q2, q3 = y[JQ0], y[JQ1], y[JQ2], y[JQ3]
+    n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3
+    s = 1.0 / n2 if n2 > 0.0 else 1.0
+    return ((q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3) * s, 2.0 * (q1 * q2 - q0 * q3) * s, 2.0 * (q1 * q3 + q0 * q2) * s,
+            2.0 * (q1 * q2 + q0 * q3) * s, (q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3) * s, 2.0 * (q2 * q3 - q0 * q1) * s,
+            2.0 * (q1 * q3 - q0 * q2) * s, 2.0 * (q2 * q3 + q0 * q1) * s, (q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3) * s)
+
+
+@njit_inline
+def earth_fixed(p, t, y):
+    """The ECI position of y, its Earth-fixed coordinates and the Earth's rotation angle's cosine and sine."""
+    rx, ry, rz = p[PR_ORIGIN_X] + y[JRX], p[PR_ORIGIN_Y] + y[JRY], p[PR_ORIGIN_Z] + y[JRZ]
+    th = p[PR_OMEGA] * (t - p[PR_T0])
+    c, s = math.cos(th), math.sin(th)
+    return rx, ry, rz, c * rx + s * ry, -s * rx + c * ry, rz, c, s
+
+
+@njit_inline
+def local_axes(p, lat, lon, c, s):
+    """North, east and down in ECI at (lat, lon) when the Earth has turned by the angle of (cos, sin) = (c, s)."""
+    nx, ny, nz, ex, ey, ez, dx, dy, dz = ned_axes(int(p[PR_EARTH]), lat, lon)
+    return (c * nx - s * ny, s * nx + c * ny, nz, c * ex - s * ey, s * ex + c * ey, ez,
+            c * dx - s * dy, s * dx + c * dy, dz)
+
+
+@njit_inline
+def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, aero, t, y, seg, dy, diag, prop, atm):
+    """dy/dt of the 6-DOF state y; diagnostics into ``diag`` (NDIAG6). ``prop`` and ``atm`` are work arrays."""
+    segment_rows(seg_off, seg_n, seg_dt, prop_t, props, seg, t, prop)
+    earth = int(p[PR_EARTH])
+    rx, ry, rz, xe, ye, ze, c, s = earth_fixed(p, t, y)
+    lat, lon, h = geodetic(earth, p[PR_A_EARTH], p[PR_E2], xe, ye, ze)
+    nx, ny, nz, ex, ey, ez, dx, dy_, dz = local_axes(p, lat, lon, c, s)
+    atmosphere_rows(atm_t, p[PR_H0], p[PR_DU], h - p[PR_GROUND_H], atm)
+    rho = atm[A_RHO]
+    om = p[PR_OMEGA]
+    # air speed in ECI: the velocity relative to the turning Earth less the wind (east and north)
+    we, wn = atm[A_WE], atm[A_WN]
+    vx, vy, vz = y[JVX], y[JVY], y[JVZ]
+    ux = vx + om * ry - we * ex - wn * nx
+    uy = vy - om * rx - we * ey - wn * ny
+    uz = vz - we * ez - wn * nz
+    c11, c12, c13, c21, c22, c23, c31, c32, c33 = attitude_matrix(y)
+    # in body axes (C^T u)
+    ub = c11 * ux + c21 * uy + c31 * uz
+    vb = c12 * ux + c22 * uy + c32 * uz
+    wb = c13 * ux + c23 * uy + c33 * uz
+    vair = math.sqrt(ub * ub + vb * vb + wb * wb)
+    qbar = 0.5 * rho * vair * vair
+    alpha = math.atan2(wb, ub) if vair > 0.0 else 0.0
+    beta = math.asin(max(-1.0, min(1.0, vb / vair))) if vair > 0.0 else 0.0
+    alpha_t = math.atan2(math.sqrt(vb * vb + wb * wb), ub) if vair > 0.0 else 0.0
+    # body rates, and those relative to the air (the Earth's rate, C^T (0, 0, omega), taken off)
+    pr, qr, rr = y[JP], y[JQ], y[JR]
+    pd, qd, rd = pr, qr, rr
+    if p[PR_DAMP_AIR] > 0.5:
+        pd, qd, rd = pr - c31 * om, qr - c32 * om, rr - c33 * om
+    sref = prop[P_AREF]
+    ang0, dang = p[PR_ANG0], p[PR_DANG]
+    cd = coefficient(aero, C_CD, ang0, dang, alpha_t)
+    cl = coefficient(aero, C_CL, ang0, dang, alpha)
+    cy = coefficient(aero, C_CY, ang0, dang, beta)
+    cm = coefficient(aero, C_CM, ang0, dang, alpha)
+    cn = coefficient(aero, C_CN, ang0, dang, beta)
+    drag = qbar * sref * cd
+    lift = qbar * sref * cl
+    side = qbar * sref * cy
+    ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
+    # into body axes: the drag along the air speed (cos a cos b, sin b, sin a cos b), the lift normal to it in the
+    # plane of symmetry (sin a, 0, -cos a), the side force along body y (the DAVE-ML convention of the check-cases)
+    fx = -drag * ca * cb + lift * sa
+    fy = -drag * sb + side
+    fz = -drag * sa * cb - lift * ca
+    span, chord = p[PR_SPAN], p[PR_CHORD]
+    vd = max(vair, p[PR_VMIN_DAMP])
+    k2v = 0.5 / vd if vd > 0.0 else 0.0  # qbar carries V^2: the rate terms vanish with the air speed
+    ml = qbar * sref * span * p[PR_CLP] * pd * span * k2v
+    mm = qbar * sref * chord * (cm + p[PR_CMQ] * qd * chord * k2v)
+    mn = qbar * sref * span * (cn + p[PR_CNR] * rd * span * k2v)
+    # the moment reference point is dx_ref = x_cm - x_ref ahead of the CM on the body axis: r x F
+    dref = prop[P_CM] - prop[P_XREF]
+    mm -= dref * fz
+    mn += dref * fy
+    thrust = prop[P_THRUST]
+    mass = prop[P_MASS]
+    fxt = fx + thrust
+    # translation
+    gx, gy, gz = gravitation(int(p[PR_GRAVITY]), earth, p[PR_MU], p[PR_A_EARTH], p[PR_J2], rx, ry, rz, h)
+    ax = gx + (c11 * fxt + c12 * fy + c13 * fz) / mass
+    ay = gy + (c21 * fxt + c22 * fy + c23 * fz) / mass
+    az = gz + (c31 * fxt + c32 * fy + c33 * fz) / mass
+    dy[JRX] = vx
+    dy[JRY] = vy
+    dy[JRZ] = vz
+    dy[JVX] = ax
+    dy[JVY] = ay
+    dy[JVZ] = az
+    # rotation: Euler's equations in principal axes
+    ixx, iyy, izz = prop[P_IXX], prop[P_INERTIA], prop[P_IZZ]
+    dy[JP] = (ml - (izz - iyy) * qr * rr) / ixx
+    dy[JQ] = (mm - (ixx - izz) * rr * pr) / iyy
+    dy[JR] = (mn - (iyy - ixx) * pr * qr) / izz
+    q0, q1, q2, q3 = y[JQ0], y[JQ1], y[JQ2], y[JQ3]
+    dy[JQ0] = 0.5 * (-q1 * pr - q2 * qr - q3 * rr)
+    dy[JQ1] = 0.5 * (q0 * pr + q2 * rr - q3 * qr)
+    dy[JQ2] = 0.5 * (q0 * qr - q1 * rr + q3 * pr)
+    dy[JQ3] = 0.5 * (q0 * rr + q1 * qr - q2 * pr)
+    for i in range(JR + 1, NSTATE):
+        dy[i] = 0.0
+    sound = atm[A_SOUND]
+    diag[D_MACH] = vair / sound if sound > 0.0 else 0.0
+    diag[D_Q] = qbar
+    diag[D_CD] = cd
+    diag[D_THRUST] = thrust
+    diag[D_DRAG] = drag
+    diag[D_RHO] = rho
+    diag[D_WE] = we
+    diag[D_WN] = wn
+    # the inertial acceleration on the local east, north and up axes
+    diag[D_AX] = ax * ex + ay * ey + az * ez
+    diag[D_AY] = ax * nx + ay * ny + az * nz
+    diag[D_AZ] = -(ax * dx + ay * dy_ + az * dz)
+    diag[D_ALONG] = fxt / mass  # the specific force along the body axis (what an accelerometer on it reads)
+    diag[D_MASS] = mass
+    diag[D_CM] = prop[P_CM]
+    diag[D_CP] = prop[P_XREF]
+    diag[D_VAIR] = vair
+    diag[D_G] = math.sqrt(gx * gx + gy * gy + gz * gz)
+    diag[D_REUNIT] = rho * vair / atm[A_MU] if atm[A_MU] > 0.0 else 0.0
+    diag[D_AREF] = sref
+    diag[D_INERTIA] = iyy
+    diag[D_ALPHA] = alpha_t
+    diag[D_FX] = fx
+    diag[D_FY] = fy
+    diag[D_FZ] = fz
+    diag[D_ML] = ml
+    diag[D_MM] = mm
+    diag[D_MN] = mn
+    diag[D_AOA] = alpha
+    diag[D_BETA] = beta
+    diag[D_LAT] = lat
+    diag[D_LON] = lon
+    diag[D_H] = h
+    diag[D_TEMP] = atm[A_T]
+    diag[D_PRES] = atm[A_P]
+    diag[D_SOUND] = sound
+
+
+@njit
+def body_derivatives_once(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, aero, t, y, seg, dy, diag, prop, atm):
+    """`body_derivatives` as a function of its own, for the call sites off the step loop."""
+    body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, aero, t, y, seg, dy, diag, prop, atm)
+
+
+@njit
+def height_and_climb(p, t, y):
+    """Geodetic height of the state and its rate (the velocity relative to the Earth along the local up)."""
+    earth = int(p[PR_EARTH])
+    rx, ry, rz, xe, ye, ze, c, s = earth_fixed(p, t, y)
+    lat, lon, h = geodetic(earth, p[PR_A_EARTH], p[PR_E2], xe, ye, ze)
+    nx, ny, nz, ex, ey, ez, dx, dy, dz = local_axes(p, lat, lon, c, s)
+    om = p[PR_OMEGA]
+    return h, -((y[JVX] + om * ry) * dx + (y[JVY] - om * rx) * dy + y[JVZ] * dz)

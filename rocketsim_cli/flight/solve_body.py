@@ -1,0 +1,79 @@
+"""The 6-DOF kernel's inertial states -> the outputs every flight has (east/north/up about the site, the velocity
+relative to the Earth) and the 6-DOF's own (geodetic position, quaternion, Euler angles, body rates)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from rocketsim_cli.environment.earth import ecef_to_geodetic
+from rocketsim_cli.flight import frames
+from rocketsim_cli.flight.kernel import layout as L
+from rocketsim_cli.flight.kernel.rigid_body import D_AOA, D_BETA, D_FX, D_FY, D_FZ, D_ML, D_MM, D_MN
+
+# the 6-DOF series and their units (result.SERIES_UNITS holds them too)
+BODY_SERIES = ("yaw", "pitch", "roll", "roll_rate", "pitch_rate", "yaw_rate", "quaternion_w", "quaternion_x",
+               "quaternion_y", "quaternion_z", "sideslip", "alpha", "aero_force_x", "aero_force_y", "aero_force_z",
+               "aero_moment_l", "aero_moment_m", "aero_moment_n", "eci_x", "eci_y", "eci_z", "eci_velocity_x",
+               "eci_velocity_y", "eci_velocity_z")
+
+
+def _geodetic(earth: str, r_ecef: np.ndarray, site: dict):
+    if earth == "wgs84":
+        lat, lon, h = ecef_to_geodetic(r_ecef)
+        return np.radians(lat), np.radians(lon), h
+    if earth == "sphere":
+        p = np.hypot(r_ecef[:, 0], r_ecef[:, 1])
+        return (np.arctan2(r_ecef[:, 2], p), np.arctan2(r_ecef[:, 1], r_ecef[:, 0]),
+                np.linalg.norm(r_ecef, axis=1) - frames.R_AUTHALIC_M)
+    from rocketsim_cli.environment.earth import enu_to_geodetic
+
+    lat, lon, _ = enu_to_geodetic(r_ecef[:, 0], r_ecef[:, 1], 0.0, site["latitude_deg"], site["longitude_deg"],
+                                  site["altitude_m"])
+    return np.radians(lat), np.radians(lon), r_ecef[:, 2]
+
+
+def body_states(model, t: np.ndarray, y: np.ndarray):
+    """(y_enu, series): the states in the 3-DOF layout (IX.. east/north/up of the site, height above it, and
+    the velocity relative to the Earth on the local east/north/up axes) and the 6-DOF series."""
+    p = model.kernel.params
+    earth = model.site["earth"]
+    origin = np.array([p[L.PR_ORIGIN_X], p[L.PR_ORIGIN_Y], p[L.PR_ORIGIN_Z]])
+    om = p[L.PR_OMEGA]
+    r_eci = origin + y[:, L.JRX:L.JRZ + 1]
+    v_eci = y[:, L.JVX:L.JVZ + 1]
+    th = om * (t - p[L.PR_T0])
+    r_ecef = frames.rotate_z(r_eci, -th)
+    v_rel = v_eci - np.stack([-om * r_eci[:, 1], om * r_eci[:, 0], np.zeros(len(t))], -1)
+    lat, lon, h = _geodetic(earth, r_ecef, model.site)
+    ned = frames.ned_axes(earth, lat, lon)  # (n, 3, 3) rows n, e, d in ECEF
+    ned_eci = frames.rotate_z(ned, th[:, None])  # the same rows in ECI
+    v_ned = np.einsum("nij,nj->ni", ned_eci, v_rel)
+    c_bi = frames.quaternion_to_dcm(y[:, L.JQ0:L.JQ3 + 1])
+    c_nb = np.einsum("nij,njk->nki", ned_eci, c_bi)  # NED -> body: (N C)^T, N the rows n, e, d in ECI
+    yaw, pitch, roll = frames.dcm_to_euler(c_nb)
+    site = model.site
+    site_ecef = frames.earth_fixed(earth, site["latitude_deg"], site["longitude_deg"], site["altitude_m"],
+                                   (site["latitude_deg"], site["longitude_deg"], site["altitude_m"]))
+    site_ned = frames.ned_axes(earth, np.radians(site["latitude_deg"]), np.radians(site["longitude_deg"]))
+    d = r_ecef - site_ecef
+    y_enu = np.zeros((len(t), L.NSTATE))
+    y_enu[:, L.IX] = d @ site_ned[1]
+    y_enu[:, L.IY] = d @ site_ned[0]
+    y_enu[:, L.IZ] = h - site["altitude_m"]
+    y_enu[:, L.IVX], y_enu[:, L.IVY], y_enu[:, L.IVZ] = v_ned[:, 1], v_ned[:, 0], -v_ned[:, 2]
+    series = {
+        "latitude": np.degrees(lat), "longitude": np.degrees(lon), "altitude_msl": h,
+        "yaw": np.degrees(yaw), "pitch": np.degrees(pitch), "roll": np.degrees(roll),
+        "roll_rate": np.degrees(y[:, L.JP]), "pitch_rate": np.degrees(y[:, L.JQ]), "yaw_rate": np.degrees(y[:, L.JR]),
+        "quaternion_w": y[:, L.JQ0], "quaternion_x": y[:, L.JQ1], "quaternion_y": y[:, L.JQ2],
+        "quaternion_z": y[:, L.JQ3],
+        "eci_x": r_eci[:, 0], "eci_y": r_eci[:, 1], "eci_z": r_eci[:, 2],
+        "eci_velocity_x": v_eci[:, 0], "eci_velocity_y": v_eci[:, 1], "eci_velocity_z": v_eci[:, 2],
+    }
+    return y_enu, series
+
+
+def body_diagnostics(diag: np.ndarray) -> dict:
+    return {"alpha": np.degrees(diag[:, D_AOA]), "sideslip": np.degrees(diag[:, D_BETA]),
+            "aero_force_x": diag[:, D_FX], "aero_force_y": diag[:, D_FY], "aero_force_z": diag[:, D_FZ],
+            "aero_moment_l": diag[:, D_ML], "aero_moment_m": diag[:, D_MM], "aero_moment_n": diag[:, D_MN]}
