@@ -50,6 +50,11 @@ class Piece:
     x_top: float = 0.0
     x_bottom: float = 0.0
     aft_diameter: float = 0.0
+    # about the rocket's axis (6dof's roll): -1 for the estimate of roll_inertia(); canted fins' roll forcing over
+    # the dynamic pressure [m^3] and roll damping integral [m^4] (design/fins.py)
+    axial_inertia: float = -1.0
+    roll_forcing: float = 0.0
+    roll_damping: float = 0.0
 
 
 @dataclass
@@ -115,6 +120,9 @@ class Segment:
     x_nozzle: np.ndarray
     reference_area: np.ndarray
     drag_index: int = -1  # row of Assembly.drag_tables (the configuration's, or its power-on variant)
+    axial_inertia: np.ndarray | None = None  # about the axis (6dof's roll), Assembly.roll_inertia's estimate
+    roll_forcing: float = 0.0  # canted fins: roll moment / dynamic pressure [m^3]
+    roll_damping: float = 0.0  # fins: N 2 pi int c (r + y)^2 dy [m^4]
 
 
 @dataclass
@@ -283,9 +291,15 @@ def fin_piece(fins, body, x_body_top: float, stage: int, name: str, ref_diameter
                                  frontal_area=g.count * fins.span * fins.thickness,
                                  sweep_cos2=fins.span**2 / (fins.span**2 + g.sweep**2),
                                  cd_override=_cd_override(fins.override))
+    cna_area = cna * math.pi * ref_diameter**2 / 4
+    kf = finmod.barrowman_cna(g, r_body, ref_diameter) / finmod.barrowman_cna(g, 0.0, ref_diameter)
+    one_fin = cna_area / (kf * g.count / 2)  # sum of sin^2 over N >= 3 fins is N/2 (eq. 4.48 without eq. 4.49)
     return Piece(name, stage, "structure", mass, x_le + xbar, inertia,
-                 cna_area=cna * math.pi * ref_diameter**2 / 4, cp=x_le + finmod.barrowman_cp(g), drag=[comp],
-                 diameter=0.0, x_top=x_le, x_bottom=x_le + fins.root_chord)
+                 cna_area=cna_area, cp=x_le + finmod.barrowman_cp(g), drag=[comp],
+                 diameter=0.0, x_top=x_le, x_bottom=x_le + fins.root_chord,
+                 axial_inertia=2 * i_radial,  # int (r + y)^2 dm over the set (the transverse part is half)
+                 roll_forcing=finmod.roll_forcing(g, r_body, one_fin, getattr(fins, "cant", 0.0)),
+                 roll_damping=finmod.roll_damping(g, r_body))
 
 
 def tube_fin_piece(tf, body, x_body_top: float, stage: int, name: str, ref_diameter: float) -> Piece:
@@ -696,8 +710,23 @@ def _segment(t0, t1, ci, conf: Configuration, ps, ms) -> Segment:
             x_noz = np.full_like(grid, m.x_nozzle)
     mass, xcm, inertia = combine(masses, cms, inertias)
     idot = np.gradient(inertia, grid) if len(grid) > 2 else np.zeros_like(grid)
+    axial = sum(roll_inertia(p) for p in ps) + sum(
+        mm_ * ((m.tables.diameter_m / 2) ** 2 / 2 + m.radial_distance**2)
+        for m, mm_ in zip(ms, masses[len(ps):]))  # the motors as solid cylinders, off the axis in a cluster
     aref = conf.reference_area
     damping = sum((p.cna_area / aref) * (p.cp - xcm) ** 2 for p in ps if p.cna_area != 0)
     damping = damping if isinstance(damping, np.ndarray) else np.zeros_like(grid)
     return Segment(t0, t1, ci, grid, mass, xcm, inertia, idot, thrust, mdot, np.full_like(grid, conf.cna),
-                   np.full_like(grid, conf.cp), damping, x_noz, np.full_like(grid, aref))
+                   np.full_like(grid, conf.cp), damping, x_noz, np.full_like(grid, aref),
+                   axial_inertia=np.broadcast_to(axial, grid.shape).astype(float),
+                   roll_forcing=sum(p.roll_forcing for p in ps), roll_damping=sum(p.roll_damping for p in ps))
+
+
+def roll_inertia(p: Piece) -> float:
+    """A piece's inertia about the rocket's axis: its own where it is known (fins), else a thin shell at its
+    radius (body tubes, transitions: m r^2; the nose, whose radius grows from the tip: m r^2 / 2); pieces
+    without a diameter (point masses, recovery, lugs) sit near the axis and count 0."""
+    if p.axial_inertia >= 0:
+        return p.axial_inertia
+    r = p.diameter / 2
+    return p.mass * r * r * (0.5 if p.group == "nose" else 1.0)

@@ -80,3 +80,21 @@ def barrowman_cp(g: FinGeometry) -> float:
     """eq. 4.51: from the root leading edge."""
     cr, ct, s = g.root_chord, g.tip_chord, g.sweep
     return s * (cr + 2 * ct) / (3 * (cr + ct)) + (cr + ct - cr * ct / (cr + ct)) / 6
+
+
+def mac_span_position(g: FinGeometry) -> float:
+    """Spanwise position of the mean aerodynamic chord from the root: (b/3)(cr + 2 ct)/(cr + ct)."""
+    return g.span / 3 * (g.root_chord + 2 * g.tip_chord) / (g.root_chord + g.tip_chord)
+
+
+def roll_forcing(g: FinGeometry, body_radius: float, cna_area_one_fin: float, cant: float) -> float:
+    """Roll moment of the canted set over the dynamic pressure [m^3]: each fin's normal force at the cant angle,
+    CNa1 A delta, acting at the spanwise MAC (Barrowman; OpenRocket's roll forcing)."""
+    return g.count * cna_area_one_fin * cant * (body_radius + mac_span_position(g))
+
+
+def roll_damping(g: FinGeometry, body_radius: float) -> float:
+    """The set's roll damping integral N 2 pi int c(y) (r + y)^2 dy [m^4]: a roll rate p turns each strip at radius
+    xi by p xi / V, whose lift (2 pi per radian) opposes it; the moment is -rho V p / 2 times this (incompressible
+    strip theory, OpenRocket's roll damping without its Mach factor)."""
+    return g.count * 2 * math.pi * area_inertia_span(g, body_radius)

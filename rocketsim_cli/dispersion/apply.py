@@ -9,7 +9,6 @@
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import numpy as np
 
@@ -85,7 +84,7 @@ class ModelFactory:
         return validate(apply_overrides(self.doc, overrides, origin="dispersion sample"))
 
     def model_for(self, overrides: list[str], paths: list[str]):
-        from rocketsim_cli.flight.build import gust_arrays, liftoff_time, build_flight_model
+        from rocketsim_cli.flight.build import build_flight_model, gust_arrays, launch_state
         from rocketsim_cli.flight.build_environment import build_environment, wind_vectors
 
         cfg = self.config_for(overrides, paths)
@@ -108,19 +107,12 @@ class ModelFactory:
             atm[:, L.A_WE], atm[:, L.A_WN] = wind_vectors(cfg, env.height_m)
             gt, ge, gn = gust_arrays(cfg, env)
             km = km._replace(atm=atm, gust_t=gt, gust_e=ge, gust_n=gn)
-        liftoff = base.liftoff_s
+        liftoff, y0 = base.liftoff_s, base.y0
         if "scalar" in kinds:
             p = km.params.copy()
-            rail = cfg.site.rail
-            el, az = rail.elevation, rail.azimuth
-            p[L.PR_RAIL_LEN] = rail.length
-            p[L.PR_EL_X], p[L.PR_EL_Y], p[L.PR_EL_Z] = (math.cos(el) * math.sin(az), math.cos(el) * math.cos(az),
-                                                        math.sin(el))
-            p[L.PR_ELEV] = el
-            liftoff = liftoff_time(base.assembly, math.sin(el))
-            p[L.PR_T0] = liftoff
+            y0, liftoff = launch_state(cfg, base.assembly, p)
             cd = km.cd
             if cfg.rocket.drag.scale != self.base_cfg.rocket.drag.scale:
                 cd = km.cd * (cfg.rocket.drag.scale / self.base_cfg.rocket.drag.scale)
             km = km._replace(params=p, cd=cd)
-        return dataclasses.replace(base, kernel=km, liftoff_s=liftoff)
+        return dataclasses.replace(base, kernel=km, liftoff_s=liftoff, y0=y0)

@@ -44,7 +44,12 @@ class _Buffers:
 
 def lean_flight(model, buffers: _Buffers | None = None):
     """(values per FIELDS, status) of one model with sparse outputs."""
-    from rocketsim_cli.flight.kernel.integrate import integrate
+    from rocketsim_cli.flight.solve import is_6dof
+
+    if is_6dof(model):
+        from rocketsim_cli.flight.kernel.integrate_body import integrate_body as integrate
+    else:
+        from rocketsim_cli.flight.kernel.integrate import integrate
 
     km = model.kernel
     p = km.params.copy()
@@ -55,11 +60,17 @@ def lean_flight(model, buffers: _Buffers | None = None):
     status, n, ne = integrate(km, model.y0, b.out_t, b.out_y, b.out_phase, b.out_seg, b.out_cda, b.ev_t, b.ev_kind,
                               b.ev_info, b.ev_y)
     kinds = b.ev_kind[:ne]
+    ev_t, ev_y, out_y = b.ev_t, b.ev_y, b.out_y
+    if is_6dof(model):  # the inertial states as east/north/up and the velocity relative to the Earth
+        from rocketsim_cli.flight.solve_body import body_states
+
+        ev_y, _ = body_states(model, b.ev_t[:ne], b.ev_y[:ne])
+        out_y, _ = body_states(model, b.out_t[:n], b.out_y[:n])
     vals = np.full(len(FIELDS), np.nan)
 
     def ev(kind):
         idx = np.flatnonzero(kinds == kind)
-        return (b.ev_t[idx[0]], b.ev_y[idx[0]]) if len(idx) else (None, None)
+        return (ev_t[idx[0]], ev_y[idx[0]]) if len(idx) else (None, None)
 
     t_apo, y_apo = ev(L.EV_APOGEE)
     t_land, y_land = ev(L.EV_LANDING)
@@ -72,7 +83,7 @@ def lean_flight(model, buffers: _Buffers | None = None):
         vals[6] = abs(y_land[L.IVZ])
     if y_rail is not None:
         vals[7] = float(np.linalg.norm(y_rail[L.IVX:L.IVZ + 1]))
-    v = b.out_y[:n, L.IVX:L.IVZ + 1]
+    v = out_y[:n, L.IVX:L.IVZ + 1]
     vals[8] = float(np.sqrt((v * v).sum(axis=1)).max()) if n else np.nan
     return vals, (STATUS_OK if status == L.ST_LANDED else L.STATUS_TEXT[int(status)])
 

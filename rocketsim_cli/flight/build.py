@@ -122,6 +122,31 @@ def environment_warnings(cfg) -> list[str]:
     return []
 
 
+def launch_state(cfg, asm, p: np.ndarray) -> tuple[np.ndarray, float]:
+    """The rail in p (its length, direction, elevation; the lift-off time) and the state on it at lift-off:
+    the nose tip nose_height above the site (3-DOF), or the CM behind it with the body on the rail (6dof). The one
+    place both a flight and a dispersion sample that moves the rail take them from."""
+    site = cfg.site
+    el, az = site.rail.elevation, site.rail.azimuth
+    t0 = liftoff_time(asm, math.sin(el))
+    nose_height = site.nose_height if site.nose_height is not None else asm.length * math.sin(el)
+    p[L.PR_RAIL_LEN] = site.rail.length
+    p[L.PR_ELEV] = el
+    p[L.PR_T0] = t0
+    p[L.PR_Z0] = nose_height
+    if int(p[L.PR_ATTITUDE]) == L.ATT_6DOF:
+        from rocketsim_cli.flight.build_body import rail_state
+
+        seg = next(s for s in asm.segments if s.t1 > t0)
+        return rail_state(cfg, p, float(np.interp(t0, seg.time_s, seg.cm)), nose_height), t0
+    e_l = np.array([math.cos(el) * math.sin(az), math.cos(el) * math.cos(az), math.sin(el)])  # eq. 3.36 in ENU
+    p[L.PR_EL_X], p[L.PR_EL_Y], p[L.PR_EL_Z] = e_l
+    y0 = np.zeros(L.NSTATE)
+    y0[L.IZ] = nose_height
+    y0[L.IBX], y0[L.IBY], y0[L.IBZ] = e_l  # the body axis on the rail
+    return y0, t0
+
+
 def build_flight_model(cfg, library=None) -> FlightModel:
     if cfg.body is not None:
         from rocketsim_cli.flight.build_body import build_body_model
@@ -131,9 +156,6 @@ def build_flight_model(cfg, library=None) -> FlightModel:
     env = build_environment(cfg)
     site = cfg.site
     sim = cfg.simulation
-    el, az = site.rail.elevation, site.rail.azimuth
-    e_l = np.array([math.cos(el) * math.sin(az), math.cos(el) * math.cos(az), math.sin(el)])  # eq. 3.36 in ENU
-    t0 = liftoff_time(asm, math.sin(el))
 
     # segments
     seg_t0, seg_t1, seg_off, seg_n, seg_cfg, seg_dt, rows_t, rows = [], [], [], [], [], [], [], []
@@ -158,9 +180,11 @@ def build_flight_model(cfg, library=None) -> FlightModel:
         block[:, L.P_DAMP] = s.damping
         block[:, L.P_XNOZ] = s.x_nozzle
         block[:, L.P_AREF] = s.reference_area
-        block[:, L.P_IXX] = 0.0  # the 3-DOF models turn about transverse axes only
+        block[:, L.P_IXX] = s.axial_inertia if s.axial_inertia is not None else 0.0  # 6dof's roll
         block[:, L.P_IZZ] = s.inertia
         block[:, L.P_XREF] = s.cp
+        block[:, L.P_ROLL_F] = s.roll_forcing
+        block[:, L.P_ROLL_D] = s.roll_damping
         rows.append(block)
         rows_t.append(s.time_s)
         off += n
@@ -179,16 +203,13 @@ def build_flight_model(cfg, library=None) -> FlightModel:
     omega = rotation_vector_enu(site.latitude)
     r0 = geocentric_radius(site.latitude) + site.altitude
     p = np.zeros(L.NPARAM)
-    p[L.PR_RAIL_LEN] = site.rail.length
-    p[L.PR_EL_X], p[L.PR_EL_Y], p[L.PR_EL_Z] = e_l
     p[L.PR_OMX], p[L.PR_OMY], p[L.PR_OMZ] = omega
     p[L.PR_R0] = r0
     p[L.PR_MU] = MU_EARTH_M3_S2
     p[L.PR_GCONST] = 1.0 if sim.gravity == "constant" else 0.0
     p[L.PR_ROTATION] = 1.0 if sim.earth_rotation else 0.0
-    p[L.PR_ATTITUDE] = {"none": L.ATT_NONE, "thesis": L.ATT_THESIS, "pitch": L.ATT_PITCH}[sim.attitude]
-    nose_height = site.nose_height if site.nose_height is not None else asm.length * math.sin(el)
-    p[L.PR_Z0] = nose_height
+    p[L.PR_ATTITUDE] = {"none": L.ATT_NONE, "thesis": L.ATT_THESIS, "pitch": L.ATT_PITCH, "6dof": L.ATT_6DOF}[
+        sim.attitude]
     from rocketsim_cli.flight.build_environment import H0_M
 
     p[L.PR_H0] = H0_M
@@ -203,9 +224,13 @@ def build_flight_model(cfg, library=None) -> FlightModel:
     p[L.PR_HFIX] = sim.step or 0.0
     p[L.PR_TMAX] = sim.max_time
     p[L.PR_OUTDT] = 1.0 / sim.output_rate
-    p[L.PR_T0] = t0
-    p[L.PR_ELEV] = el
     p[L.PR_FRAME_Z] = -(omega[1] ** 2) * r0  # vertical part of Omega x (Omega x R_o)
+    if sim.attitude == "6dof":
+        from rocketsim_cli.flight.build_body import earth_params
+
+        earth_params(p, cfg)
+        p[L.PR_AERO] = L.AERO_ROCKET
+    y0, t0 = launch_state(cfg, asm, p)
 
     trig, value, delay, cda, dev_names = _device_arrays(cfg, asm)
     gt, ge, gn = gust_arrays(cfg, env)
@@ -216,11 +241,8 @@ def build_flight_model(cfg, library=None) -> FlightModel:
         atm=np.ascontiguousarray(atm), dev_trigger=trig, dev_value=value, dev_delay=delay, dev_cda=cda,
         dev_replaces=_replacements(cfg.rocket.recovery),
         gust_t=gt, gust_e=ge, gust_n=gn, aero=np.zeros((1, L.NAERO)))
-    y0 = np.zeros(L.NSTATE)
-    y0[L.IZ] = nose_height
-    y0[L.IBX], y0[L.IBY], y0[L.IBZ] = p[L.PR_EL_X], p[L.PR_EL_Y], p[L.PR_EL_Z]  # the body axis on the rail
     return FlightModel(kernel=km, y0=y0, liftoff_s=t0, assembly=asm, environment=env, device_names=dev_names,
                        gust_count=len(gt), name=cfg.name or cfg.rocket.name,
                        site={"latitude_deg": site.latitude, "longitude_deg": site.longitude,
-                             "altitude_m": site.altitude},
+                             "altitude_m": site.altitude, "earth": sim.earth},
                        output_rate_hz=sim.output_rate, max_time_s=sim.max_time, warnings=environment_warnings(cfg))

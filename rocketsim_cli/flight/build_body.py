@@ -76,25 +76,70 @@ def coefficient_table(aero) -> tuple[np.ndarray, float, float]:
     return table, math.radians(grid_deg[0]), math.radians(ANGLE_STEP_DEG)
 
 
-def start_state(cfg, earth: str, omega: float):
-    """The 6-DOF state at the start and the start point (ECI = Earth-fixed at t = 0)."""
-    st, site = cfg.start, cfg.site
-    lat = st.latitude if st.latitude is not None else site.latitude
-    lon = st.longitude if st.longitude is not None else site.longitude
-    r = frames.earth_fixed(earth, lat, lon, st.altitude, (site.latitude, site.longitude, site.altitude))
-    ned = frames.ned_axes(earth, math.radians(lat), math.radians(lon))  # rows n, e, d
-    v_rel = st.velocity.north * ned[0] + st.velocity.east * ned[1] + st.velocity.down * ned[2]
+def state_6dof(earth: str, omega: float, r: np.ndarray, ned: np.ndarray, v_ned, yaw: float, pitch: float, roll: float,
+               rates, rates_relative_to_earth: bool) -> np.ndarray:
+    """The 6-DOF state at the start (ECI = Earth-fixed at t0) of a body at the Earth-fixed point r with the local
+    north/east/down axes ``ned`` (rows), velocity relative to the Earth v_ned, Euler angles and body rates."""
+    v_rel = v_ned[0] * ned[0] + v_ned[1] * ned[1] + v_ned[2] * ned[2]
     v = v_rel + np.array([-omega * r[1], omega * r[0], 0.0])
-    c_nb = frames.euler_to_dcm(st.attitude.yaw, st.attitude.pitch, st.attitude.roll)  # NED -> body
+    c_nb = frames.euler_to_dcm(yaw, pitch, roll)  # NED -> body
     c_bi = ned.T @ c_nb.T  # body -> ECI
-    rates = np.array([st.rates.roll, st.rates.pitch, st.rates.yaw])
-    if st.rates_relative_to == "earth":
+    rates = np.asarray(rates, float)
+    if rates_relative_to_earth:
         rates = rates + c_bi.T @ np.array([0.0, 0.0, omega])
     y0 = np.zeros(L.NSTATE)
     y0[L.JVX:L.JVZ + 1] = v
     y0[L.JQ0:L.JQ3 + 1] = frames.dcm_to_quaternion(c_bi)
     y0[L.JP:L.JR + 1] = rates
-    return y0, r
+    return y0
+
+
+def start_state(cfg, earth: str, omega: float):
+    """A body's state at its `start:` and the start point."""
+    st, site = cfg.start, cfg.site
+    lat = st.latitude if st.latitude is not None else site.latitude
+    lon = st.longitude if st.longitude is not None else site.longitude
+    r = frames.earth_fixed(earth, lat, lon, st.altitude, (site.latitude, site.longitude, site.altitude))
+    ned = frames.ned_axes(earth, math.radians(lat), math.radians(lon))
+    v = (st.velocity.north, st.velocity.east, st.velocity.down)
+    rates = (st.rates.roll, st.rates.pitch, st.rates.yaw)
+    return state_6dof(earth, omega, r, ned, v, st.attitude.yaw, st.attitude.pitch, st.attitude.roll, rates,
+                      st.rates_relative_to == "earth"), r
+
+
+def rail_state(cfg, p: np.ndarray, x_cm: float, nose_height: float) -> np.ndarray:
+    """A rocket's 6-DOF state on its rail: the CM x_cm behind the nose tip, which is nose_height above the site,
+    the body axis along the rail, at rest on the turning Earth. Sets the rail's Earth-fixed direction and the start
+    point in p."""
+    site, rail = cfg.site, cfg.site.rail
+    earth = cfg.simulation.earth
+    el, az = rail.elevation, rail.azimuth
+    ned = frames.ned_axes(earth, math.radians(site.latitude), math.radians(site.longitude))
+    e_l = math.cos(el) * math.cos(az) * ned[0] + math.cos(el) * math.sin(az) * ned[1] - math.sin(el) * ned[2]
+    site_r = frames.earth_fixed(earth, site.latitude, site.longitude, site.altitude,
+                                (site.latitude, site.longitude, site.altitude))
+    r = site_r - nose_height * ned[2] - x_cm * e_l
+    p[L.PR_EL_X], p[L.PR_EL_Y], p[L.PR_EL_Z] = e_l
+    p[L.PR_ORIGIN_X], p[L.PR_ORIGIN_Y], p[L.PR_ORIGIN_Z] = r
+    return state_6dof(earth, p[L.PR_OMEGA], r, ned, (0.0, 0.0, 0.0), az, el, 0.0, (0.0, 0.0, 0.0), True)
+
+
+def earth_params(p: np.ndarray, cfg) -> str:
+    """The 6-DOF Earth, gravity and damping reading in p; returns the Earth's name."""
+    sim, site = cfg.simulation, cfg.site
+    earth = sim.earth
+    omega = OMEGA_WGS84_RAD_S if (sim.earth_rotation and earth != "flat") else 0.0
+    gravity = sim.gravity or ("j2" if earth == "wgs84" else "inverse_square")
+    a, e2 = frames.earth_constants(earth, site.latitude)
+    p[L.PR_ATTITUDE] = L.ATT_6DOF
+    p[L.PR_MU] = MU_EARTH_M3_S2
+    p[L.PR_EARTH] = {"flat": L.EARTH_FLAT, "sphere": L.EARTH_SPHERE, "wgs84": L.EARTH_WGS84}[earth]
+    p[L.PR_GRAVITY] = {"constant": L.GRAV_CONSTANT, "inverse_square": L.GRAV_INVERSE_SQUARE, "j2": L.GRAV_J2}[gravity]
+    p[L.PR_OMEGA] = omega
+    p[L.PR_A_EARTH], p[L.PR_E2], p[L.PR_J2] = a, e2, J2_EARTH
+    p[L.PR_GROUND_H] = site.altitude
+    p[L.PR_DAMP_AIR] = 1.0 if sim.damping_rates == "air" else 0.0
+    return earth
 
 
 def build_body_model(cfg):
@@ -102,10 +147,6 @@ def build_body_model(cfg):
 
     body, sim, site = cfg.body, cfg.simulation, cfg.site
     env = build_environment(cfg)
-    earth = sim.earth
-    omega = OMEGA_WGS84_RAD_S if (sim.earth_rotation and earth != "flat") else 0.0
-    gravity = sim.gravity or ("j2" if earth == "wgs84" else "inverse_square")
-    a, e2 = frames.earth_constants(earth, site.latitude)
     xref = body.aero.moment_reference if body.aero is not None else 0.0
     segs, events, last_burnout = body_segments(body, xref)
     rows = [s[2] for s in segs]
@@ -116,29 +157,21 @@ def build_body_model(cfg):
     atm[:, L.A_T], atm[:, L.A_P], atm[:, L.A_RHO] = env.temperature_k, env.pressure_pa, env.density_kgm3
     atm[:, L.A_SOUND], atm[:, L.A_MU] = env.sound_speed_mps, env.viscosity_pas
     atm[:, L.A_WE], atm[:, L.A_WN] = env.wind_east_mps, env.wind_north_mps
-    y0, origin = start_state(cfg, earth, omega)
-
     p = np.zeros(L.NPARAM)
-    p[L.PR_ATTITUDE] = L.ATT_6DOF
-    p[L.PR_MU] = MU_EARTH_M3_S2
+    earth = earth_params(p, cfg)
+    y0, origin = start_state(cfg, earth, p[L.PR_OMEGA])
     p[L.PR_H0], p[L.PR_DU] = H0_M, env.u_step
     p[L.PR_RTOL], p[L.PR_ATOL] = sim.rtol, sim.atol
     p[L.PR_HMAX], p[L.PR_HFIX], p[L.PR_TMAX] = sim.max_step, sim.step or 0.0, sim.max_time
     p[L.PR_OUTDT] = 1.0 / sim.output_rate
     p[L.PR_T0] = 0.0
-    p[L.PR_EARTH] = {"flat": L.EARTH_FLAT, "sphere": L.EARTH_SPHERE, "wgs84": L.EARTH_WGS84}[earth]
-    p[L.PR_GRAVITY] = {"constant": L.GRAV_CONSTANT, "inverse_square": L.GRAV_INVERSE_SQUARE, "j2": L.GRAV_J2}[gravity]
-    p[L.PR_OMEGA] = omega
-    p[L.PR_A_EARTH], p[L.PR_E2], p[L.PR_J2] = a, e2, J2_EARTH
     p[L.PR_ORIGIN_X], p[L.PR_ORIGIN_Y], p[L.PR_ORIGIN_Z] = origin
-    p[L.PR_GROUND_H] = site.altitude
     p[L.PR_AERO] = L.AERO_COEFFICIENTS
     if body.aero is not None:
         ae = body.aero
         p[L.PR_SPAN], p[L.PR_CHORD] = ae.span, ae.chord
         p[L.PR_CLP], p[L.PR_CMQ], p[L.PR_CNR] = ae.clp, ae.cmq, ae.cnr
         p[L.PR_VMIN_DAMP] = ae.min_damping_speed
-    p[L.PR_DAMP_AIR] = 1.0 if sim.damping_rates == "air" else 0.0
     p[L.PR_ANG0], p[L.PR_DANG] = ang0, dang
     km = L.KernelModel(
         params=p, seg_t0=np.array([s[0] for s in segs]), seg_t1=np.array([min(s[1], 1e300) for s in segs]),

@@ -50,10 +50,7 @@ def run_kernel(model):
     ev_y = np.empty((ncap, L.NSTATE))
     status, n, ne = integrate(km, model.y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y)
     diag = np.empty((n, ndiag))
-    if is_6dof(model):
-        evaluate_outputs(km, out_t, out_y, out_seg, n, diag)
-    else:
-        evaluate_outputs(km, out_t, out_y, out_phase, out_seg, out_cda, n, diag)
+    evaluate_outputs(km, out_t, out_y, out_phase, out_seg, out_cda, n, diag)
     return (int(status), out_t[:n], out_y[:n], out_phase[:n], diag,
             ev_t[:ne], ev_kind[:ne], ev_info[:ne], ev_y[:ne])
 
@@ -113,9 +110,10 @@ def solve(model, config_text: str = "") -> FlightResult:
     s, status, non_finite = _finite_part(s, status)
 
     events: list[FlightEvent] = []
+    z0 = float(y[0, L.IZ]) if len(y) else float(model.y0[L.IZ])  # the height at lift-off (6dof: of the CM)
     for e in asm.events:
         if e.time_s <= model.liftoff_s + 1e-12:
-            events.append(FlightEvent(e.name, e.time_s, float(model.y0[L.IZ]), e.kind))
+            events.append(FlightEvent(e.name, e.time_s, z0, e.kind))
     for tt, kind, info, ye in zip(ev_t, ev_kind, ev_info, ev_y):
         if kind == L.EV_SEGMENT:
             for e in asm.events:
@@ -140,7 +138,7 @@ def solve(model, config_text: str = "") -> FlightResult:
         ev_t, ev_kind, ev_y = ev_t[keep], ev_kind[keep], ev_y[keep]
     summary = summarize(model, s, events, ev_t, ev_kind, ev_y, status)
     if six:
-        _body_summary(summary, s, ev_kind, ev_body)
+        _body_summary(summary, s, ev_kind, ev_body, rocket=hasattr(asm, "configurations"))
     reason = L.STATUS_TEXT[status] + (f": {non_finite}" if non_finite else "")
     summary["reason"] = reason
     summary["table_range"] = outside_tables(s, getattr(asm, "drag_mach_max", None), drag_tables=not six)
@@ -153,15 +151,16 @@ def solve(model, config_text: str = "") -> FlightResult:
                         config_text, list(model.warnings) + list(asm.warnings) + summary["table_range"] + unopened)
 
 
-def _body_summary(summary: dict, s: dict, ev_kind, ev_body: dict) -> None:
-    """A body's summary: the landing point from its geodetic position, the attitude at the end, and no static
-    margin (a body has no CP of its own)."""
+def _body_summary(summary: dict, s: dict, ev_kind, ev_body: dict, rocket: bool) -> None:
+    """A 6-DOF summary: the landing point from the geodetic position; a body (not a rocket) has no static margin
+    (no CP of its own)."""
     idx = np.flatnonzero(ev_kind == L.EV_LANDING)
     if len(idx):
         summary["landing_latitude_deg"] = float(ev_body["latitude"][idx[0]])
         summary["landing_longitude_deg"] = float(ev_body["longitude"][idx[0]])
-    for k in ("min_static_margin_cal", "static_margin_rail_exit_cal"):
-        summary[k] = None
+    if not rocket:
+        for k in ("min_static_margin_cal", "static_margin_rail_exit_cal"):
+            summary[k] = None
 
 
 def outside_tables(s: dict, drag_mach_max: float | None = None, drag_tables: bool = True) -> list[str]:

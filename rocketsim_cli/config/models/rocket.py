@@ -90,6 +90,9 @@ class FinSet(Model):
     sweep_length: Length | None = Field(None, description="leading-edge sweep length s [m]")
     sweep_angle: Angle | None = Field(None, gt=-math.radians(86.0), lt=math.radians(86.0), description="leading-edge sweep angle [deg]")
     thickness: Length = Field(2e-3, gt=0, description="fin thickness [m]")
+    cant: Angle = Field(0.0, ge=-math.radians(15.0), le=math.radians(15.0),
+                        description="cant angle of every fin [deg], positive rolling the rocket clockwise seen from "
+                                    "behind (attitude 6dof: the roll forcing; the other models have no roll)")
     edges: Literal["thin", "square", "rounded", "airfoil"] | None = Field(None, description=EDGE_DOC)
     position: Length | None = Field(None, ge=0, description="distance from the top of the body tube to the root "
                                                              "leading edge [m]; default: flush with the aft end; "

@@ -43,9 +43,9 @@ class Config(Model):
             raise ValueError("expected simulation.attitude: 6dof and a start state with a body (a body has no rail)")
         if self.start is not None and self.rocket is not None:
             raise ValueError("expected start with a body only (a rocket starts on its rail)")
-        if self.rocket is not None and self.simulation.attitude == "6dof":
-            raise ValueError("expected attitude pitch, thesis or none for a rocket: 6dof flies a body from a start "
-                             "state (rockets in 6dof are not built yet)")
+        if self.simulation.attitude == "6dof" and self.environment.gusts:
+            raise ValueError("expected no discrete gusts with attitude: 6dof (they restart the angle-of-attack "
+                             "oscillation of the other models); environment.turbulence gives 6dof its gusts")
         if self.body is not None and (self.dispersion is not None or self.optimize is not None):
             raise ValueError("expected no dispersion or optimize section with a body (they vary rockets)")
         return self

@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 
+from rocketsim_cli.flight.kernel.devices import INF, at_apogee, initial_schedule, open_device
 from rocketsim_cli.flight.kernel.dopri54 import dense, step, step_ros2
 from rocketsim_cli.flight.kernel.forces import NDIAG, derivatives, derivatives_once
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, segment_rows
@@ -19,14 +20,13 @@ from rocketsim_cli.flight.kernel.layout import (
     A_RHO, A_WE, A_WN, P_MASS, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT,
     ATT_PITCH, ATT_THESIS, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_ATTITUDE, PR_EL_X, PR_EL_Y,
     PR_EL_Z, PR_DU, PR_H0, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
-    ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, MAX_STEPS, TR_ALTITUDE, TR_APOGEE, TR_DYNQ,
-    TR_MOTOR, TR_TIME,
+    ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, MAX_STEPS, TR_ALTITUDE, TR_DYNQ,
+
 )
 
 # state events
 SE_RAIL_EXIT, SE_RAIL_STALL, SE_APOGEE, SE_LANDING = 0, 1, 2, 3
 NSE_FIXED = 4
-INF = 1e300
 FAC_MAX = 5.0  # largest step growth
 ALPHA_SETTLED_RAD = 1e-3  # cos(alpha) then differs from 1 by 5e-7, the induced drag by 2e-6
 STIFF_DESCENT = True  # ROS2 under canopies (dopri54.step_ros2) instead of the explicit method
@@ -181,13 +181,10 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     cda = 0.0
     apogee_found = False
     rail_exited = phase != PH_RAIL
-    dev_sched = np.full(ndev, INF)
+    dev_sched = initial_schedule(DT, DV, DD)
     dev_done = np.zeros(ndev, dtype=np.bool_)
     dev_cut = np.zeros(ndev, dtype=np.bool_)
     dev_armed = np.zeros(ndev, dtype=np.bool_)
-    for d in range(ndev):
-        if DT[d] == TR_TIME or DT[d] == TR_MOTOR:
-            dev_sched[d] = DV[d] + DD[d]
     gi = 0
     while gi < GT.shape[0] and GT[gi] <= t:
         gi += 1
@@ -347,11 +344,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         elif best == SE_APOGEE:
             apogee_found = True
             ev_code = EV_APOGEE
-            for d in range(ndev):
-                if DT[d] == TR_APOGEE and not dev_done[d]:
-                    dev_sched[d] = t + DD[d]
-                elif DT[d] == TR_ALTITUDE or DT[d] == TR_DYNQ:
-                    dev_armed[d] = True
+            at_apogee(DT, DD, t, dev_sched, dev_armed, dev_done)
         elif best == SE_LANDING:
             ev_code = EV_LANDING
             status = ST_LANDED
@@ -383,14 +376,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 gi += 1
         for d in range(ndev):
             if not dev_done[d] and dev_sched[d] <= t + 1e-12:
-                dev_done[d] = True
-                cda += DC[d]
-                r = DR[d]
-                if r >= 0 and not dev_cut[r]:  # the device it replaces is cut away (or never opens)
-                    if dev_done[r]:
-                        cda -= DC[r]
-                    dev_done[r] = True
-                    dev_cut[r] = True
+                cda = open_device(d, DC, DR, dev_done, dev_cut, cda)
                 if phase != PH_RAIL:
                     phase = PH_DESCENT
                     y[IA] = 0.0

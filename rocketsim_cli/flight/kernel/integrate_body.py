@@ -1,46 +1,82 @@
 """The 6-DOF phase loop: Dormand-Prince 5(4) steps of rigid_body.body_derivatives with the same step control,
-dense output and event location as the 3-DOF loop (integrate.py).
+dense output and event location as the 3-DOF loop (integrate.py), and the same recovery devices (devices.py).
 
-Time events (segment boundaries: ignitions, burnouts, drops; the time limit) are hit exactly by clipping the
-step; state events (apogee: the climb rate through zero; landing: the geodetic height through the ground's)
-are located by the Illinois method on the dense output. The quaternion is renormalised after every step.
+Time events (segment boundaries: ignitions, burnouts, drops; scheduled deployments; the time limit) are hit
+exactly by clipping the step; state events (rail exit: the travel along the rail through its length; a stall on
+the rail; apogee: the climb rate through zero; deployment altitudes and dynamic pressures; landing: the CM's
+geodetic height through the ground's) are located by the Illinois method on the dense output. The quaternion is
+renormalised after every step.
 """
 
 import math
 
 import numpy as np
 
+from rocketsim_cli.flight.kernel.devices import at_apogee, initial_schedule, open_device
 from rocketsim_cli.flight.kernel.dopri54 import TABLEAU_C, carry, dense, error_and_dense, stage_state
 from rocketsim_cli.flight.kernel.integrate import FAC_MAX, _log, _record
 from rocketsim_cli.flight.kernel.jit import njit
 from rocketsim_cli.flight.kernel.layout import (
-    EV_APOGEE, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_SEGMENT, JQ0, JQ1, JQ2, JQ3, JR, MAX_STEPS, NATM, NPROP, NSTATE,
-    PH_FREE, PR_ATOL, PR_GROUND_H, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED,
-    ST_MAX_TIME, ST_NOT_FINITE, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS,
+    EV_APOGEE, EV_DEPLOY, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, JQ0, JQ1, JQ2, JQ3,
+    JR, MAX_STEPS, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_GROUND_H, PR_HFIX,
+    PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME, ST_NOT_FINITE,
+    ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_DYNQ,
 )
-from rocketsim_cli.flight.kernel.rigid_body import NDIAG6, body_derivatives, body_derivatives_once, height_and_climb
+from rocketsim_cli.flight.kernel.rigid_body import (
+    D_Q, NDIAG6, body_derivatives, body_derivatives_once, height_and_climb, rail_travel,
+)
 
 NMOVE = JR + 1  # the 13 components that move
-SE_APOGEE, SE_LANDING = 0, 1
-NSE = 2
+SE_RAIL_EXIT, SE_RAIL_STALL, SE_APOGEE, SE_LANDING = 0, 1, 2, 3
+NSE_FIXED = 4
 
 
 @njit
-def step_body(P, SO, SN, SD, PT, PR, AT, AE, t, y, h, seg, k, ytmp, ynew, cont, diag, prop, atm, rtol, atol):
+def step_body(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop,
+              atm, rtol, atol):
     """One Dormand-Prince step of the 6-DOF equations (as dopri54.step); returns the scaled error norm."""
     carry(y, NMOVE, ytmp, ynew, cont)
     for s in range(1, 7):
         dst = ytmp if s < 6 else ynew
         stage_state(y, k, s, h, NMOVE, dst)
-        body_derivatives(P, SO, SN, SD, PT, PR, AT, AE, t + TABLEAU_C[s] * h, dst, seg, k[s], diag, prop, atm)
+        body_derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s],
+                         diag, prop, atm)
     return error_and_dense(y, ynew, k, h, NMOVE, cont, rtol, atol, NSTATE)
 
 
 @njit
-def _events(p, t, y, g):
-    h, climb = height_and_climb(p, t, y)
+def _events(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g, dy, diag, prop, atm):
+    """Values of every state-event function at (t, y): a crossing of zero in the stated direction."""
+    d, v = rail_travel(P, t, y)
+    g[SE_RAIL_EXIT] = P[PR_RAIL_LEN] - d  # downward through zero: past the rail's end
+    g[SE_RAIL_STALL] = v + 1e-9  # sliding back down
+    h, climb = height_and_climb(P, t, y)
     g[SE_APOGEE] = climb
-    g[SE_LANDING] = h - p[PR_GROUND_H]
+    g[SE_LANDING] = h - P[PR_GROUND_H]
+    need_q = False
+    for j in range(DT.shape[0]):
+        if DT[j] == TR_ALTITUDE:
+            g[NSE_FIXED + j] = h - P[PR_GROUND_H] - DV[j]
+        elif DT[j] == TR_DYNQ:
+            need_q = True
+        else:
+            g[NSE_FIXED + j] = 1.0
+    if need_q:
+        body_derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, dy, diag, prop, atm)
+        for j in range(DT.shape[0]):
+            if DT[j] == TR_DYNQ:
+                g[NSE_FIXED + j] = DV[j] - diag[D_Q]
+
+
+@njit
+def _active(j, phase, apogee_found, dev_armed, dev_done):
+    if j == SE_RAIL_EXIT or j == SE_RAIL_STALL:
+        return phase == PH_RAIL
+    if j == SE_APOGEE:
+        return (not apogee_found) and phase != PH_RAIL
+    if j == SE_LANDING:
+        return phase != PH_RAIL
+    return dev_armed[j - NSE_FIXED] and not dev_done[j - NSE_FIXED]
 
 
 @njit
@@ -57,36 +93,46 @@ def _normalise(y):
 def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
     """Fly the 6-DOF state y0 from params[PR_T0]. Returns (status, n_out, n_ev), as integrate.integrate."""
     p = m.params
-    SO, SN, SD, PT, PR, AT, AE = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.aero
-    ST1 = m.seg_t1
+    SO, SN, SD, PT, PR, AT, CD, KI, AE = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.k_ind, m.aero
+    DT, DV, DD, DC, DR = m.dev_trigger, m.dev_value, m.dev_delay, m.dev_cda, m.dev_replaces
+    ST1, SC = m.seg_t1, m.seg_cfg
     t = p[PR_T0]
     tmax = p[PR_TMAX]
     rtol, atol = p[PR_RTOL], p[PR_ATOL]
     hmax, hfix, dt_out = p[PR_HMAX], p[PR_HFIX], p[PR_OUTDT]
     cap = out_t.shape[0]
+    ndev = DT.shape[0]
+    nse = NSE_FIXED + ndev
     y = y0.copy()
     ynew = np.empty(NSTATE)
     ytmp = np.empty(NSTATE)
     yev = np.empty(NSTATE)
+    dwork = np.empty(NSTATE)
     k = np.empty((7, NSTATE))
     cont = np.empty((5, NSTATE))
     diag = np.empty(NDIAG6)
     prop = np.empty(NPROP)
     atm = np.empty(NATM)
-    g0 = np.empty(NSE)
-    g1 = np.empty(NSE)
-    gm = np.empty(NSE)
+    g0 = np.empty(nse)
+    g1 = np.empty(nse)
+    gm = np.empty(nse)
     nseg = ST1.shape[0]
     seg = 0
     while seg < nseg - 1 and ST1[seg] <= t:
         seg += 1
-    phase = PH_FREE
+    cfg = SC[seg]
+    phase = PH_RAIL if p[PR_RAIL_LEN] > 0.0 else PH_FREE
+    cda = 0.0
     apogee_found = False
+    dev_sched = initial_schedule(DT, DV, DD)
+    dev_done = np.zeros(ndev, dtype=np.bool_)
+    dev_cut = np.zeros(ndev, dtype=np.bool_)
+    dev_armed = np.zeros(ndev, dtype=np.bool_)
     n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, np.int64(0), t, y, phase, seg, 0.0)
     n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
-    body_derivatives_once(p, SO, SN, SD, PT, PR, AT, AE, t, y, seg, k[0], diag, prop, atm)
-    _events(p, t, y, g0)
+    body_derivatives_once(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+    _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag, prop, atm)
     h = hfix if hfix > 0 else min(1e-3, hmax)
     err_old = 1e-4
     rejected = False
@@ -102,14 +148,17 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
             n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_MAXTIME), np.int64(0), y)
             break
         t_evt = min(tmax, ST1[seg])
+        for d in range(ndev):
+            if not dev_done[d] and dev_sched[d] < t_evt:
+                t_evt = dev_sched[d]
         hstep = min(hfix if hfix > 0 else h, hmax)
         hit_time_event = False
         if t + hstep >= t_evt - 1e-12:
-            hstep = t_evt - t
+            hstep = max(t_evt - t, 0.0)
             hit_time_event = True
         if hstep > 0.0:
-            err = step_body(p, SO, SN, SD, PT, PR, AT, AE, t, y, hstep, seg, k, ytmp, ynew, cont, diag, prop, atm,
-                            rtol, atol)
+            err = step_body(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew,
+                            cont, diag, prop, atm, rtol, atol)
         else:
             err = 0.0
             carry(y, 0, ytmp, ynew, cont)
@@ -129,11 +178,12 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         if not finite:
             status = ST_NOT_FINITE
             break
-        _events(p, t + hstep, ynew, g1)
+        _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t + hstep, ynew, phase, seg, cfg, cda, g1, dwork, diag,
+                prop, atm)
         best = -1
         best_theta = 2.0
-        for j in range(NSE):
-            if j == SE_APOGEE and apogee_found:
+        for j in range(nse):
+            if not _active(j, phase, apogee_found, dev_armed, dev_done):
                 continue
             if not (g0[j] > 0.0 and g1[j] <= 0.0):
                 continue
@@ -145,7 +195,8 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
                 if (b - a) * hstep < 1e-11:
                     break
                 dense(cont, theta, yev)
-                _events(p, t + theta * hstep, yev, gm)
+                _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t + theta * hstep, yev, phase, seg, cfg, cda, gm,
+                        dwork, diag, prop, atm)
                 fm = gm[j]
                 if fm > 0.0:
                     a, fa = theta, fm
@@ -169,7 +220,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
             theta = (next_out - t) / hstep if hstep > 0 else 0.0
             dense(cont, min(max(theta, 0.0), 1.0), yev)
             _normalise(yev)
-            n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, next_out, yev, phase, seg, 0.0)
+            n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, next_out, yev, phase, seg, cda)
             next_out += dt_out
         if best >= 0:
             dense(cont, best_theta, y)
@@ -180,28 +231,50 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         _normalise(y)
         restart = best >= 0
         stop = False
-        if best == SE_APOGEE:
+        if best == SE_RAIL_EXIT:
+            phase = PH_FREE
+            n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_RAIL_EXIT), np.int64(0), y)
+        elif best == SE_RAIL_STALL:
+            status = ST_RAIL_STALL
+            stop = True
+        elif best == SE_APOGEE:
             apogee_found = True
             n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_APOGEE), np.int64(0), y)
+            at_apogee(DT, DD, t, dev_sched, dev_armed, dev_done)
         elif best == SE_LANDING:
             n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_LANDING), np.int64(0), y)
             status = ST_LANDED
             stop = True
+        elif best >= NSE_FIXED:
+            d = best - NSE_FIXED
+            dev_armed[d] = False
+            dev_sched[d] = t + DD[d]
         if hit_time_event and best < 0 and seg < nseg - 1 and t >= ST1[seg] - 1e-12:
             seg += 1
+            cfg = SC[seg]
             restart = True
             n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_SEGMENT), seg, y)
+        if not stop:
+            for d in range(ndev):
+                if not dev_done[d] and dev_sched[d] <= t + 1e-12:
+                    cda = open_device(d, DC, DR, dev_done, dev_cut, cda)
+                    if phase != PH_RAIL:
+                        phase = PH_DESCENT
+                    restart = True
+                    n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_DEPLOY), d, y)
         if (restart or stop) and n_out < cap:
-            n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, 0.0)
+            n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
         if stop:
             break
         if restart:
-            body_derivatives_once(p, SO, SN, SD, PT, PR, AT, AE, t, y, seg, k[0], diag, prop, atm)
-            _events(p, t, y, g0)
+            body_derivatives_once(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop,
+                                  atm)
+            _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag, prop,
+                    atm)
         else:  # first same as last (the quaternion's renormalisation moves it by the integration error only)
             for i in range(NSTATE):
                 k[0, i] = k[6, i]
-            for j in range(NSE):
+            for j in range(nse):
                 g0[j] = g1[j]
         if hfix <= 0.0 and hstep > 0.0:
             e = max(err, 1e-10)
@@ -216,7 +289,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
 
 
 @njit
-def evaluate_body_outputs(m, out_t, out_y, out_seg, n, diag_out):
+def evaluate_body_outputs(m, out_t, out_y, out_phase, out_seg, out_cda, n, diag_out):
     """The 6-DOF diagnostics (rigid_body.D_*) at the output samples."""
     dy = np.empty(NSTATE)
     diag = np.empty(NDIAG6)
@@ -224,7 +297,8 @@ def evaluate_body_outputs(m, out_t, out_y, out_seg, n, diag_out):
     atm = np.empty(NATM)
     p = m.params
     for i in range(n):
-        body_derivatives(p, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.aero, out_t[i], out_y[i],
-                         out_seg[i], dy, diag, prop, atm)
+        seg = out_seg[i]
+        body_derivatives(p, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.k_ind, m.aero, out_t[i],
+                         out_y[i], out_phase[i], seg, m.seg_cfg[seg], out_cda[i], dy, diag, prop, atm)
         for j in range(NDIAG6):
             diag_out[i, j] = diag[j]

@@ -31,9 +31,11 @@ NAERO = 5
 
 # rocket property columns, tabulated against time per segment
 # (P_INERTIA is the transverse inertia about the CM; 6-DOF adds the axial one, P_IXX, and a second transverse one,
-# P_IZZ, equal to P_INERTIA for a rocket; P_XREF is the point aerodynamic moments are given about, from the nose)
-P_MASS, P_CM, P_INERTIA, P_IDOT, P_THRUST, P_MDOT, P_CNA, P_CP, P_DAMP, P_XNOZ, P_AREF, P_IXX, P_IZZ, P_XREF = range(14)
-NPROP = 14
+# P_IZZ, equal to P_INERTIA for a rocket; P_XREF is the point aerodynamic moments are given about, from the nose;
+# P_ROLL_F and P_ROLL_D the fins' roll forcing over the dynamic pressure [m^3] and roll damping integral [m^4])
+(P_MASS, P_CM, P_INERTIA, P_IDOT, P_THRUST, P_MDOT, P_CNA, P_CP, P_DAMP, P_XNOZ, P_AREF, P_IXX, P_IZZ, P_XREF,
+ P_ROLL_F, P_ROLL_D) = range(16)
+NPROP = 16
 
 # atmosphere columns against u = ln(1 + h/H0)
 A_T, A_P, A_RHO, A_SOUND, A_MU, A_WE, A_WN = range(7)

@@ -20,18 +20,31 @@ plane of symmetry, side force Y = qbar S CY(beta) along the body y axis; moments
 L = qbar S b Clp p b/2V, M = qbar S c (Cm(alpha) + Cmq q c/2V), N = qbar S b (Cn(beta) + Cnr r b/2V), with the
 rates relative to the air (PR_DAMP_AIR) or to inertial space, and V no less than PR_VMIN_DAMP in the rate terms.
 Thrust acts along the body x axis through the CM.
+
+Rocket aerodynamics (AERO_ROCKET, a rocket of parts): the axial force -qbar A CD(Mach, Re) (the drag tables, with
+the induced k alpha_t^2 of eq. 4.55) along the body axis; the normal force qbar A CNa sin(alpha_t) (eq. 4.29 ff.)
+against the air speed's lateral part, at the CP (eq. 3.38 as a moment about the CM); pitch and yaw damping
+(C_md of eq. 3.40 with the jet damping of eq. 3.43, and the inertia's rate as in eq. 3.47) on the rates relative
+to the air; roll from the fins' cant, qbar times P_ROLL_F, against the roll damping rho V p P_ROLL_D / 2.
+
+Phases: on the rail (PH_RAIL) the body axis stays on the rail, which turns with the Earth, and the rocket slides
+along it under the thrust, the axial aerodynamic force and the rail-wise parts of gravitation and of the
+centrifugal acceleration (eq. 3.35 on the real Earth); under canopies (PH_DESCENT) it is a point mass with the
+drag 1/2 rho |u| CdA u of section 4.5.3 and an attitude held where it was.
 """
 
 import math
 
 from rocketsim_cli.flight.kernel.geodesy import geodetic, gravitation, ned_axes
-from rocketsim_cli.flight.kernel.interp import atmosphere_rows, segment_rows
+from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
-    A_MU, A_P, A_RHO, A_SOUND, A_T, A_WE, A_WN, C_CD, C_CL, C_CM, C_CN, C_CY, JP, JQ, JQ0, JQ1, JQ2, JQ3, JR, JRX, JRY,
-    JRZ, JVX, JVY, JVZ, NSTATE, P_AREF, P_CM, P_INERTIA, P_IXX, P_IZZ, P_MASS, P_THRUST, P_XREF, PR_A_EARTH, PR_ANG0,
-    PR_CHORD, PR_CLP, PR_CMQ, PR_CNR, PR_DAMP_AIR, PR_DANG, PR_DU, PR_E2, PR_EARTH, PR_GRAVITY, PR_GROUND_H, PR_H0,
-    PR_J2, PR_MU, PR_OMEGA, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z, PR_SPAN, PR_T0, PR_VMIN_DAMP,
+    A_MU, A_P, A_RHO, A_SOUND, A_T, A_WE, A_WN, AERO_ROCKET, C_CD, C_CL, C_CM, C_CN, C_CY, JP, JQ, JQ0, JQ1, JQ2, JQ3,
+    JR, JRX, JRY, JRZ, JVX, JVY, JVZ, NSTATE, P_AREF, P_CM, P_CNA, P_CP, P_DAMP, P_IDOT, P_INERTIA, P_IXX, P_IZZ,
+    P_MASS, P_MDOT, P_ROLL_D, P_ROLL_F, P_THRUST, P_XNOZ, P_XREF, PH_DESCENT, PH_RAIL, PR_A_EARTH, PR_AERO, PR_ANG0,
+    PR_CHORD, PR_CLP, PR_CMQ, PR_CNR, PR_DAMP_AIR, PR_DANG, PR_DMACH, PR_DRE, PR_DU, PR_E2, PR_EARTH, PR_EL_X,
+    PR_EL_Y, PR_EL_Z, PR_GRAVITY, PR_GROUND_H, PR_H0, PR_J2, PR_MACH0, PR_MU, PR_OMEGA, PR_ORIGIN_X, PR_ORIGIN_Y,
+    PR_ORIGIN_Z, PR_RE0, PR_SPAN, PR_T0, PR_VMIN_DAMP,
 )
 
 # diagnostics: the first 21 as forces.D_* (the 3-DOF outputs' meaning), then the 6-DOF's own
@@ -84,8 +97,10 @@ def local_axes(p, lat, lon, c, s):
 
 
 @njit_inline
-def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, aero, t, y, seg, dy, diag, prop, atm):
-    """dy/dt of the 6-DOF state y; diagnostics into ``diag`` (NDIAG6). ``prop`` and ``atm`` are work arrays."""
+def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind, aero, t, y, phase, seg, cfg, cda,
+                     dy, diag, prop, atm):
+    """dy/dt of the 6-DOF state y in ``phase``; diagnostics into ``diag`` (NDIAG6). ``prop`` and ``atm`` are work
+    arrays; cd_t and k_ind the drag tables of a rocket, cfg the segment's row of them, cda the open canopies'."""
     segment_rows(seg_off, seg_n, seg_dt, prop_t, props, seg, t, prop)
     earth = int(p[PR_EARTH])
     rx, ry, rz, xe, ye, ze, c, s = earth_fixed(p, t, y)
@@ -116,59 +131,105 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, aero, t, y
     if p[PR_DAMP_AIR] > 0.5:
         pd, qd, rd = pr - c31 * om, qr - c32 * om, rr - c33 * om
     sref = prop[P_AREF]
-    ang0, dang = p[PR_ANG0], p[PR_DANG]
-    cd = coefficient(aero, C_CD, ang0, dang, alpha_t)
-    cl = coefficient(aero, C_CL, ang0, dang, alpha)
-    cy = coefficient(aero, C_CY, ang0, dang, beta)
-    cm = coefficient(aero, C_CM, ang0, dang, alpha)
-    cn = coefficient(aero, C_CN, ang0, dang, beta)
-    drag = qbar * sref * cd
-    lift = qbar * sref * cl
-    side = qbar * sref * cy
-    ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
-    # into body axes: the drag along the air speed (cos a cos b, sin b, sin a cos b), the lift normal to it in the
-    # plane of symmetry (sin a, 0, -cos a), the side force along body y (the DAVE-ML convention of the check-cases)
-    fx = -drag * ca * cb + lift * sa
-    fy = -drag * sb + side
-    fz = -drag * sa * cb - lift * ca
-    span, chord = p[PR_SPAN], p[PR_CHORD]
-    vd = max(vair, p[PR_VMIN_DAMP])
-    k2v = 0.5 / vd if vd > 0.0 else 0.0  # qbar carries V^2: the rate terms vanish with the air speed
-    ml = qbar * sref * span * p[PR_CLP] * pd * span * k2v
-    mm = qbar * sref * chord * (cm + p[PR_CMQ] * qd * chord * k2v)
-    mn = qbar * sref * span * (cn + p[PR_CNR] * rd * span * k2v)
-    # the moment reference point is dx_ref = x_cm - x_ref ahead of the CM on the body axis: r x F
-    dref = prop[P_CM] - prop[P_XREF]
-    mm -= dref * fz
-    mn += dref * fy
+    sound = atm[A_SOUND]
+    mach = vair / sound if sound > 0.0 else 0.0
+    re_unit = rho * vair / atm[A_MU] if atm[A_MU] > 0.0 else 0.0
+    if p[PR_AERO] == AERO_ROCKET:
+        cd = (drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
+              + k_ind[cfg] * alpha_t * alpha_t)  # eq. 4.55 as k alpha^2
+        drag = qbar * sref * cd
+        fx = -drag
+        kn = -qbar * sref * prop[P_CNA] / vair if vair > 0.0 else 0.0  # |(vb, wb)| / V = sin(alpha_t)
+        fy = kn * vb
+        fz = kn * wb
+        arm = prop[P_CP] - prop[P_CM]  # the CP behind the CM (eq. 3.38)
+        lever = prop[P_XNOZ] - prop[P_CM]
+        c_md = (0.5 * rho * vair * sref * prop[P_DAMP] + prop[P_MDOT] * lever * lever  # eq. 3.40, 3.43
+                + prop[P_IDOT])  # the inertia's rate, as in eq. 3.47
+        ml = qbar * prop[P_ROLL_F] - 0.5 * rho * vair * prop[P_ROLL_D] * pd
+        mm = arm * fz - c_md * qd
+        mn = -arm * fy - c_md * rd
+    else:
+        ang0, dang = p[PR_ANG0], p[PR_DANG]
+        cd = coefficient(aero, C_CD, ang0, dang, alpha_t)
+        cl = coefficient(aero, C_CL, ang0, dang, alpha)
+        cy = coefficient(aero, C_CY, ang0, dang, beta)
+        cm = coefficient(aero, C_CM, ang0, dang, alpha)
+        cn = coefficient(aero, C_CN, ang0, dang, beta)
+        drag = qbar * sref * cd
+        lift = qbar * sref * cl
+        side = qbar * sref * cy
+        ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
+        # into body axes: the drag along the air speed (cos a cos b, sin b, sin a cos b), the lift normal to it in
+        # the plane of symmetry (sin a, 0, -cos a), the side force along body y (the DAVE-ML convention)
+        fx = -drag * ca * cb + lift * sa
+        fy = -drag * sb + side
+        fz = -drag * sa * cb - lift * ca
+        span, chord = p[PR_SPAN], p[PR_CHORD]
+        vd = max(vair, p[PR_VMIN_DAMP])
+        k2v = 0.5 / vd if vd > 0.0 else 0.0  # qbar carries V^2: the rate terms vanish with the air speed
+        ml = qbar * sref * span * p[PR_CLP] * pd * span * k2v
+        mm = qbar * sref * chord * (cm + p[PR_CMQ] * qd * chord * k2v)
+        mn = qbar * sref * span * (cn + p[PR_CNR] * rd * span * k2v)
+        # the moment reference point is dx_ref = x_cm - x_ref ahead of the CM on the body axis: r x F
+        dref = prop[P_CM] - prop[P_XREF]
+        mm -= dref * fz
+        mn += dref * fy
     thrust = prop[P_THRUST]
     mass = prop[P_MASS]
     fxt = fx + thrust
     # translation
     gx, gy, gz = gravitation(int(p[PR_GRAVITY]), earth, p[PR_MU], p[PR_A_EARTH], p[PR_J2], rx, ry, rz, h)
-    ax = gx + (c11 * fxt + c12 * fy + c13 * fz) / mass
-    ay = gy + (c21 * fxt + c22 * fy + c23 * fz) / mass
-    az = gz + (c31 * fxt + c32 * fy + c33 * fz) / mass
     dy[JRX] = vx
     dy[JRY] = vy
     dy[JRZ] = vz
-    dy[JVX] = ax
-    dy[JVY] = ay
-    dy[JVZ] = az
-    # rotation: Euler's equations in principal axes
-    ixx, iyy, izz = prop[P_IXX], prop[P_INERTIA], prop[P_IZZ]
-    dy[JP] = (ml - (izz - iyy) * qr * rr) / ixx
-    dy[JQ] = (mm - (ixx - izz) * rr * pr) / iyy
-    dy[JR] = (mn - (iyy - ixx) * pr * qr) / izz
     q0, q1, q2, q3 = y[JQ0], y[JQ1], y[JQ2], y[JQ3]
     dy[JQ0] = 0.5 * (-q1 * pr - q2 * qr - q3 * rr)
     dy[JQ1] = 0.5 * (q0 * pr + q2 * rr - q3 * qr)
     dy[JQ2] = 0.5 * (q0 * qr - q1 * rr + q3 * pr)
     dy[JQ3] = 0.5 * (q0 * rr + q1 * qr - q2 * pr)
+    # centripetal acceleration of the Earth-fixed point, Omega x (Omega x r)
+    cpx, cpy = -om * om * rx, -om * om * ry
+    if phase == PH_RAIL:
+        # the rail's direction in ECI (it turns with the Earth); the rates stay the Earth's
+        lx0, ly0, lz = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
+        lx, ly = c * lx0 - s * ly0, s * lx0 + c * ly0
+        along = (fxt / mass + (gx - cpx) * lx + (gy - cpy) * ly + gz * lz)  # eq. 3.35 along the rail
+        vr = (vx + om * ry) * lx + (vy - om * rx) * ly + vz * lz  # speed along it relative to the Earth
+        # a = a_rel + 2 Omega x v_rel + Omega x (Omega x r), with a_rel and v_rel along the rail
+        ax = along * lx - 2.0 * om * vr * ly + cpx
+        ay = along * ly + 2.0 * om * vr * lx + cpy
+        az = along * lz
+        dy[JP] = dy[JQ] = dy[JR] = 0.0
+        fy = fz = 0.0
+        ml = mm = mn = 0.0
+    elif phase == PH_DESCENT:
+        kd = 0.5 * rho * vair * cda / mass  # section 4.5.3: D = 1/2 rho |u| CdA u
+        ax = gx - kd * ux
+        ay = gy - kd * uy
+        az = gz - kd * uz
+        drag = kd * mass * vair
+        cd = cda / sref
+        fxt = -drag
+        fx = fy = fz = 0.0
+        ml = mm = mn = 0.0
+        for i in range(JQ0, JR + 1):  # the attitude is held under canopies
+            dy[i] = 0.0
+    else:
+        ax = gx + (c11 * fxt + c12 * fy + c13 * fz) / mass
+        ay = gy + (c21 * fxt + c22 * fy + c23 * fz) / mass
+        az = gz + (c31 * fxt + c32 * fy + c33 * fz) / mass
+        # rotation: Euler's equations in principal axes
+        ixx, iyy, izz = prop[P_IXX], prop[P_INERTIA], prop[P_IZZ]
+        dy[JP] = (ml - (izz - iyy) * qr * rr) / ixx
+        dy[JQ] = (mm - (ixx - izz) * rr * pr) / iyy
+        dy[JR] = (mn - (iyy - ixx) * pr * qr) / izz
+    dy[JVX] = ax
+    dy[JVY] = ay
+    dy[JVZ] = az
     for i in range(JR + 1, NSTATE):
         dy[i] = 0.0
-    sound = atm[A_SOUND]
-    diag[D_MACH] = vair / sound if sound > 0.0 else 0.0
+    diag[D_MACH] = mach
     diag[D_Q] = qbar
     diag[D_CD] = cd
     diag[D_THRUST] = thrust
@@ -186,10 +247,10 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, aero, t, y
     diag[D_CP] = prop[P_XREF]
     diag[D_VAIR] = vair
     diag[D_G] = math.sqrt(gx * gx + gy * gy + gz * gz)
-    diag[D_REUNIT] = rho * vair / atm[A_MU] if atm[A_MU] > 0.0 else 0.0
+    diag[D_REUNIT] = re_unit
     diag[D_AREF] = sref
-    diag[D_INERTIA] = iyy
-    diag[D_ALPHA] = alpha_t
+    diag[D_INERTIA] = prop[P_INERTIA]
+    diag[D_ALPHA] = alpha_t if phase != PH_DESCENT and phase != PH_RAIL else 0.0  # the rail holds it; a point mass
     diag[D_FX] = fx
     diag[D_FY] = fy
     diag[D_FZ] = fz
@@ -207,9 +268,11 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, aero, t, y
 
 
 @njit
-def body_derivatives_once(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, aero, t, y, seg, dy, diag, prop, atm):
+def body_derivatives_once(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind, aero, t, y, phase, seg, cfg,
+                          cda, dy, diag, prop, atm):
     """`body_derivatives` as a function of its own, for the call sites off the step loop."""
-    body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, aero, t, y, seg, dy, diag, prop, atm)
+    body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind, aero, t, y, phase, seg, cfg, cda,
+                     dy, diag, prop, atm)
 
 
 @njit
@@ -221,3 +284,15 @@ def height_and_climb(p, t, y):
     nx, ny, nz, ex, ey, ez, dx, dy, dz = local_axes(p, lat, lon, c, s)
     om = p[PR_OMEGA]
     return h, -((y[JVX] + om * ry) * dx + (y[JVY] - om * rx) * dy + y[JVZ] * dz)
+
+
+@njit
+def rail_travel(p, t, y):
+    """Distance travelled along the rail (Earth-fixed, from the start point) and the speed along it relative to the
+    Earth."""
+    rx, ry, rz, xe, ye, ze, c, s = earth_fixed(p, t, y)
+    lx, ly, lz = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
+    d = (xe - p[PR_ORIGIN_X]) * lx + (ye - p[PR_ORIGIN_Y]) * ly + (ze - p[PR_ORIGIN_Z]) * lz
+    om = p[PR_OMEGA]
+    vx, vy = y[JVX] + om * ry, y[JVY] - om * rx  # relative to the Earth, in ECI
+    return d, (c * vx + s * vy) * lx + (-s * vx + c * vy) * ly + y[JVZ] * lz

@@ -1,0 +1,45 @@
+"""Recovery devices in the phase loops (integrate.py, integrate_body.py): their schedules, the arming at apogee
+and the opening, with a device cutting away the one it replaces."""
+
+import numpy as np
+
+from rocketsim_cli.flight.kernel.jit import njit
+from rocketsim_cli.flight.kernel.layout import TR_ALTITUDE, TR_APOGEE, TR_DYNQ, TR_MOTOR, TR_TIME
+
+INF = 1e300
+
+
+@njit
+def initial_schedule(dev_trigger, dev_value, dev_delay):
+    """Opening times known before the flight (a time or the motor's delay, plus the lag); INF for the others."""
+    sched = np.full(dev_trigger.shape[0], INF)
+    for d in range(dev_trigger.shape[0]):
+        if dev_trigger[d] == TR_TIME or dev_trigger[d] == TR_MOTOR:
+            sched[d] = dev_value[d] + dev_delay[d]
+    return sched
+
+
+@njit
+def at_apogee(dev_trigger, dev_delay, t, dev_sched, dev_armed, dev_done):
+    """Apogee: the apogee devices are scheduled after their lag; altitude and dynamic-pressure ones are armed
+    (they fire on the way down)."""
+    for d in range(dev_trigger.shape[0]):
+        if dev_trigger[d] == TR_APOGEE and not dev_done[d]:
+            dev_sched[d] = t + dev_delay[d]
+        elif dev_trigger[d] == TR_ALTITUDE or dev_trigger[d] == TR_DYNQ:
+            dev_armed[d] = True
+
+
+@njit
+def open_device(d, dev_cda, dev_replaces, dev_done, dev_cut, cda):
+    """Device d opens: its CdA adds to the open ones', less the one it replaces (cut away, or never opening).
+    Returns the new total CdA."""
+    dev_done[d] = True
+    cda += dev_cda[d]
+    r = dev_replaces[d]
+    if r >= 0 and not dev_cut[r]:
+        if dev_done[r]:
+            cda -= dev_cda[r]
+        dev_done[r] = True
+        dev_cut[r] = True
+    return cda

@@ -1,0 +1,111 @@
+"""Rockets in 6-DOF (simulation.attitude: 6dof): the same rocket flown by the pitch model and by the rigid body,
+the roll of canted fins against the equilibrium its coefficients imply, the frames' and the Earth's conversions."""
+
+import math
+
+import numpy as np
+import pytest
+
+from rocketsim_cli.config.issues import load_config
+from rocketsim_cli.flight.build import build_flight_model
+from rocketsim_cli.flight.solve import solve
+from tests.conftest import CONFIGS
+
+CALM = ["environment.wind.speed=0"]
+
+
+def fly(path, overrides=()):
+    cfg, _ = load_config(CONFIGS / path, list(overrides))
+    model = build_flight_model(cfg)
+    return model, solve(model)
+
+
+@pytest.mark.parametrize("path", ["thesis/model-rocket.yaml", "thesis/hpr.yaml"])
+def test_six_dof_and_the_pitch_model_agree_without_wind(path):
+    """The issue's check: apogees within 1 % (found: 0.1 % and 0.01 %); rail exit and descent within 0.2 %."""
+    _, pitch = fly(path, CALM + ["simulation.attitude=pitch"])
+    _, six = fly(path, CALM + ["simulation.attitude=6dof"])
+    a, b = pitch.summary, six.summary
+    assert six.complete and pitch.complete
+    assert b["apogee_m"] == pytest.approx(a["apogee_m"], rel=0.01)
+    assert b["apogee_time_s"] == pytest.approx(a["apogee_time_s"], rel=0.01)
+    assert b["rail_exit_speed_mps"] == pytest.approx(a["rail_exit_speed_mps"], rel=2e-3)
+    assert b["descent_speed_mps"] == pytest.approx(a["descent_speed_mps"], rel=2e-3)
+    assert b["max_mach"] == pytest.approx(a["max_mach"], rel=2e-3)
+
+
+def test_canted_fins_spin_the_rocket_up_to_the_equilibrium_roll_rate():
+    """Roll moment qbar F - rho V p D / 2 (F the cant's forcing, D the damping integral, design/fins.py): Ixx p' =
+    rho V D (p_eq - p) / 2 with p_eq = V F / D, a first-order lag of time constant tau = 2 Ixx / (rho V D) (a few
+    ms low down, 40 ms at 5 km) behind an equilibrium that falls with the speed: p = p_eq - tau p_eq' to first
+    order. A positive cant rolls positively."""
+    model, r = fly("thesis/hpr.yaml", CALM + ["simulation.attitude=6dof", "rocket.stages[0].fins.cant=1deg"])
+    s = r.series
+    seg = [g for g in model.assembly.segments if g.t0 <= 10.0 < g.t1][0]
+    assert seg.roll_forcing > 0 and seg.roll_damping > 0
+    coast = (s["time"] > 6.0) & (s["time"] < 20.0)
+    p_eq = np.degrees(s["air_speed"] * seg.roll_forcing / seg.roll_damping)
+    with np.errstate(divide="ignore"):  # at rest on the pad
+        tau = 2 * seg.axial_inertia[0] / (s["air_density"] * s["air_speed"] * seg.roll_damping)
+    lagged = p_eq - tau * np.gradient(p_eq, s["time"])
+    assert np.all(s["roll_rate"][coast] > 0)
+    assert np.max(np.abs(s["roll_rate"][coast] / p_eq[coast] - 1)) < 0.02  # the lag alone: 0.3 -> 1.4 %
+    assert np.max(np.abs(s["roll_rate"][coast] / lagged[coast] - 1)) < 1e-3
+    # the damping integral by hand for the HPR's three fins (root 12, tip 6, span 12 cm on a 7.5 cm body)
+    r_b, cr, ct, b, n = 0.0375, 0.12, 0.06, 0.12, 3
+    y = np.linspace(0.0, b, 20001)
+    chord = cr + (ct - cr) * y / b
+    damping = n * 2 * math.pi * np.trapezoid(chord * (r_b + y) ** 2, y)
+    assert seg.roll_damping == pytest.approx(damping, rel=1e-3)
+
+
+def test_a_rail_elevation_sample_flies_the_same_fast_and_rebuilt():
+    """dispersion/apply.py's fast path for a rail sample takes the rail and the start state from the same place as
+    a full build (flight/build.launch_state), in 6dof as in the pitch model."""
+    from rocketsim_cli.config.loader import load_document
+    from rocketsim_cli.dispersion.apply import ModelFactory
+    from rocketsim_cli.dispersion.run import lean_flight
+
+    for attitude in ("pitch", "6dof"):
+        doc = load_document(CONFIGS / "thesis" / "hpr.yaml")
+        doc.data["simulation"]["attitude"] = attitude
+        fac = ModelFactory(doc)
+        over = ["site.rail.elevation=80deg"]
+        fast = lean_flight(fac.model_for(over, ["site.rail.elevation"]))[0]
+        cfg = fac.config_for(over)
+        full = lean_flight(build_flight_model(cfg))[0]
+        assert np.allclose(fast, full, rtol=1e-9, equal_nan=True), attitude
+
+
+def test_heikkinen_geodetic_agrees_with_the_iterative_inverse():
+    from rocketsim_cli.constants import WGS84_A_M
+    from rocketsim_cli.environment.earth import E2, ecef_to_geodetic, geodetic_to_ecef
+    from rocketsim_cli.flight.kernel.geodesy import geodetic
+    from rocketsim_cli.flight.kernel.layout import EARTH_WGS84
+
+    rng = np.random.default_rng(1)
+    lat = rng.uniform(-89.9, 89.9, 200)
+    lon = rng.uniform(-180, 180, 200)
+    h = rng.uniform(-400, 300e3, 200)
+    xyz = geodetic_to_ecef(lat, lon, h)
+    for i in range(len(lat)):
+        la, lo, hh = geodetic(EARTH_WGS84, WGS84_A_M, E2, *xyz[i])
+        assert math.degrees(la) == pytest.approx(lat[i], abs=1e-9)
+        assert math.degrees(lo) == pytest.approx(lon[i], abs=1e-9)
+        assert hh == pytest.approx(h[i], abs=1e-4)
+    la2, _, h2 = ecef_to_geodetic(xyz)
+    assert np.allclose(la2, lat, atol=1e-9) and np.allclose(h2, h, atol=1e-4)
+
+
+def test_euler_angles_and_quaternions_round_trip():
+    from rocketsim_cli.flight import frames
+
+    rng = np.random.default_rng(2)
+    for _ in range(100):
+        yaw, pitch, roll = rng.uniform(-math.pi, math.pi), rng.uniform(-1.5, 1.5), rng.uniform(-math.pi, math.pi)
+        c = frames.euler_to_dcm(yaw, pitch, roll)
+        assert np.allclose(c @ c.T, np.eye(3), atol=1e-12)
+        q = frames.dcm_to_quaternion(c.T)  # body -> NED
+        assert np.allclose(frames.quaternion_to_dcm(q), c.T, atol=1e-12)
+        back = frames.dcm_to_euler(c)
+        assert np.allclose(back, (yaw, pitch, roll), atol=1e-10)
