@@ -60,12 +60,11 @@ def lean_flight(model, buffers: _Buffers | None = None):
     status, n, ne = integrate(km, model.y0, b.out_t, b.out_y, b.out_phase, b.out_seg, b.out_cda, b.ev_t, b.ev_kind,
                               b.ev_info, b.ev_y)
     kinds = b.ev_kind[:ne]
-    ev_t, ev_y, out_y = b.ev_t, b.ev_y, b.out_y
-    if is_6dof(model):  # the inertial states as east/north/up and the velocity relative to the Earth
+    ev_t, ev_y = b.ev_t, b.ev_y
+    if is_6dof(model):  # the events' Earth-fixed states as east/north/up about the site
         from rocketsim_cli.flight.solve_body import body_states
 
         ev_y, _ = body_states(model, b.ev_t[:ne], b.ev_y[:ne])
-        out_y, _ = body_states(model, b.out_t[:n], b.out_y[:n])
     vals = np.full(len(FIELDS), np.nan)
 
     def ev(kind):
@@ -83,7 +82,7 @@ def lean_flight(model, buffers: _Buffers | None = None):
         vals[6] = abs(y_land[L.IVZ])
     if y_rail is not None:
         vals[7] = float(np.linalg.norm(y_rail[L.IVX:L.IVZ + 1]))
-    v = out_y[:n, L.IVX:L.IVZ + 1]
+    v = b.out_y[:n, L.IVX:L.IVZ + 1]  # the velocity relative to the Earth (6dof: its ECEF components)
     vals[8] = float(np.sqrt((v * v).sum(axis=1)).max()) if n else np.nan
     return vals, (STATUS_OK if status == L.ST_LANDED else L.STATUS_TEXT[int(status)])
 

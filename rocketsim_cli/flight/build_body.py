@@ -78,20 +78,24 @@ def coefficient_table(aero) -> tuple[np.ndarray, float, float]:
 
 def state_6dof(earth: str, omega: float, r: np.ndarray, ned: np.ndarray, v_ned, yaw: float, pitch: float, roll: float,
                rates, rates_relative_to_earth: bool) -> np.ndarray:
-    """The 6-DOF state at the start (ECI = Earth-fixed at t0) of a body at the Earth-fixed point r with the local
-    north/east/down axes ``ned`` (rows), velocity relative to the Earth v_ned, Euler angles and body rates."""
+    """The 6-DOF state at the start of a body at the Earth-fixed point r with the local north/east/down axes
+    ``ned`` (rows), velocity relative to the Earth v_ned, Euler angles and body rates (inertial, or relative to
+    the Earth)."""
     v_rel = v_ned[0] * ned[0] + v_ned[1] * ned[1] + v_ned[2] * ned[2]
-    v = v_rel + np.array([-omega * r[1], omega * r[0], 0.0])
     c_nb = frames.euler_to_dcm(yaw, pitch, roll)  # NED -> body
-    c_bi = ned.T @ c_nb.T  # body -> ECI
+    c_bi = ned.T @ c_nb.T  # body -> ECEF
     rates = np.asarray(rates, float)
     if rates_relative_to_earth:
         rates = rates + c_bi.T @ np.array([0.0, 0.0, omega])
     y0 = np.zeros(L.NSTATE)
-    y0[L.JVX:L.JVZ + 1] = v
+    y0[L.JVX:L.JVZ + 1] = v_rel
     y0[L.JQ0:L.JQ3 + 1] = frames.dcm_to_quaternion(c_bi)
     y0[L.JP:L.JR + 1] = rates
     return y0
+
+
+def set_origin(p: np.ndarray, r) -> None:
+    p[L.PR_ORIGIN_X], p[L.PR_ORIGIN_Y], p[L.PR_ORIGIN_Z] = r
 
 
 def start_state(cfg, earth: str, omega: float):
@@ -120,7 +124,7 @@ def rail_state(cfg, p: np.ndarray, x_cm: float, nose_height: float) -> np.ndarra
                                 (site.latitude, site.longitude, site.altitude))
     r = site_r - nose_height * ned[2] - x_cm * e_l
     p[L.PR_EL_X], p[L.PR_EL_Y], p[L.PR_EL_Z] = e_l
-    p[L.PR_ORIGIN_X], p[L.PR_ORIGIN_Y], p[L.PR_ORIGIN_Z] = r
+    set_origin(p, r)
     return state_6dof(earth, p[L.PR_OMEGA], r, ned, (0.0, 0.0, 0.0), az, el, 0.0, (0.0, 0.0, 0.0), True)
 
 
@@ -165,7 +169,7 @@ def build_body_model(cfg):
     p[L.PR_HMAX], p[L.PR_HFIX], p[L.PR_TMAX] = sim.max_step, sim.step or 0.0, sim.max_time
     p[L.PR_OUTDT] = 1.0 / sim.output_rate
     p[L.PR_T0] = 0.0
-    p[L.PR_ORIGIN_X], p[L.PR_ORIGIN_Y], p[L.PR_ORIGIN_Z] = origin
+    set_origin(p, origin)
     p[L.PR_AERO] = L.AERO_COEFFICIENTS
     if body.aero is not None:
         ae = body.aero

@@ -1,5 +1,6 @@
-"""The 6-DOF kernel's inertial states -> the outputs every flight has (east/north/up about the site, the velocity
-relative to the Earth) and the 6-DOF's own (geodetic position, quaternion, Euler angles, body rates)."""
+"""The 6-DOF kernel's Earth-fixed states -> the outputs every flight has (east/north/up about the site, the
+velocity relative to the Earth) and the 6-DOF's own (geodetic position, quaternion body -> ECEF, Euler angles,
+inertial body rates, the inertial position and velocity)."""
 
 from __future__ import annotations
 
@@ -39,17 +40,16 @@ def body_states(model, t: np.ndarray, y: np.ndarray):
     earth = model.site["earth"]
     origin = np.array([p[L.PR_ORIGIN_X], p[L.PR_ORIGIN_Y], p[L.PR_ORIGIN_Z]])
     om = p[L.PR_OMEGA]
-    r_eci = origin + y[:, L.JRX:L.JRZ + 1]
-    v_eci = y[:, L.JVX:L.JVZ + 1]
-    th = om * (t - p[L.PR_T0])
-    r_ecef = frames.rotate_z(r_eci, -th)
-    v_rel = v_eci - np.stack([-om * r_eci[:, 1], om * r_eci[:, 0], np.zeros(len(t))], -1)
+    r_ecef = origin + y[:, L.JRX:L.JRZ + 1]
+    v_rel = y[:, L.JVX:L.JVZ + 1]
+    th = om * (t - p[L.PR_T0])  # the Earth's turn since the start, when ECI and ECEF coincide
+    r_eci = frames.rotate_z(r_ecef, th)
+    v_eci = frames.rotate_z(v_rel + np.stack([-om * r_ecef[:, 1], om * r_ecef[:, 0], np.zeros(len(t))], -1), th)
     lat, lon, h = _geodetic(earth, r_ecef, model.site)
     ned = frames.ned_axes(earth, lat, lon)  # (n, 3, 3) rows n, e, d in ECEF
-    ned_eci = frames.rotate_z(ned, th[:, None])  # the same rows in ECI
-    v_ned = np.einsum("nij,nj->ni", ned_eci, v_rel)
-    c_bi = frames.quaternion_to_dcm(y[:, L.JQ0:L.JQ3 + 1])
-    c_nb = np.einsum("nij,njk->nki", ned_eci, c_bi)  # NED -> body: (N C)^T, N the rows n, e, d in ECI
+    v_ned = np.einsum("nij,nj->ni", ned, v_rel)
+    c_be = frames.quaternion_to_dcm(y[:, L.JQ0:L.JQ3 + 1])
+    c_nb = np.einsum("nij,njk->nki", ned, c_be)  # NED -> body: (N C)^T, N the rows n, e, d
     yaw, pitch, roll = frames.dcm_to_euler(c_nb)
     site = model.site
     site_ecef = frames.earth_fixed(earth, site["latitude_deg"], site["longitude_deg"], site["altitude_m"],

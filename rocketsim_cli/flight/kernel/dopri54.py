@@ -105,32 +105,34 @@ def dense(cont, theta, out):
 GAMMA_ROS2 = 1.0 + 1.0 / math.sqrt(2.0)
 
 
-@njit
-def step_ros2(P, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm,
-              rtol, atol, kdrag, ux, uy, uz):
-    """One step of the L-stable two-stage Rosenbrock-W method ROS2 (Verwer et al. 1999) for the descent under
-    canopies, where the drag relaxation (time constant Vt / 2g) holds an explicit step near 0.9 s.
-
-    W = I - gamma h J with J the drag's velocity Jacobian -k (|u| I + u u^T / |u|) at the step's start
-    (k = rho CdA / 2m, u the air speed); positions follow explicitly. k[0] = f(t, y) is given; fills ynew,
-    k[6] = f(t + h, ynew) and the cubic Hermite dense coefficients. Returns the scaled error norm of the
-    embedded first-order solution."""
-    n = NSTATE
+@njit_inline
+def ros2_first(k, y, h, ytmp, kdrag, ux, uy, uz):
+    """ROS2's first stage: k1 = W^-1 f(y_n) into k[1], its argument y + h k1 into ytmp. Returns (gh, c, d)."""
     g = GAMMA_ROS2
     un = math.sqrt(ux * ux + uy * uy + uz * uz)
     c = 1.0 + g * h * kdrag * un
     d = g * h * kdrag / un if un > 1e-12 else 0.0
-    # k1 = W^-1 f(y_n)
     _w_solve(k[0], k[1], g * h, c, d, ux, uy, uz)
-    for i in range(n):
+    for i in range(y.shape[0]):
         ytmp[i] = y[i] + h * k[1, i]
-    derivatives_once(P, SO, SN, SD, PT, PR, AT, CD, KI, t + h, ytmp, phase, seg, cfg, cda, k[2], diag, prop, atm)
-    for i in range(n):
+    return g * h, c, d
+
+
+@njit_inline
+def ros2_second(k, y, h, ynew, gh, c, d, ux, uy, uz):
+    """ROS2's second stage from k[2] = f(t + h, y + h k1): k2 = W^-1 (k[2] - 2 k1) into k[4], ynew."""
+    for i in range(y.shape[0]):
         k[3, i] = k[2, i] - 2.0 * k[1, i]
-    _w_solve(k[3], k[4], g * h, c, d, ux, uy, uz)
-    for i in range(n):
+    _w_solve(k[3], k[4], gh, c, d, ux, uy, uz)
+    for i in range(y.shape[0]):
         ynew[i] = y[i] + h * (1.5 * k[1, i] + 0.5 * k[4, i])
-    derivatives_once(P, SO, SN, SD, PT, PR, AT, CD, KI, t + h, ynew, phase, seg, cfg, cda, k[6], diag, prop, atm)
+
+
+@njit_inline
+def ros2_error_and_dense(k, y, ynew, h, cont, rtol, atol):
+    """With k[6] = f(t + h, ynew): the scaled error of the embedded first-order solution and the cubic Hermite
+    dense coefficients."""
+    n = y.shape[0]
     err = 0.0
     for i in range(n):
         e = 0.5 * h * (k[1, i] + k[4, i])
@@ -144,6 +146,23 @@ def step_ros2(P, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, 
         cont[3, i] = ydiff - h * k[6, i] - bspl
         cont[4, i] = 0.0
     return math.sqrt(err / n)
+
+
+@njit
+def step_ros2(P, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm,
+              rtol, atol, kdrag, ux, uy, uz):
+    """One step of the L-stable two-stage Rosenbrock-W method ROS2 (Verwer et al. 1999) for the descent under
+    canopies, where the drag relaxation (time constant Vt / 2g) holds an explicit step near 0.9 s.
+
+    W = I - gamma h J with J the drag's velocity Jacobian -k (|u| I + u u^T / |u|) at the step's start
+    (k = rho CdA / 2m, u the air speed); positions follow explicitly. k[0] = f(t, y) is given; fills ynew,
+    k[6] = f(t + h, ynew) and the cubic Hermite dense coefficients. Returns the scaled error norm of the
+    embedded first-order solution."""
+    gh, c, d = ros2_first(k, y, h, ytmp, kdrag, ux, uy, uz)
+    derivatives_once(P, SO, SN, SD, PT, PR, AT, CD, KI, t + h, ytmp, phase, seg, cfg, cda, k[2], diag, prop, atm)
+    ros2_second(k, y, h, ynew, gh, c, d, ux, uy, uz)
+    derivatives_once(P, SO, SN, SD, PT, PR, AT, CD, KI, t + h, ynew, phase, seg, cfg, cda, k[6], diag, prop, atm)
+    return ros2_error_and_dense(k, y, ynew, h, cont, rtol, atol)
 
 
 @njit

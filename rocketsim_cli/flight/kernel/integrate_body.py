@@ -13,8 +13,10 @@ import math
 import numpy as np
 
 from rocketsim_cli.flight.kernel.devices import at_apogee, initial_schedule, open_device
-from rocketsim_cli.flight.kernel.dopri54 import TABLEAU_C, carry, dense, error_and_dense, stage_state
-from rocketsim_cli.flight.kernel.integrate import FAC_MAX, _log, _record
+from rocketsim_cli.flight.kernel.dopri54 import (
+    TABLEAU_C, carry, dense, error_and_dense, ros2_error_and_dense, ros2_first, ros2_second, stage_state,
+)
+from rocketsim_cli.flight.kernel.integrate import DESCENT_TOL_FACTOR, FAC_MAX, STIFF_DESCENT, _log, _record
 from rocketsim_cli.flight.kernel.jit import njit
 from rocketsim_cli.flight.kernel.layout import (
     EV_APOGEE, EV_DEPLOY, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, JQ0, JQ1, JQ2, JQ3,
@@ -23,7 +25,8 @@ from rocketsim_cli.flight.kernel.layout import (
     ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_DYNQ,
 )
 from rocketsim_cli.flight.kernel.rigid_body import (
-    D_Q, NDIAG6, body_derivatives, body_derivatives_once, height_and_climb, rail_travel,
+    D_MASS, D_Q, D_RHO, D_UX, D_UY, D_UZ, NDIAG6, body_derivatives, body_derivatives_once, height_and_climb,
+    rail_travel,
 )
 
 NMOVE = JR + 1  # the 13 components that move
@@ -42,6 +45,19 @@ def step_body(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, h, phase, seg, cfg, c
         body_derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s],
                          diag, prop, atm)
     return error_and_dense(y, ynew, k, h, NMOVE, cont, rtol, atol, NSTATE)
+
+
+@njit
+def step_body_ros2(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, h, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop,
+                   atm, rtol, atol, kdrag, ux, uy, uz):
+    """The descent's ROS2 step (as dopri54.step_ros2; the drag's Jacobian in the ECI air speed u)."""
+    gh, c, d = ros2_first(k, y, h, ytmp, kdrag, ux, uy, uz)
+    body_derivatives_once(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + h, ytmp, PH_DESCENT, seg, cfg, cda, k[2], diag,
+                          prop, atm)
+    ros2_second(k, y, h, ynew, gh, c, d, ux, uy, uz)
+    body_derivatives_once(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + h, ynew, PH_DESCENT, seg, cfg, cda, k[6], diag,
+                          prop, atm)
+    return ros2_error_and_dense(k, y, ynew, h, cont, rtol, atol)
 
 
 @njit
@@ -111,6 +127,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
     k = np.empty((7, NSTATE))
     cont = np.empty((5, NSTATE))
     diag = np.empty(NDIAG6)
+    diag_ev = np.empty(NDIAG6)  # the event functions' own (diag keeps the evaluation at the step's start)
     prop = np.empty(NPROP)
     atm = np.empty(NATM)
     g0 = np.empty(nse)
@@ -132,7 +149,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
     n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
     body_derivatives_once(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
-    _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag, prop, atm)
+    _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop, atm)
     h = hfix if hfix > 0 else min(1e-3, hmax)
     err_old = 1e-4
     rejected = False
@@ -156,7 +173,15 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         if t + hstep >= t_evt - 1e-12:
             hstep = max(t_evt - t, 0.0)
             hit_time_event = True
-        if hstep > 0.0:
+        order = 5.0
+        if hstep > 0.0 and phase == PH_DESCENT and hfix <= 0.0 and STIFF_DESCENT:
+            # diag holds the last evaluation at y (k[0]'s): the air speed and drag factor to linearise in
+            kdrag = 0.5 * diag[D_RHO] * cda / diag[D_MASS]
+            err = step_body_ros2(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, hstep, seg, cfg, cda, k, ytmp, ynew,
+                                 cont, diag, prop, atm, rtol * DESCENT_TOL_FACTOR, atol * DESCENT_TOL_FACTOR, kdrag,
+                                 diag[D_UX], diag[D_UY], diag[D_UZ])
+            order = 2.0
+        elif hstep > 0.0:
             err = step_body(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew,
                             cont, diag, prop, atm, rtol, atol)
         else:
@@ -170,7 +195,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
                 finite = False
         if hfix <= 0.0 and (err > 1.0 or not finite):
             rejected = True
-            h = hstep * (0.2 if not finite else max(0.2, 0.9 * err ** -0.2))
+            h = hstep * (0.2 if not finite else max(0.2, 0.9 * err ** (-1.0 / order)))
             if h < 1e-12:
                 status = ST_STEP_TOO_SMALL if finite else ST_NOT_FINITE
                 break
@@ -178,7 +203,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         if not finite:
             status = ST_NOT_FINITE
             break
-        _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t + hstep, ynew, phase, seg, cfg, cda, g1, dwork, diag,
+        _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t + hstep, ynew, phase, seg, cfg, cda, g1, dwork, diag_ev,
                 prop, atm)
         best = -1
         best_theta = 2.0
@@ -196,7 +221,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
                     break
                 dense(cont, theta, yev)
                 _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t + theta * hstep, yev, phase, seg, cfg, cda, gm,
-                        dwork, diag, prop, atm)
+                        dwork, diag_ev, prop, atm)
                 fm = gm[j]
                 if fm > 0.0:
                     a, fa = theta, fm
@@ -269,7 +294,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         if restart:
             body_derivatives_once(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop,
                                   atm)
-            _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag, prop,
+            _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop,
                     atm)
         else:  # first same as last (the quaternion's renormalisation moves it by the integration error only)
             for i in range(NSTATE):
@@ -278,7 +303,8 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
                 g0[j] = g1[j]
         if hfix <= 0.0 and hstep > 0.0:
             e = max(err, 1e-10)
-            fac = min(1.0 if rejected else FAC_MAX, max(0.2, 0.9 * e ** -0.17 * err_old ** 0.04))
+            fac = 0.9 * e ** -0.17 * err_old ** 0.04 if order > 4.0 else 0.9 * e ** -0.5  # PI; ROS2 as integrate.py
+            fac = min(1.0 if rejected else FAC_MAX, max(0.2, fac))
             err_old = max(err, 1e-4)
             rejected = False
             if best >= 0 or (hit_time_event and hstep < h):

@@ -10,9 +10,9 @@ import numpy as np
 IX, IY, IZ, IVX, IVY, IVZ, IA, IAD, IBX, IBY, IBZ, IWX, IWY, IWZ = range(14)
 NSTATE = 14
 # the same vector in 6-DOF (attitude: 6dof, flight/kernel/rigid_body.py): position relative to the start point and
-# velocity, both in the Earth-centred inertial frame (ECI, aligned with the Earth-fixed frame at the start time);
-# the attitude quaternion body -> ECI (scalar first); the body's angular rates relative to inertial space, in body
-# axes (x forward along the rocket, y right, z down); the last component is unused
+# velocity relative to the Earth, both in the Earth-fixed frame (ECEF); the attitude quaternion body -> ECEF
+# (scalar first); the body's angular rates relative to inertial space, in body axes (x forward along the rocket,
+# y right, z down); the last component is unused
 JRX, JRY, JRZ, JVX, JVY, JVZ, JQ0, JQ1, JQ2, JQ3, JP, JQ, JR = range(13)
 
 # attitude models (params[PR_ATTITUDE])

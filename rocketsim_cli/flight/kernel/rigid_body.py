@@ -1,18 +1,19 @@
 """The 6-DOF equations of motion: a rigid body with time-varying mass and inertia over a flat, spherical or
 WGS-84 Earth, rotating or not (attitude: 6dof).
 
-State (layout.JRX ...): position relative to the start point and velocity in the Earth-centred inertial frame
-(ECI, which is the Earth-fixed frame at the start time t0 and then stays put while the Earth turns at omega),
-the attitude quaternion q (body -> ECI, scalar first), and the body's angular rates p, q, r relative to
-inertial space in body axes (x forward, y right, z down).
+State (layout.JRX ...): position relative to the start point and velocity relative to the Earth, both in the
+Earth-fixed frame (ECEF: X to 0 N 0 E, Z to the north pole), the attitude quaternion q (body -> ECEF, scalar
+first), and the body's angular rates p, q, r relative to inertial space in body axes (x forward, y right, z
+down). In the frame that turns with the Earth at Omega (the exact equivalent of an inertial formulation):
 
-    r' = v                                      v' = g(r) + C(q) F_b / m
-    q' = 1/2 q (x) (0, w)                       I w' = M_b - w x (I w)        (Euler's equations, principal axes)
+    r' = v                                      v' = g(r) + C(q) F_b / m - 2 Omega x v - Omega x (Omega x r)
+    q' = 1/2 q (x) (0, w - C^T Omega)           I w' = M_b - w x (I w)        (Euler's equations, principal axes)
 
 with g the gravitation of geodesy.gravitation, F_b the aerodynamic and thrust forces and M_b the aerodynamic
-moments about the CM, in body axes. The air moves with the Earth (plus the wind, east and north at the
-geodetic height above the site): the air speed is v - Omega x r - w_wind. On a flat Earth the inertial frame
-is the site's east/north/up plane and the Earth does not turn.
+moments about the CM, in body axes. The air moves with the Earth plus the wind (east and north at the geodetic
+height above the site): the air speed is v - w_wind. On a flat Earth the frame is the site's east/north/up plane
+and the Earth does not turn. (The velocity relative to the Earth keeps the error control on the flight's own
+speeds, and a rocket hanging under its canopy is at rest in this frame, not on a 465 m/s circle.)
 
 Rigid-body aerodynamics (AERO_COEFFICIENTS, the bodies of NASA's check-cases): with qbar = rho V^2 / 2 and the
 reference area S, drag D = qbar S CD(alpha_t) along the air speed, lift L = qbar S CL(alpha) normal to it in the
@@ -44,14 +45,14 @@ from rocketsim_cli.flight.kernel.layout import (
     P_MASS, P_MDOT, P_ROLL_D, P_ROLL_F, P_THRUST, P_XNOZ, P_XREF, PH_DESCENT, PH_RAIL, PR_A_EARTH, PR_AERO, PR_ANG0,
     PR_CHORD, PR_CLP, PR_CMQ, PR_CNR, PR_DAMP_AIR, PR_DANG, PR_DMACH, PR_DRE, PR_DU, PR_E2, PR_EARTH, PR_EL_X,
     PR_EL_Y, PR_EL_Z, PR_GRAVITY, PR_GROUND_H, PR_H0, PR_J2, PR_MACH0, PR_MU, PR_OMEGA, PR_ORIGIN_X, PR_ORIGIN_Y,
-    PR_ORIGIN_Z, PR_RE0, PR_SPAN, PR_T0, PR_VMIN_DAMP,
+    PR_ORIGIN_Z, PR_RE0, PR_SPAN, PR_VMIN_DAMP,
 )
 
 # diagnostics: the first 21 as forces.D_* (the 3-DOF outputs' meaning), then the 6-DOF's own
 (D_MACH, D_Q, D_CD, D_THRUST, D_DRAG, D_RHO, D_WE, D_WN, D_AX, D_AY, D_AZ, D_ALONG, D_MASS, D_CM, D_CP, D_VAIR,
  D_G, D_REUNIT, D_AREF, D_INERTIA, D_ALPHA, D_FX, D_FY, D_FZ, D_ML, D_MM, D_MN, D_AOA, D_BETA, D_LAT, D_LON, D_H,
- D_TEMP, D_PRES, D_SOUND) = range(35)
-NDIAG6 = 35
+ D_TEMP, D_PRES, D_SOUND, D_UX, D_UY, D_UZ) = range(38)
+NDIAG6 = 38
 
 
 @njit_inline
@@ -70,7 +71,7 @@ def coefficient(table, col, ang0, dang, x):
 
 @njit_inline
 def attitude_matrix(y):
-    """C (body -> ECI) of the quaternion in y, normalised on the way (its length drifts with the integration)."""
+    """C (body -> Earth-fixed) of the quaternion in y, normalised on the way (its length drifts with the integration)."""
     q0, q1, q2, q3 = y[JQ0], y[JQ1], y[JQ2], y[JQ3]
     n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3
     s = 1.0 / n2 if n2 > 0.0 else 1.0
@@ -80,20 +81,9 @@ def attitude_matrix(y):
 
 
 @njit_inline
-def earth_fixed(p, t, y):
-    """The ECI position of y, its Earth-fixed coordinates and the Earth's rotation angle's cosine and sine."""
-    rx, ry, rz = p[PR_ORIGIN_X] + y[JRX], p[PR_ORIGIN_Y] + y[JRY], p[PR_ORIGIN_Z] + y[JRZ]
-    th = p[PR_OMEGA] * (t - p[PR_T0])
-    c, s = math.cos(th), math.sin(th)
-    return rx, ry, rz, c * rx + s * ry, -s * rx + c * ry, rz, c, s
-
-
-@njit_inline
-def local_axes(p, lat, lon, c, s):
-    """North, east and down in ECI at (lat, lon) when the Earth has turned by the angle of (cos, sin) = (c, s)."""
-    nx, ny, nz, ex, ey, ez, dx, dy, dz = ned_axes(int(p[PR_EARTH]), lat, lon)
-    return (c * nx - s * ny, s * nx + c * ny, nz, c * ex - s * ey, s * ex + c * ey, ez,
-            c * dx - s * dy, s * dx + c * dy, dz)
+def position(p, y):
+    """The Earth-fixed position of y."""
+    return p[PR_ORIGIN_X] + y[JRX], p[PR_ORIGIN_Y] + y[JRY], p[PR_ORIGIN_Z] + y[JRZ]
 
 
 @njit_inline
@@ -103,17 +93,17 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
     arrays; cd_t and k_ind the drag tables of a rocket, cfg the segment's row of them, cda the open canopies'."""
     segment_rows(seg_off, seg_n, seg_dt, prop_t, props, seg, t, prop)
     earth = int(p[PR_EARTH])
-    rx, ry, rz, xe, ye, ze, c, s = earth_fixed(p, t, y)
-    lat, lon, h = geodetic(earth, p[PR_A_EARTH], p[PR_E2], xe, ye, ze)
-    nx, ny, nz, ex, ey, ez, dx, dy_, dz = local_axes(p, lat, lon, c, s)
+    rx, ry, rz = position(p, y)
+    lat, lon, h = geodetic(earth, p[PR_A_EARTH], p[PR_E2], rx, ry, rz)
+    nx, ny, nz, ex, ey, ez, dx, dy_, dz = ned_axes(earth, lat, lon)
     atmosphere_rows(atm_t, p[PR_H0], p[PR_DU], h - p[PR_GROUND_H], atm)
     rho = atm[A_RHO]
     om = p[PR_OMEGA]
-    # air speed in ECI: the velocity relative to the turning Earth less the wind (east and north)
+    # the air speed: the velocity relative to the Earth less the wind (east and north)
     we, wn = atm[A_WE], atm[A_WN]
     vx, vy, vz = y[JVX], y[JVY], y[JVZ]
-    ux = vx + om * ry - we * ex - wn * nx
-    uy = vy - om * rx - we * ey - wn * ny
+    ux = vx - we * ex - wn * nx
+    uy = vy - we * ey - wn * ny
     uz = vz - we * ez - wn * nz
     c11, c12, c13, c21, c22, c23, c31, c32, c33 = attitude_matrix(y)
     # in body axes (C^T u)
@@ -127,9 +117,10 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
     alpha_t = math.atan2(math.sqrt(vb * vb + wb * wb), ub) if vair > 0.0 else 0.0
     # body rates, and those relative to the air (the Earth's rate, C^T (0, 0, omega), taken off)
     pr, qr, rr = y[JP], y[JQ], y[JR]
+    pe, qe, re_ = pr - c31 * om, qr - c32 * om, rr - c33 * om  # relative to the Earth (the attitude's rates)
     pd, qd, rd = pr, qr, rr
     if p[PR_DAMP_AIR] > 0.5:
-        pd, qd, rd = pr - c31 * om, qr - c32 * om, rr - c33 * om
+        pd, qd, rd = pe, qe, re_
     sref = prop[P_AREF]
     sound = atm[A_SOUND]
     mach = vair / sound if sound > 0.0 else 0.0
@@ -184,29 +175,27 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
     dy[JRY] = vy
     dy[JRZ] = vz
     q0, q1, q2, q3 = y[JQ0], y[JQ1], y[JQ2], y[JQ3]
-    dy[JQ0] = 0.5 * (-q1 * pr - q2 * qr - q3 * rr)
-    dy[JQ1] = 0.5 * (q0 * pr + q2 * rr - q3 * qr)
-    dy[JQ2] = 0.5 * (q0 * qr - q1 * rr + q3 * pr)
-    dy[JQ3] = 0.5 * (q0 * rr + q1 * qr - q2 * pr)
-    # centripetal acceleration of the Earth-fixed point, Omega x (Omega x r)
-    cpx, cpy = -om * om * rx, -om * om * ry
+    dy[JQ0] = 0.5 * (-q1 * pe - q2 * qe - q3 * re_)
+    dy[JQ1] = 0.5 * (q0 * pe + q2 * re_ - q3 * qe)
+    dy[JQ2] = 0.5 * (q0 * qe - q1 * re_ + q3 * pe)
+    dy[JQ3] = 0.5 * (q0 * re_ + q1 * qe - q2 * pe)
+    # the frame's accelerations: centrifugal -Omega x (Omega x r) and Coriolis -2 Omega x v (Omega along Z)
+    cfx, cfy = om * om * rx, om * om * ry
+    cox, coy = 2.0 * om * vy, -2.0 * om * vx
     if phase == PH_RAIL:
-        # the rail's direction in ECI (it turns with the Earth); the rates stay the Earth's
-        lx0, ly0, lz = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
-        lx, ly = c * lx0 - s * ly0, s * lx0 + c * ly0
-        along = (fxt / mass + (gx - cpx) * lx + (gy - cpy) * ly + gz * lz)  # eq. 3.35 along the rail
-        vr = (vx + om * ry) * lx + (vy - om * rx) * ly + vz * lz  # speed along it relative to the Earth
-        # a = a_rel + 2 Omega x v_rel + Omega x (Omega x r), with a_rel and v_rel along the rail
-        ax = along * lx - 2.0 * om * vr * ly + cpx
-        ay = along * ly + 2.0 * om * vr * lx + cpy
+        # along the rail, fixed to the Earth: the Coriolis acceleration is across it (the rail takes it)
+        lx, ly, lz = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
+        along = fxt / mass + (gx + cfx) * lx + (gy + cfy) * ly + gz * lz  # eq. 3.35 along the rail
+        ax = along * lx
+        ay = along * ly
         az = along * lz
         dy[JP] = dy[JQ] = dy[JR] = 0.0
         fy = fz = 0.0
         ml = mm = mn = 0.0
     elif phase == PH_DESCENT:
         kd = 0.5 * rho * vair * cda / mass  # section 4.5.3: D = 1/2 rho |u| CdA u
-        ax = gx - kd * ux
-        ay = gy - kd * uy
+        ax = gx - kd * ux + cfx + cox
+        ay = gy - kd * uy + cfy + coy
         az = gz - kd * uz
         drag = kd * mass * vair
         cd = cda / sref
@@ -216,8 +205,8 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
         for i in range(JQ0, JR + 1):  # the attitude is held under canopies
             dy[i] = 0.0
     else:
-        ax = gx + (c11 * fxt + c12 * fy + c13 * fz) / mass
-        ay = gy + (c21 * fxt + c22 * fy + c23 * fz) / mass
+        ax = gx + (c11 * fxt + c12 * fy + c13 * fz) / mass + cfx + cox
+        ay = gy + (c21 * fxt + c22 * fy + c23 * fz) / mass + cfy + coy
         az = gz + (c31 * fxt + c32 * fy + c33 * fz) / mass
         # rotation: Euler's equations in principal axes
         ixx, iyy, izz = prop[P_IXX], prop[P_INERTIA], prop[P_IZZ]
@@ -237,7 +226,7 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
     diag[D_RHO] = rho
     diag[D_WE] = we
     diag[D_WN] = wn
-    # the inertial acceleration on the local east, north and up axes
+    # the acceleration relative to the Earth on the local east, north and up axes
     diag[D_AX] = ax * ex + ay * ey + az * ez
     diag[D_AY] = ax * nx + ay * ny + az * nz
     diag[D_AZ] = -(ax * dx + ay * dy_ + az * dz)
@@ -265,6 +254,9 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
     diag[D_TEMP] = atm[A_T]
     diag[D_PRES] = atm[A_P]
     diag[D_SOUND] = sound
+    diag[D_UX] = ux  # the air speed (the descent's Rosenbrock step linearises the drag in it)
+    diag[D_UY] = uy
+    diag[D_UZ] = uz
 
 
 @njit
@@ -277,22 +269,16 @@ def body_derivatives_once(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t,
 
 @njit
 def height_and_climb(p, t, y):
-    """Geodetic height of the state and its rate (the velocity relative to the Earth along the local up)."""
+    """Geodetic height of the state and its rate (the velocity along the local up)."""
     earth = int(p[PR_EARTH])
-    rx, ry, rz, xe, ye, ze, c, s = earth_fixed(p, t, y)
-    lat, lon, h = geodetic(earth, p[PR_A_EARTH], p[PR_E2], xe, ye, ze)
-    nx, ny, nz, ex, ey, ez, dx, dy, dz = local_axes(p, lat, lon, c, s)
-    om = p[PR_OMEGA]
-    return h, -((y[JVX] + om * ry) * dx + (y[JVY] - om * rx) * dy + y[JVZ] * dz)
+    rx, ry, rz = position(p, y)
+    lat, lon, h = geodetic(earth, p[PR_A_EARTH], p[PR_E2], rx, ry, rz)
+    nx, ny, nz, ex, ey, ez, dx, dy, dz = ned_axes(earth, lat, lon)
+    return h, -(y[JVX] * dx + y[JVY] * dy + y[JVZ] * dz)
 
 
 @njit
 def rail_travel(p, t, y):
-    """Distance travelled along the rail (Earth-fixed, from the start point) and the speed along it relative to the
-    Earth."""
-    rx, ry, rz, xe, ye, ze, c, s = earth_fixed(p, t, y)
+    """Distance travelled along the rail (from the start point) and the speed along it."""
     lx, ly, lz = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
-    d = (xe - p[PR_ORIGIN_X]) * lx + (ye - p[PR_ORIGIN_Y]) * ly + (ze - p[PR_ORIGIN_Z]) * lz
-    om = p[PR_OMEGA]
-    vx, vy = y[JVX] + om * ry, y[JVY] - om * rx  # relative to the Earth, in ECI
-    return d, (c * vx + s * vy) * lx + (-s * vx + c * vy) * ly + y[JVZ] * lz
+    return y[JRX] * lx + y[JRY] * ly + y[JRZ] * lz, y[JVX] * lx + y[JVY] * ly + y[JVZ] * lz
