@@ -141,7 +141,7 @@ def solve(model, config_text: str = "") -> FlightResult:
         _body_summary(summary, s, ev_kind, ev_body, rocket=hasattr(asm, "configurations"))
     reason = L.STATUS_TEXT[status] + (f": {non_finite}" if non_finite else "")
     summary["reason"] = reason
-    summary["table_range"] = outside_tables(s, getattr(asm, "drag_mach_max", None), drag_tables=not six)
+    summary["table_range"] = outside_tables(s, getattr(asm, "drag_mach_max", None),                                        drag_tables=hasattr(asm, "configurations"))  # a body has none
     deployed = {e.name for e in events if e.kind == "deployment"}
     summary["not_deployed"] = [d for d in model.device_names if f"{d} deployed" not in deployed] \
         if status == L.ST_LANDED else []
