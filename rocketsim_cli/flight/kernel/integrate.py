@@ -16,6 +16,9 @@ from rocketsim_cli.flight.kernel.dopri54 import dense, step, step_ros2
 from rocketsim_cli.flight.kernel.forces import NDIAG, derivatives, derivatives_once
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit
+from rocketsim_cli.flight.kernel.stepping import (
+    all_finite, illinois_theta, illinois_update, next_step, output_theta, rejected_step,
+)
 from rocketsim_cli.flight.kernel.layout import (
     A_RHO, A_WE, A_WN, P_MASS, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT,
     ATT_PITCH, ATT_THESIS, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_ATTITUDE, PR_EL_X, PR_EL_Y,
@@ -27,7 +30,6 @@ from rocketsim_cli.flight.kernel.layout import (
 # state events
 SE_RAIL_EXIT, SE_RAIL_STALL, SE_APOGEE, SE_LANDING = 0, 1, 2, 3
 NSE_FIXED = 4
-FAC_MAX = 5.0  # largest step growth
 ALPHA_SETTLED_RAD = 1e-3  # cos(alpha) then differs from 1 by 5e-7, the induced drag by 2e-6
 STIFF_DESCENT = True  # ROS2 under canopies (dopri54.step_ros2) instead of the explicit method
 DESCENT_TOL_FACTOR = 1000.0  # its tolerances relative to rtol/atol (order 2 needs them looser; see the tests)
@@ -254,14 +256,10 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 cont[3, i] = 0.0
                 cont[4, i] = 0.0
                 k[6, i] = k[0, i]
-        finite = True
-        for i in range(NSTATE):
-            if not math.isfinite(ynew[i]):
-                finite = False
+        finite = all_finite(ynew)
         if hfix <= 0.0 and (err > 1.0 or not finite):
-            fac = 0.2 if not finite else max(0.2, 0.9 * err ** (-1.0 / order))
             rejected = True
-            h = hstep * fac
+            h = rejected_step(hstep, err, finite, order)
             if h < 1e-12:
                 status = ST_STEP_TOO_SMALL if finite else ST_NOT_FINITE
                 break
@@ -287,22 +285,13 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             side = 0
             theta = 1.0
             for _ in range(80):
-                theta = (a * fb - b * fa) / (fb - fa) if fb != fa else 0.5 * (a + b)
+                theta = illinois_theta(a, b, fa, fb)
                 if (b - a) * hstep < 1e-11:
                     break
                 dense(cont, theta, yev)
                 _event_values(p, AT, DT, DV, yev, r0, gm, atm)
                 fm = gm[j]
-                if (fm > 0.0) == (fa > 0.0) and fm != 0.0:
-                    a, fa = theta, fm
-                    if side == -1:
-                        fb *= 0.5
-                    side = -1
-                else:
-                    b, fb = theta, fm
-                    if side == 1:
-                        fa *= 0.5
-                    side = 1
+                a, b, fa, fb, side = illinois_update(theta, fm, a, b, fa, fb, side)
                 if fm == 0.0:
                     break
             theta = b  # the first point at or past the crossing
@@ -315,8 +304,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             if n_out >= cap:
                 status = ST_BUFFER_FULL
                 return status, n_out, n_ev
-            theta = (next_out - t) / hstep if hstep > 0 else 0.0
-            dense(cont, min(max(theta, 0.0), 1.0), yev)
+            dense(cont, output_theta(next_out, t, hstep), yev)
             n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, next_out, yev, phase, seg, cda)
             next_out += dt_out
         if best >= 0:
@@ -413,18 +401,8 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 g0[j] = g1[j]
             g0_valid = True
         if hfix <= 0.0 and hstep > 0.0:
-            e = max(err, 1e-10)
-            if order > 4.0:
-                fac = 0.9 * e ** -0.17 * err_old ** 0.04  # PI controller: exponents 0.2 - 0.75 beta and beta
-            else:
-                fac = 0.9 * e ** -0.5  # ROS2 (order 2 with an order-1 estimate)
-            fac = min(1.0 if rejected else FAC_MAX, max(0.2, fac))
-            err_old = max(err, 1e-4)
+            h, err_old = next_step(h, hstep, err, err_old, order, rejected, best >= 0 or (hit_time_event and hstep < h))
             rejected = False
-            if best >= 0 or (hit_time_event and hstep < h):
-                h = max(h, 1e-6)  # a step cut short by an event keeps the size the controller had
-            else:
-                h = hstep * fac
     return status, n_out, n_ev
 
 

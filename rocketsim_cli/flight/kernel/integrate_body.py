@@ -16,8 +16,11 @@ from rocketsim_cli.flight.kernel.devices import at_apogee, initial_schedule, ope
 from rocketsim_cli.flight.kernel.dopri54 import (
     TABLEAU_C, carry, dense, error_and_dense, ros2_error_and_dense, ros2_first, ros2_second, stage_state,
 )
-from rocketsim_cli.flight.kernel.integrate import DESCENT_TOL_FACTOR, FAC_MAX, STIFF_DESCENT, _log, _record
+from rocketsim_cli.flight.kernel.integrate import DESCENT_TOL_FACTOR, STIFF_DESCENT, _log, _record
 from rocketsim_cli.flight.kernel.jit import njit
+from rocketsim_cli.flight.kernel.stepping import (
+    all_finite, illinois_theta, illinois_update, next_step, output_theta, rejected_step,
+)
 from rocketsim_cli.flight.kernel.layout import (
     EV_APOGEE, EV_DEPLOY, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, JQ0, JQ1, JQ2, JQ3,
     JR, MAX_STEPS, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_GROUND_H, PR_HFIX,
@@ -189,13 +192,10 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
             carry(y, 0, ytmp, ynew, cont)
             for i in range(NSTATE):
                 k[6, i] = k[0, i]
-        finite = True
-        for i in range(NSTATE):
-            if not math.isfinite(ynew[i]):
-                finite = False
+        finite = all_finite(ynew)
         if hfix <= 0.0 and (err > 1.0 or not finite):
             rejected = True
-            h = hstep * (0.2 if not finite else max(0.2, 0.9 * err ** (-1.0 / order)))
+            h = rejected_step(hstep, err, finite, order)
             if h < 1e-12:
                 status = ST_STEP_TOO_SMALL if finite else ST_NOT_FINITE
                 break
@@ -216,23 +216,14 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
             fa, fb = g0[j], g1[j]
             side = 0
             for _ in range(80):
-                theta = (a * fb - b * fa) / (fb - fa) if fb != fa else 0.5 * (a + b)
+                theta = illinois_theta(a, b, fa, fb)
                 if (b - a) * hstep < 1e-11:
                     break
                 dense(cont, theta, yev)
                 _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t + theta * hstep, yev, phase, seg, cfg, cda, gm,
                         dwork, diag_ev, prop, atm)
                 fm = gm[j]
-                if fm > 0.0:
-                    a, fa = theta, fm
-                    if side == -1:
-                        fb *= 0.5
-                    side = -1
-                else:
-                    b, fb = theta, fm
-                    if side == 1:
-                        fa *= 0.5
-                    side = 1
+                a, b, fa, fb, side = illinois_update(theta, fm, a, b, fa, fb, side)
                 if fm == 0.0:
                     break
             if b < best_theta:
@@ -242,8 +233,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         while next_out <= t_end + 1e-12 and next_out < tmax + 1e-9:
             if n_out >= cap:
                 return ST_BUFFER_FULL, n_out, n_ev
-            theta = (next_out - t) / hstep if hstep > 0 else 0.0
-            dense(cont, min(max(theta, 0.0), 1.0), yev)
+            dense(cont, output_theta(next_out, t, hstep), yev)
             _normalise(yev)
             n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, next_out, yev, phase, seg, cda)
             next_out += dt_out
@@ -302,15 +292,8 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
             for j in range(nse):
                 g0[j] = g1[j]
         if hfix <= 0.0 and hstep > 0.0:
-            e = max(err, 1e-10)
-            fac = 0.9 * e ** -0.17 * err_old ** 0.04 if order > 4.0 else 0.9 * e ** -0.5  # PI; ROS2 as integrate.py
-            fac = min(1.0 if rejected else FAC_MAX, max(0.2, fac))
-            err_old = max(err, 1e-4)
+            h, err_old = next_step(h, hstep, err, err_old, order, rejected, best >= 0 or (hit_time_event and hstep < h))
             rejected = False
-            if best >= 0 or (hit_time_event and hstep < h):
-                h = max(h, 1e-6)
-            else:
-                h = hstep * fac
     return status, n_out, n_ev
 
 
