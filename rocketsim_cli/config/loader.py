@@ -263,7 +263,8 @@ def parse_set_path(text: str) -> PathKey:
 # (a dispersion of `roughness` over a config that names its `surface`, `--set ...to_direction=` on a file with
 # `from_direction`)
 ALTERNATIVES = ({"roughness", "surface"}, {"from_direction", "to_direction"}, {"sweep_angle", "sweep_length"},
-                {"radius", "polygon", "polygon_latlon"}, {"finish", "roughness"}, {"intensity", "wind_at_6m"})
+                {"radius", "polygon", "polygon_latlon"}, {"finish", "roughness"}, {"intensity", "wind_at_6m"},
+                {"length", "rail_length"})
 
 
 class PathError(KeyError):

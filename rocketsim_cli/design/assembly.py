@@ -55,6 +55,7 @@ class Piece:
     axial_inertia: float = -1.0
     roll_forcing: float = 0.0
     roll_damping: float = 0.0
+    guide: bool = False  # a launch lug or rail buttons: what holds the rocket on the rail
 
 
 @dataclass
@@ -156,6 +157,7 @@ class Assembly:
     warnings: list[str] = field(default_factory=list)
     drag_tables: list = field(default_factory=list)  # CD(Mach, Re) tables the segments' drag_index selects
     drag_induced: list = field(default_factory=list)  # their induced-drag factors
+    aft_guide_m: float | None = None  # the aft end of the last lug or button from the nose tip (leaves the rail last)
 
 
 # ---------------------------------------------------------------- components
@@ -329,7 +331,7 @@ def lug_piece(lug, body, x_body_top: float, stage: int, name: str) -> Piece:
     comp = dragmod.DragComponent("lug", name, frontal_area=lug.count * math.pi * (ro**2 - ri**2),
                                  wetted_area=lug.count * 2 * math.pi * (ro + ri) * lug.length)
     return Piece(name, stage, "structure", mass, x_body_top + pos + lug.length / 2, inertia, drag=[comp],
-                 x_top=x_body_top + pos, x_bottom=x_body_top + pos + lug.length)
+                 x_top=x_body_top + pos, x_bottom=x_body_top + pos + lug.length, guide=True)
 
 
 def button_piece(rb, body, x_body_top: float, stage: int, name: str) -> Piece:
@@ -346,7 +348,7 @@ def button_piece(rb, body, x_body_top: float, stage: int, name: str) -> Piece:
     inertia = rb.mass * sum((p - xc) ** 2 for p in pos) + mass * r_off**2  # off-axis, not spread around the body
     comp = dragmod.DragComponent("button", name, frontal_area=n * rb.height * rb.diameter, count=n)
     return Piece(name, stage, "structure", mass, x_body_top + xc, inertia, drag=[comp],
-                 x_top=x_body_top + min(pos), x_bottom=x_body_top + max(pos))
+                 x_top=x_body_top + min(pos), x_bottom=x_body_top + max(pos), guide=True)
 
 
 # ---------------------------------------------------------------- assembly
@@ -375,8 +377,9 @@ def assemble(rocket, resolve_motor, drag_options: dict | None = None) -> Assembl
     events.sort(key=lambda e: (e.time_s, e.kind != "burnout"))
     configurations, segments = _configurations_and_segments(pieces, motors, events, drag_options)
     _check_proportions_and_stability(rocket, length, configurations, segments, warnings)
+    guides = [p.x_bottom for p in pieces if p.guide]
     return Assembly(configurations, segments, events, names, float(segments[0].mass[0]), motor_ejection,
-                    last_burnout, length, warnings=warnings)
+                    last_burnout, length, warnings=warnings, aft_guide_m=max(guides) if guides else None)
 
 
 def _stage_names(stages) -> list[str]:

@@ -122,6 +122,23 @@ def environment_warnings(cfg) -> list[str]:
     return []
 
 
+def rail_travel(rail, asm) -> float:
+    """How far the rocket travels guided: rail.length, or from rail.rail_length the distance until its aft-most
+    button or lug passes the rail's top, the rocket's aft end starting at the rail's lower end."""
+    if rail.rail_length is None:
+        return rail.length
+    if asm.aft_guide_m is None:
+        raise DesignError("site.rail.rail_length needs rail_buttons or launch_lugs on a stage (the guide that leaves "
+                          "the rail last); give site.rail.length, the distance travelled on the rail, instead").at(
+            "site.rail.rail_length")
+    travel = rail.rail_length - (asm.length - asm.aft_guide_m)
+    if travel <= 0:
+        raise DesignError(f"site.rail.rail_length {rail.rail_length:g} m is shorter than the rocket below its last "
+                          f"guide ({asm.length - asm.aft_guide_m:.3f} m): the rocket would start off the rail").at(
+            "site.rail.rail_length")
+    return travel
+
+
 def launch_state(cfg, asm, p: np.ndarray) -> tuple[np.ndarray, float]:
     """The rail in p (its length, direction, elevation; the lift-off time) and the state on it at lift-off:
     the nose tip nose_height above the site (3-DOF), or the CM behind it with the body on the rail (6dof). The one
@@ -130,7 +147,7 @@ def launch_state(cfg, asm, p: np.ndarray) -> tuple[np.ndarray, float]:
     el, az = site.rail.elevation, site.rail.azimuth
     t0 = liftoff_time(asm, math.sin(el))
     nose_height = site.nose_height if site.nose_height is not None else asm.length * math.sin(el)
-    p[L.PR_RAIL_LEN] = site.rail.length
+    p[L.PR_RAIL_LEN] = rail_travel(site.rail, asm)
     p[L.PR_ELEV] = el
     p[L.PR_T0] = t0
     p[L.PR_Z0] = nose_height

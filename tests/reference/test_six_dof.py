@@ -111,3 +111,18 @@ def test_euler_angles_and_quaternions_round_trip():
         assert np.allclose(frames.quaternion_to_dcm(q), c.T, atol=1e-12)
         back = frames.dcm_to_euler(c)
         assert np.allclose(back, (yaw, pitch, roll), atol=1e-10)
+
+
+@pytest.mark.parametrize("attitude", ["pitch", "6dof"])
+def test_the_rocket_leaves_the_rail_when_its_last_button_does(attitude):
+    """rail.rail_length: the whole rail, the aft end at its foot; the travel ends when the aft-most button passes
+    the rail's top: 5.2 m - (2.53266 m rocket - (0.55829 m nose + 1.5 m down the body)) = 4.72563 m."""
+    over = [f"simulation.attitude={attitude}", "site.rail.rail_length=5.2m",
+            "rocket.stages[0].rail_buttons={count: 2, diameter: 11 mm, height: 8 mm, positions: [0.6 m, 1.5 m]}"]
+    model, r = fly("examples/calisto.yaml", over)
+    travel = 5.2 - (2.532656 - (0.55829 + 1.5))
+    exit_ = next(e for e in r.events if e.kind == "rail_exit")
+    lift = next(e for e in r.events if e.kind == "liftoff")
+    assert (exit_.altitude_m - lift.altitude_m) / math.sin(math.radians(85)) == pytest.approx(travel, abs=1e-6)
+    with pytest.raises(Exception, match="rail_buttons or launch_lugs"):
+        fly("examples/calisto.yaml", ["site.rail.rail_length=5.2m"])
