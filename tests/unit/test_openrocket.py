@@ -370,3 +370,19 @@ def test_engine_blocks_are_rings_and_rail_buttons_weigh_their_shape():
     # base and flange 2 mm each of 9.7 mm diameter around a 5.7 mm neck of 8 mm, Delrin 1420 kg/m^3
     volume = math.pi * (0.00485**2 * 0.004 + 0.004**2 * (0.0097 - 0.004))
     assert _lug(button, 0.0, 0.0508)["mass"] == pytest.approx(1420.0 * volume, rel=1e-9)
+
+
+def test_a_canted_fin_set_keeps_its_cant():
+    """OpenRocket's <cant> (degrees) becomes the fin set's cant, which 6dof rolls the rocket with."""
+    import xml.etree.ElementTree as ET
+
+    from rocketsim_cli.io.openrocket.components import _fins
+
+    s = ET.fromstring("<trapezoidfinset><fincount>4</fincount><rootchord>0.1</rootchord><tipchord>0.05</tipchord>"
+                      "<height>0.05</height><sweeplength>0.03</sweeplength><thickness>0.003</thickness>"
+                      "<cant>2.5</cant></trapezoidfinset>")
+    fins = _fins(s, 0.2, [], "rocket")
+    assert fins["cant"] == "2.5 deg"
+    flat = ET.fromstring("<trapezoidfinset><fincount>3</fincount><rootchord>0.1</rootchord><cant>0.0</cant>"
+                         "</trapezoidfinset>")
+    assert "cant" not in _fins(flat, 0.2, [], "rocket")

@@ -362,6 +362,7 @@ def _fins(s, rel, w, stage_name):
             "thickness": thickness, "edges": EDGES.get((s.findtext("crosssection") or "square").strip(), "square"),
             "density": density, "position": max(rel, 0.0) if own else rel,
             "roughness": FINISH.get(s.findtext("finish") or "normal", 60e-6), "_tab": tab,
+            **({"cant": f"{_f(s, 'cant', 0.0):g} deg"} if _f(s, "cant", 0.0) else {}),  # .ork: degrees
             **({"override": {"cm": round(free_cm, 6)}} if free_cm is not None else {})}
 
 
