@@ -77,7 +77,6 @@ def optimize_command(file: Path = opt.config_file("config file with an optimize:
                   if res.objective == "minimize_landing_distance" else f"apogee {b.apogee_m:.1f} m")
         console.print("best: " + ", ".join(f"{n} = {v:.4g}" for n, v in zip(names, b.x)) + f" -> {result}")
     else:
-        from rocketsim_cli.cli.boundary import fail
         from rocketsim_cli.cli.exit_codes import ExitStatus
 
         reasons = sorted({e.status for e in res.evaluations})

@@ -42,6 +42,10 @@ def sensitivity_command(file: Path = opt.config_file("config file with a dispers
 
         ensure_folder(out)  # before the flights
     case = load(file, set_, motors, origin="--set")
+    if case.config.dispersion is None:
+        from rocketsim_cli.cli.boundary import fail
+
+        fail(f"{file}: expected a dispersion: section (the parameters to vary), found none")
     if seed is not None:
         case = case.with_overrides({"dispersion.seed": seed}, origin="--seed")
     executor = "serial" if serial else "processes"

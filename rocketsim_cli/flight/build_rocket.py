@@ -133,6 +133,9 @@ def _is_num(text):
 
 
 def build_assembly(cfg, library: MotorLibrary | None = None) -> Assembly:
+    if cfg.rocket is None:
+        raise DesignError("a body: has no parts to build a rocket of (mass, CM, CP and drag per component): "
+                          "`rocketsim fly` flies it as it is given").at("body")
     library = library or motor_library(cfg)
     rocket = cfg.rocket
     motor_labels = {}

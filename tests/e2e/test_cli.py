@@ -301,3 +301,19 @@ def test_dispersion_until_a_precision_reports_its_intervals(tmp_path):
     assert conv["intervals"]["ellipse95_semi_major_m"]["relative_half_width"] <= 0.3
     with h5py.File(tmp_path / "dispersion-small.dispersion.h5") as f:
         assert "convergence" in json.loads(f.attrs["statistics_json"])
+
+
+def test_a_body_flies_in_6dof_and_the_rocket_commands_say_what_they_need(tmp_path):
+    """A body: config flies (6dof, its attitude series in the CSV); inspect, sensitivity and optimize name what is
+    missing instead of a traceback."""
+    nesc = str(CONFIGS / "verification" / "nesc" / "nesc-02.yaml")
+    r = run("fly", nesc, "--out", str(tmp_path), "--json")
+    assert r.returncode == 3  # stopped at max_time on purpose: an incomplete flight
+    summary = json.loads(r.stdout)
+    assert summary["end_roll_rate_dps"] == pytest.approx(12.618391, abs=0.01)
+    header = next(l for l in (tmp_path / "nesc-02.csv").read_text().splitlines() if not l.startswith("#"))
+    assert "roll_rate [deg/s]" in header and "quaternion_w [1]" in header and "yaw [deg]" in header
+    for cmd, words in (("inspect", "has no parts"), ("sensitivity", "expected a dispersion: section"),
+                       ("optimize", "expected an optimize: section")):
+        r = run(cmd, nesc)
+        assert r.returncode == 2 and words in r.stderr and "Traceback" not in r.stderr, cmd
