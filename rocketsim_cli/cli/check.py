@@ -55,7 +55,8 @@ def check_command(paths: list[Path] = typer.Argument(..., metavar="PATH...", sho
     else:
         t = Table(header_style="bold", title="rocketsim check")
         for col in ("config", "metric", "expected", "got", "difference", "result"):
-            t.add_column(col, justify="right" if col in ("got", "difference") else "left")
+            t.add_column(col, justify="right" if col in ("got", "difference") else "left",
+                         overflow="fold" if col == "config" else "ellipsis")  # a path folds, never cut
         for r in rows:
             t.add_row(_short(r.config), r.metric, r.expected, "-" if r.got is None else f"{r.got:.6g}", r.difference,
                       "[green]pass[/green]" if r.passed else f"[red]FAIL[/red]{' ' + r.error if r.error else ''}")

@@ -110,6 +110,21 @@ def gust_arrays(cfg, env_tables):
     return np.array(ts, float), np.array(es, float), np.array(ns, float)
 
 
+def attitude_warnings(cfg) -> list[str]:
+    """Fields that only the 6-DOF model uses, set in a file that flies another one."""
+    sim = cfg.simulation
+    if sim.attitude == "6dof" or cfg.rocket is None:
+        return []
+    notes = [f"simulation.{k} is set but acts only with attitude: 6dof (this flight: {sim.attitude})"
+             for k in ("earth", "damping_rates") if k in sim.model_fields_set]
+    for i, st in enumerate(cfg.rocket.stages):
+        sets = st.fins if isinstance(st.fins, list) else [st.fins] if st.fins is not None else []
+        if any(f.cant != 0 for f in sets):
+            notes.append(f"rocket.stages[{i}]: the fins' cant rolls the rocket only with attitude: 6dof (this "
+                         f"flight: {sim.attitude}, which has no roll)")
+    return notes
+
+
 def environment_warnings(cfg) -> list[str]:
     """What the environment leaves unused: the winds of a weather file or sounding under another wind model."""
     from rocketsim_cli.flight.build_environment import atmosphere_profile
@@ -262,4 +277,5 @@ def build_flight_model(cfg, library=None) -> FlightModel:
                        gust_count=len(gt), name=cfg.name or cfg.rocket.name,
                        site={"latitude_deg": site.latitude, "longitude_deg": site.longitude,
                              "altitude_m": site.altitude, "earth": sim.earth},
-                       output_rate_hz=sim.output_rate, max_time_s=sim.max_time, warnings=environment_warnings(cfg))
+                       output_rate_hz=sim.output_rate, max_time_s=sim.max_time,
+                       warnings=environment_warnings(cfg) + attitude_warnings(cfg))

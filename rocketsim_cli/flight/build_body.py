@@ -39,7 +39,7 @@ def body_segments(body, default_xref: float):
         row = np.zeros(L.NPROP)
         row[[L.P_MASS, L.P_CM, L.P_IXX, L.P_INERTIA, L.P_IZZ, L.P_THRUST, L.P_XREF, L.P_AREF]] = (
             body.mass, body.cm, body.inertia.xx, body.inertia.yy, body.inertia.zz, body.thrust, default_xref, aref)
-        return [(0.0, math.inf, row[None, :])], [], (0.0 if body.thrust == 0 else None)
+        return [(0.0, math.inf, row[None, :])], [], None  # no burnout: no thrust, or thrust to the end
     segs, events, t, last_burnout = [], [], 0.0, None
     for i, ph in enumerate(body.phases):
         last = ph.duration is None

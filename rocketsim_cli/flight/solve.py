@@ -275,7 +275,8 @@ def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
         if np.any(ascent & free) else float(np.min(s["static_margin"][:1])),
         "static_margin_rail_exit_cal": float(np.interp(t_rail, t, s["static_margin"])) if t_rail else None,
         "burnout_time_s": model.assembly.last_burnout_s,
-        "optimum_delay_s": (t_apo - model.assembly.last_burnout_s) if t_apo is not None else None,
+        "optimum_delay_s": (t_apo - model.assembly.last_burnout_s)
+        if t_apo is not None and model.assembly.last_burnout_s is not None else None,
         "max_angle_of_attack_deg": float(np.max(np.abs(s["angle_of_attack"]))),
         "events": [{"name": e.name, "time_s": e.time_s, "altitude_m": e.altitude_m} for e in events],
     }

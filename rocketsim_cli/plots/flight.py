@@ -11,17 +11,31 @@ from rocketsim_cli.plots.style import (density_axis, file_stem, finish, fit, fit
                                       new_figure, pick_unit, titled)
 
 EVENT_KINDS_SHOWN = ("liftoff", "rail_exit", "burnout", "ignition", "apogee", "deployment", "drop_body",
-                     "drop_connector", "drop_boosters", "landing")
-EVENT_KINDS_MARKED = ("burnout", "ignition", "apogee", "deployment", "drop_body", "drop_connector", "drop_boosters")
+                     "drop_connector", "drop_boosters", "landing", "phase")
+EVENT_KINDS_MARKED = ("burnout", "ignition", "apogee", "deployment", "drop_body", "drop_connector", "drop_boosters",
+                      "phase")
 CD_Q_SHARE = 0.02  # the CD axis is fitted to the samples above this share of the ascent's peak dynamic pressure
 WHOLE_FLIGHT_PANELS = (0, 5)  # altitude and flight path angle to landing; the others over the ascent only
 MERGE_SHARE = 0.03  # 3-D event markers closer than this share of the box are one marker
 
 
 def _ascent(result):
-    """Samples up to 5 % past apogee: the panels of quantities that mean little under a canopy."""
+    """Samples up to 5 % past apogee: the panels of quantities that mean little under a canopy. A flight whose
+    apogee is its start (a body dropped) shows them whole."""
     t = result.series["time"]
-    return t <= (result.summary.get("apogee_time_s") or t[-1]) * 1.05
+    t_apo = result.summary.get("apogee_time_s")
+    if t_apo is None or t_apo <= t[0] + 0.02 * (t[-1] - t[0]):
+        return np.ones(len(t), bool)
+    return t <= t_apo * 1.05
+
+
+def _is_body(result) -> bool:
+    """A 6dof body (not a rocket of parts): it has no CP, so no static margin."""
+    return "yaw" in result.series and result.summary.get("min_static_margin_cal") is None
+
+
+def _end_word(result) -> str:
+    return "landing" if result.complete else f"end ({result.series['time'][-1]:.4g} s)"
 
 
 def _event_groups(result, tol: float):
@@ -47,8 +61,8 @@ def _event_label(n, names, t0, t1):
     return textwrap.fill(f"{n}  {' / '.join(names)} ({when})", 44, subsequent_indent="    ")
 
 
-EVENT_WORDS = {"burnout": "burnout", "ignition": "ignition", "apogee": "apogee", "deployment": "deployment",
-               "drop_body": "stage drop", "drop_connector": "stage drop", "drop_boosters": "booster drop"}
+EVENT_WORDS = {"phase": "phase", "burnout": "burnout", "ignition": "ignition", "apogee": "apogee",
+               "deployment": "deployment", "drop_body": "stage drop", "drop_connector": "stage drop", "drop_boosters": "booster drop"}
 EVENT_LINE = {"color": "0.6", "lw": 0.7, "ls": ":"}
 
 
@@ -129,7 +143,8 @@ def _profiles(ax, results):
     ax.plot([0], [0], "k^", label="launch site")
     fit(ax, np.concatenate(tracks + [[0.0]]) / d_k,
         np.concatenate([r.series["altitude"] for r in results] + [[0.0]]) / z_k)
-    ax.set_xlabel(f"ground track towards the landing point [{d_unit}]")
+    last = "landing point" if all(r.complete for r in results) else "last point"
+    ax.set_xlabel(f"ground track towards the {last} [{d_unit}]")
     ax.set_ylabel(f"altitude [{z_unit}]")
     ax.grid(alpha=0.3)
 
@@ -149,7 +164,7 @@ def figure_ground_track(result):
     fig, ax = new_figure(figsize=(7, 7))
     ax.plot(s["east"] / k, s["north"] / k, lw=1.5, label="_ground track")
     ax.plot([0], [0], "k^", label="launch site")
-    ax.plot([s["east"][-1] / k], [s["north"][-1] / k], "rx", ms=9, label="landing")
+    ax.plot([s["east"][-1] / k], [s["north"][-1] / k], "rx", ms=9, label=_end_word(result))
     fit_equal(ax, np.r_[s["east"], 0.0] / k, np.r_[s["north"], 0.0] / k)
     ax.set_xlabel(f"east [{unit}]")
     ax.set_ylabel(f"north [{unit}]")
@@ -225,8 +240,10 @@ def figure_properties(result):
     """Fig. 6.1 from the stored series until apogee: thrust, mass, CM and CP, inertia, reference area, margin."""
     s = result.series
     t = s["time"]
-    burn = t <= (result.summary.get("apogee_time_s") or t[-1])
+    burn = _ascent(result) if _is_body(result) else t <= (result.summary.get("apogee_time_s") or t[-1])
     tb = t[burn]
+    if _is_body(result):
+        return _body_properties(result, burn)
     f_unit, f_k = pick_unit(s["thrust"][burn], "force")
     m_unit, m_k = pick_unit(s["mass"][burn], "mass")
     x_unit, x_k = pick_unit(np.r_[s["cm"][burn], s["cp"][burn]], "position")
@@ -254,6 +271,76 @@ def figure_properties(result):
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
     fig.suptitle(titled("rocket properties until apogee", result.name))
+    return fig
+
+
+def _body_properties(result, burn):
+    """A body's thrust, mass, CM and moment reference, inertia over the flight (no CP, no static margin)."""
+    s = result.series
+    tb = s["time"][burn]
+    f_unit, f_k = pick_unit(s["thrust"][burn], "force")
+    m_unit, m_k = pick_unit(s["mass"][burn], "mass")
+    x_unit, x_k = pick_unit(np.r_[s["cm"][burn], s["cp"][burn]], "position")
+    i_unit, i_k = pick_unit(s["inertia"][burn], "inertia")
+    fig, axes = new_figure(2, 2, figsize=(11, 7), sharex=True)
+    for ax, y, ylabel in ((axes[0, 0], s["thrust"] / f_k, f"thrust [{f_unit}]"),
+                          (axes[0, 1], s["mass"] / m_k, f"mass [{m_unit}]"),
+                          (axes[1, 1], s["inertia"] / i_k, f"pitch inertia Iyy [{i_unit}]")):
+        ax.plot(tb, y[burn], lw=1.3)
+        fit(ax, None, y[burn])
+        ax.set_ylabel(ylabel)
+    ax = axes[1, 0]
+    ax.plot(tb, s["cm"][burn] / x_k, lw=1.3, label="CM")
+    ax.plot(tb, s["cp"][burn] / x_k, "--", lw=1.3, color="C3", label="moment reference")
+    fit(ax, None, np.r_[s["cm"][burn], s["cp"][burn]] / x_k)
+    ax.set_ylabel(f"aft of the nose [{x_unit}]")
+    ax.legend(fontsize=8, loc="best")
+    for ax in axes.flat:
+        fit(ax, tb)
+        _mark_events(ax, result, tb[-1])
+        ax.grid(alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("time [s]")
+    fig.suptitle(titled("body properties", result.name))
+    return fig
+
+
+def figure_attitude(result):
+    """6dof: the Euler angles and body rates over the whole flight, the angles of attack and sideslip and the
+    aerodynamic moments over the ascent (held attitude under canopies: no rates, no angles of attack)."""
+    s = result.series
+    t = s["time"]
+    up = _ascent(result)
+    fig, axes = new_figure(2, 2, figsize=(11, 8))
+    ax = axes[0, 0]
+    for key, label in (("yaw", "yaw (heading)"), ("pitch", "pitch (elevation)"), ("roll", "roll")):
+        ax.plot(t, s[key], lw=1.1, label=label)
+    ax.set_ylabel("Euler angles from north/east/down [deg]")
+    ax = axes[0, 1]
+    for key, label in (("roll_rate", "roll rate p"), ("pitch_rate", "pitch rate q"), ("yaw_rate", "yaw rate r")):
+        ax.plot(t, s[key], lw=1.1, label=label)
+    ax.set_ylabel("body rates, inertial [deg/s]")
+    ax = axes[1, 0]
+    ax.plot(t[up], s["alpha"][up], lw=1.1, label="angle of attack alpha")
+    ax.plot(t[up], s["sideslip"][up], lw=1.1, label="sideslip beta")
+    ax.set_ylabel("air-speed angles [deg]")
+    ax = axes[1, 1]
+    mom = np.r_[s["aero_moment_l"][up], s["aero_moment_m"][up], s["aero_moment_n"][up]]
+    unit, k = pick_unit(mom, "moment") if mom.size else ("N m", 1.0)
+    for key, label in (("aero_moment_l", "roll L"), ("aero_moment_m", "pitch M"), ("aero_moment_n", "yaw N")):
+        ax.plot(t[up], s[key][up] / k, lw=1.1, label=label)
+    ax.set_ylabel(f"aerodynamic moments about the CM [{unit}]")
+    for n, ax in enumerate(axes.flat):
+        x = t if n < 2 else t[up]
+        fit(ax, x, np.r_[[ln.get_ydata() for ln in ax.lines]].ravel() if ax.lines else None)
+        _mark_events(ax, result, ax.get_xlim()[1])
+        ax.set_xlabel("time [s]")
+        ax.set_title(f"({'abcd'[n]})", loc="left", fontsize=10)
+        ax.set_title("whole flight" if n < 2 else "ascent, to just past apogee" if not up.all() else "whole flight",
+                     loc="right", fontsize=8, color="0.35")
+        ax.legend(fontsize=8, loc="best")
+        ax.grid(alpha=0.3)
+    fig.suptitle(titled("attitude (6dof)", result.name))
     return fig
 
 
@@ -331,7 +418,8 @@ def plot_flight(result, out_dir, fmt="png", only=None, stem: str | None = None) 
 
     written = []
     stem = stem or file_stem(result.name)
-    for name, fn in FLIGHT_FIGURES.items():
+    figures = dict(FLIGHT_FIGURES, **({"attitude": figure_attitude} if "yaw" in result.series else {}))
+    for name, fn in figures.items():
         if only and name not in only:
             continue
         path = Path(out_dir) / f"{stem}-{name}.{fmt}"

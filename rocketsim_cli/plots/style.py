@@ -20,7 +20,8 @@ UNITS = {
     "length": (("m", 1.0), ("km", 1e3)),
     "position": (("mm", 1e-3), ("cm", 1e-2), ("m", 1.0)),
     "area": (("cm²", 1e-4), ("m²", 1.0)),
-    "inertia": (("g m²", 1e-3), ("kg m²", 1.0)),
+    "inertia": (("g m²", 1e-3), ("kg m²", 1.0), ("t m²", 1e3), ("kt m²", 1e6)),
+    "moment": (("mN m", 1e-3), ("N m", 1.0), ("kN m", 1e3), ("MN m", 1e6)),
     "pressure": (("Pa", 1.0), ("kPa", 1e3), ("MPa", 1e6)),
 }
 FOOTER_PT = 12.0  # the height kept free for the corner note

@@ -18,8 +18,10 @@ class Inertias(Model):
     zz: Inertia = Field(gt=0, description="yaw inertia Izz [kg m^2]")
 
 
-Linear = float | tuple[float, float]
-_LINEAR_SCHEMA_NOTE = "a number in SI units, or [at the start, at the end] of the phase, linear in time between"
+LinearMass = Mass | tuple[Mass, Mass]
+LinearLength = Length | tuple[Length, Length]
+LinearInertia = Inertia | tuple[Inertia, Inertia]
+_LINEAR_SCHEMA_NOTE = "a value, or [at the start, at the end] of the phase, linear in time between"
 
 
 class Phase(Model):
@@ -29,10 +31,13 @@ class Phase(Model):
     name: str | None = Field(None, description="label of the phase (its start is an event)")
     duration: Time | None = Field(None, gt=0, description="length of the phase [s]; the last one may leave it out "
                                                           "(it lasts to the end of the flight)")
-    thrust: Force = Field(0.0, ge=0, description="thrust along the body x axis through the CM [N]")
-    mass: Linear = Field(description=f"mass [kg]: {_LINEAR_SCHEMA_NOTE}")
-    cm: Linear = Field(0.0, description=f"CM aft of the body's nose (reference point) [m]: {_LINEAR_SCHEMA_NOTE}")
-    inertia: dict[str, Linear] = Field(description=f"xx, yy, zz about the CM [kg m^2], each {_LINEAR_SCHEMA_NOTE}")
+    thrust: Force = Field(0.0, ge=0, description="constant thrust over the phase, along the body x axis through the "
+                                                 "CM [N]")
+    mass: LinearMass = Field(description=f"mass [kg]: {_LINEAR_SCHEMA_NOTE}")
+    cm: LinearLength = Field(0.0, description=f"CM aft of the body's nose (its reference point) [m]: "
+                                              f"{_LINEAR_SCHEMA_NOTE}")
+    inertia: dict[str, LinearInertia] = Field(description=f"xx, yy, zz about the CM [kg m^2], each "
+                                                          f"{_LINEAR_SCHEMA_NOTE}")
     moment_reference: Length | None = Field(None, description="point the aerodynamic moments are given about, aft "
                                                             "of the nose [m]; default: aero.moment_reference")
 
@@ -94,8 +99,9 @@ class RigidBody(Model):
     name: str = Field("body", description="name shown in outputs")
     mass: Mass | None = Field(None, gt=0, description="mass [kg] (or phases)")
     inertia: Inertias | None = Field(None, description="principal inertias about the CM (or phases)")
-    cm: Length = Field(0.0, description="CM aft of the nose (reference point) [m]")
-    thrust: Force = Field(0.0, ge=0, description="constant thrust along the body x axis [N] (or phases)")
+    cm: Length = Field(0.0, description="CM aft of the body's nose (its reference point, as moment_reference) [m]")
+    thrust: Force = Field(0.0, ge=0, description="thrust along the body x axis for the whole flight [N] (or phases, "
+                                                 "for burns that end)")
     phases: list[Phase] | None = Field(None, min_length=1, max_length=100, description="burns and coasts in order, "
                                        "each with its thrust and mass properties, instead of mass, inertia, thrust")
     aero: Aerodynamics | None = Field(None, description="aerodynamic coefficients; default: none (a vacuum body)")
@@ -103,16 +109,19 @@ class RigidBody(Model):
     @model_validator(mode="after")
     def _mass(self):
         if self.phases is None and (self.mass is None or self.inertia is None):
-            raise ValueError("expected mass and inertia, or phases")
+            raise ValueError("mass and inertia, or phases, found "
+                             + ("neither" if self.mass is None and self.inertia is None else
+                                "mass without inertia" if self.inertia is None else "inertia without mass"))
         if self.phases is not None and (self.mass is not None or self.inertia is not None or self.thrust):
-            raise ValueError("expected phases or mass, inertia and thrust, not both")
+            raise ValueError("phases, or mass, inertia and thrust, found both (each phase gives its own)")
         if self.phases is not None:
             for i, ph in enumerate(self.phases[:-1]):
                 if ph.duration is None:
-                    raise ValueError(f"phases[{i}]: expected a duration (only the last phase may leave it out)")
+                    raise ValueError(f"a duration in phases[{i}] (only the last phase may leave it out), found none")
             last = self.phases[-1]
             if last.duration is None and any(isinstance(v, tuple) for v in [last.mass, last.cm,
                                                                                *last.inertia.values()]):
-                raise ValueError(f"phases[{len(self.phases) - 1}]: expected constant values in the last phase "
-                                 "without a duration (a [start, end] pair needs one to change over)")
+                raise ValueError(f"constant values in phases[{len(self.phases) - 1}], the last phase, which has no "
+                                 "duration to change over, found a [start, end] pair (give it a duration, or add a "
+                                 "constant phase after it)")
         return self

@@ -39,13 +39,16 @@ class Config(Model):
     def _vehicle(self):
         if (self.rocket is None) == (self.body is None):
             raise ValueError("expected rocket or body (exactly one of them)")
-        if self.body is not None and (self.simulation.attitude != "6dof" or self.start is None):
-            raise ValueError("expected simulation.attitude: 6dof and a start state with a body (a body has no rail)")
+        if self.body is not None and self.simulation.attitude != "6dof":
+            raise ValueError(f"simulation.attitude: 6dof with a body, found {self.simulation.attitude}")
+        if self.body is not None and self.start is None:
+            raise ValueError("a start: state with a body (it has no rail to start from), found none")
         if self.start is not None and self.rocket is not None:
-            raise ValueError("expected start with a body only (a rocket starts on its rail)")
+            raise ValueError("start: with a body only, found it with a rocket (a rocket starts on its rail)")
         if self.simulation.attitude == "6dof" and self.environment.gusts:
-            raise ValueError("expected no discrete gusts with attitude: 6dof (they restart the angle-of-attack "
-                             "oscillation of the other models); environment.turbulence gives 6dof its gusts")
+            raise ValueError(f"no discrete environment.gusts with attitude: 6dof (they restart the angle-of-attack "
+                             f"oscillation of the other models; environment.turbulence gives 6dof its gusts), found "
+                             f"{len(self.environment.gusts)}")
         if self.body is not None and (self.dispersion is not None or self.optimize is not None):
-            raise ValueError("expected no dispersion or optimize section with a body (they vary rockets)")
+            raise ValueError("no dispersion: or optimize: section with a body (they vary rockets), found one")
         return self

@@ -22,7 +22,7 @@ from rocketsim_cli.flight.kernel.stepping import (
     all_finite, illinois_theta, illinois_update, next_step, output_theta, rejected_step,
 )
 from rocketsim_cli.flight.kernel.layout import (
-    EV_APOGEE, EV_DEPLOY, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, JQ0, JQ1, JQ2, JQ3,
+    EV_APOGEE, EV_DEPLOY, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, JP, JQ, JQ0, JQ1, JQ2, JQ3,
     JR, MAX_STEPS, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_GROUND_H, PR_HFIX,
     PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME, ST_NOT_FINITE,
     ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_DYNQ,
@@ -275,6 +275,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
                     cda = open_device(d, DC, DR, dev_done, dev_cut, cda)
                     if phase != PH_RAIL:
                         phase = PH_DESCENT
+                        y[JP] = y[JQ] = y[JR] = 0.0  # the attitude is held under canopies: no rates
                     restart = True
                     n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_DEPLOY), d, y)
         if (restart or stop) and n_out < cap:

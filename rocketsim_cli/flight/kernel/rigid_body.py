@@ -246,8 +246,9 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
     diag[D_ML] = ml
     diag[D_MM] = mm
     diag[D_MN] = mn
-    diag[D_AOA] = alpha
-    diag[D_BETA] = beta
+    held = phase == PH_DESCENT or phase == PH_RAIL  # the rail holds the axis; under canopies: a point mass
+    diag[D_AOA] = alpha if not held else 0.0
+    diag[D_BETA] = beta if not held else 0.0
     diag[D_LAT] = lat
     diag[D_LON] = lon
     diag[D_H] = h
