@@ -81,7 +81,7 @@ def _events(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg
         else:
             g[NSE_FIXED + j] = 1.0
     if need_q:
-        body_derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, dy, diag, prop, atm)
+        body_derivatives_once(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, dy, diag, prop, atm)
         for j in range(DT.shape[0]):
             if DT[j] == TR_DYNQ:
                 g[NSE_FIXED + j] = DV[j] - diag[D_Q]
@@ -308,7 +308,8 @@ def evaluate_body_outputs(m, out_t, out_y, out_phase, out_seg, out_cda, n, diag_
     p = m.params
     for i in range(n):
         seg = out_seg[i]
-        body_derivatives(p, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.k_ind, m.aero, out_t[i],
-                         out_y[i], out_phase[i], seg, m.seg_cfg[seg], out_cda[i], dy, diag, prop, atm)
+        # not inlined: one call per output sample, and one compiled body fewer (the first compile)
+        body_derivatives_once(p, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.k_ind, m.aero,
+                              out_t[i], out_y[i], out_phase[i], seg, m.seg_cfg[seg], out_cda[i], dy, diag, prop, atm)
         for j in range(NDIAG6):
             diag_out[i, j] = diag[j]
