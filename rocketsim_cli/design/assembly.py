@@ -67,6 +67,9 @@ class MotorPlacement:
     x_top: float
     ignition_s: float
     radial_distance: float = 0.0
+    misalignment: float = 0.0  # thrust line to the axis [rad] (6dof)
+    misalignment_roll: float = 0.0  # towards which body direction, from body y towards z [rad]
+    thrust_offset: float = 0.0  # lateral offset of the thrust line at the nozzle [m], in the same direction
 
     @property
     def burnout_s(self) -> float:
@@ -124,6 +127,7 @@ class Segment:
     axial_inertia: np.ndarray | None = None  # about the axis (6dof's roll), Assembly.roll_inertia's estimate
     roll_forcing: float = 0.0  # canted fins: roll moment / dynamic pressure [m^3]
     roll_damping: float = 0.0  # fins: N 2 pi int c (r + y)^2 dy [m^4]
+    thrust_lateral: np.ndarray | None = None  # (4, n): thrust along body y, z [N]; axial thrust x offset y, z [N m]
 
 
 @dataclass
@@ -520,7 +524,10 @@ def _timeline(stages, names, body_tops, resolve_motor, warnings):
             raise DesignError(f"{names[k]}: the motor {label} ({tables.length_m * 100:.1f} cm) is longer than its "
                               f"body ({st.body.length * 100:.1f} cm) and would reach into {above}").at(
                 "rocket", "stages", k, "motor")
-        mp = MotorPlacement(label, k, 1, tables, body_tops[k] + pos, t_ign)
+        mp = MotorPlacement(label, k, 1, tables, body_tops[k] + pos, t_ign,
+                            misalignment=getattr(st.motor, "misalignment", 0.0),
+                            misalignment_roll=getattr(st.motor, "misalignment_roll", 0.0),
+                            thrust_offset=getattr(st.motor, "thrust_offset", 0.0))
         motors.append(mp)
         events.append(Event(t_ign, f"{names[k]} ignition", "ignition", k))
         tb = mp.burnout_s
@@ -696,6 +703,7 @@ def _segment(t0, t1, ci, conf: Configuration, ps, ms) -> Segment:
         cms.append(np.full_like(grid, p.cm))
         inertias.append(np.full_like(grid, p.inertia))
     thrust = np.zeros_like(grid)
+    lateral = np.zeros((4, len(grid)))  # thrust across the axis (body y, z) and axial thrust x offset (y, z)
     mdot = np.zeros_like(grid)
     x_noz = np.full_like(grid, conf.length)
     # evaluate motors just inside the segment so that a burnout at t1 keeps the thrust of the segment
@@ -707,7 +715,11 @@ def _segment(t0, t1, ci, conf: Configuration, ps, ms) -> Segment:
         masses.append(mm)
         cms.append(xc)
         inertias.append(ii)
-        thrust += th
+        c, sn = math.cos(m.misalignment_roll), math.sin(m.misalignment_roll)
+        axial = th * math.cos(m.misalignment)
+        thrust += axial
+        lateral += np.array([th * math.sin(m.misalignment) * c, th * math.sin(m.misalignment) * sn,
+                             axial * m.thrust_offset * c, axial * m.thrust_offset * sn])
         mdot += md
         if m in burning and m.stage >= 0:
             x_noz = np.full_like(grid, m.x_nozzle)
@@ -722,7 +734,8 @@ def _segment(t0, t1, ci, conf: Configuration, ps, ms) -> Segment:
     return Segment(t0, t1, ci, grid, mass, xcm, inertia, idot, thrust, mdot, np.full_like(grid, conf.cna),
                    np.full_like(grid, conf.cp), damping, x_noz, np.full_like(grid, aref),
                    axial_inertia=np.broadcast_to(axial, grid.shape).astype(float),
-                   roll_forcing=sum(p.roll_forcing for p in ps), roll_damping=sum(p.roll_damping for p in ps))
+                   roll_forcing=sum(p.roll_forcing for p in ps), roll_damping=sum(p.roll_damping for p in ps),
+                   thrust_lateral=lateral)
 
 
 def roll_inertia(p: Piece) -> float:

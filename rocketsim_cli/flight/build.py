@@ -122,6 +122,11 @@ def attitude_warnings(cfg) -> list[str]:
         if any(f.cant != 0 for f in sets):
             notes.append(f"rocket.stages[{i}]: the fins' cant rolls the rocket only with attitude: 6dof (this "
                          f"flight: {sim.attitude}, which has no roll)")
+        m = st.motor if not isinstance(st.motor, str) else None
+        if m is not None and (m.misalignment or m.thrust_offset):
+            notes.append(f"rocket.stages[{i}].motor: a misaligned or offset thrust line turns the rocket only with "
+                         f"attitude: 6dof (this flight: {sim.attitude} takes the thrust along the axis, times "
+                         f"cos(misalignment))")
     return notes
 
 
@@ -217,6 +222,8 @@ def build_flight_model(cfg, library=None) -> FlightModel:
         block[:, L.P_XREF] = s.cp
         block[:, L.P_ROLL_F] = s.roll_forcing
         block[:, L.P_ROLL_D] = s.roll_damping
+        lat = s.thrust_lateral if s.thrust_lateral is not None else np.zeros((4, n))
+        block[:, L.P_TY], block[:, L.P_TZ], block[:, L.P_TOY], block[:, L.P_TOZ] = lat
         rows.append(block)
         rows_t.append(s.time_s)
         off += n

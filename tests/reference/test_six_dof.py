@@ -126,3 +126,32 @@ def test_the_rocket_leaves_the_rail_when_its_last_button_does(attitude):
     assert (exit_.altitude_m - lift.altitude_m) / math.sin(math.radians(85)) == pytest.approx(travel, abs=1e-6)
     with pytest.raises(Exception, match="rail_buttons or launch_lugs"):
         fly("examples/calisto.yaml", ["site.rail.rail_length=5.2m"])
+
+
+def test_a_misaligned_motor_trims_the_rocket_at_the_angle_its_moment_balance_gives():
+    """A thrust line tilted by delta, lever l behind the CM: at rail exit (no angle of attack, no rate) the pitching
+    moment is the thrust's alone, T tan(delta) l on the axial thrust; later the rocket trims where CNa qbar A
+    (x_cp - x_cm) alpha = T tan(delta) l. The pitch oscillation from the rail (2.2 Hz, damping ratio 0.07) has not
+    died out in the burn, so the trim is compared as a mean over 2.5-3.8 s: 0.186 against 0.178 deg found (the
+    trim falls from 0.27 to 0.08 deg as qbar grows). An aligned motor flies at a few hundredths of a degree."""
+    over = CALM + ["simulation.attitude=6dof", "rocket.stages[0].motor.misalignment=0.2deg",
+                   "rocket.stages[0].motor.misalignment_roll=90deg", "simulation.output_rate=500Hz",
+                   "simulation.max_time=30s"]
+    model, r = fly("examples/calisto.yaml", over)
+    s = r.series
+    seg = [g for g in model.assembly.segments if g.t0 <= 3.0 < g.t1][0]
+    k = math.tan(math.radians(0.2))
+    i = np.searchsorted(s["time"], next(e.time_s for e in r.events if e.kind == "rail_exit"))
+    lever_exit = np.interp(s["time"][i], seg.time_s, seg.x_nozzle - seg.cm)
+    assert s["aero_moment_m"][i] == pytest.approx(s["thrust"][i] * k * lever_exit, rel=1e-6)
+    burn = (s["time"] > 2.5) & (s["time"] < 3.8)
+    lever = np.interp(s["time"][burn], seg.time_s, seg.x_nozzle - seg.cm)
+    arm = s["cp"][burn] - s["cm"][burn]
+    trim = np.degrees(s["thrust"][burn] * k * lever
+                      / (seg.cna[0] * s["dynamic_pressure"][burn] * s["reference_area"][burn] * arm))
+    assert np.mean(s["alpha"][burn]) == pytest.approx(np.mean(trim), rel=0.1)
+    assert np.max(np.abs(s["sideslip"][burn])) < 0.01 * np.max(np.abs(s["alpha"][burn]))  # in the pitch plane
+    _, straight = fly("examples/calisto.yaml", CALM + ["simulation.attitude=6dof", "simulation.max_time=30s"])
+    t = straight.series["time"]
+    # what is left of the gravity turn's own transient off the 85 deg rail: 0.022 deg
+    assert np.max(np.abs(straight.series["angle_of_attack"][(t > 2.5) & (t < 3.8)])) < 0.05

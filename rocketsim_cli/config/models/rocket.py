@@ -216,6 +216,13 @@ class MotorRef(Model):
     position: Length | None = Field(None, description="distance from the top of the body tube to the top of the "
                                                       "motor [m]; default: aft end flush with the body")
     thrust_scale: float = Field(1.0, gt=0, le=3, description="factor on the thrust (dispersion of motor performance)")
+    misalignment: Angle = Field(0.0, ge=0, le=math.radians(5.0), description="6dof: angle of the thrust line to "
+                                "the rocket's axis [deg]")
+    misalignment_roll: Angle = Field(0.0, ge=-math.radians(360.0), le=math.radians(360.0), description="6dof: "
+                                     "where the thrust line tilts and is offset to, as a roll angle from the body's "
+                                     "y axis towards its z axis [deg]")
+    thrust_offset: Length = Field(0.0, ge=0, le=0.5, description="6dof: lateral distance of the thrust line from "
+                                                                "the axis at the nozzle [m]")
     grains: GrainSet | None = Field(None, description="the propellant grains: their mass (instead of propellant_mass "
                                                       "or a header's), CM and inertia over the burn")
     dry_cm_from_nozzle: Length | None = Field(None, ge=0, description="the dry motor's CM from the nozzle exit [m] "

@@ -33,9 +33,11 @@ NAERO = 5
 # (P_INERTIA is the transverse inertia about the CM; 6-DOF adds the axial one, P_IXX, and a second transverse one,
 # P_IZZ, equal to P_INERTIA for a rocket; P_XREF is the point aerodynamic moments are given about, from the nose;
 # P_ROLL_F and P_ROLL_D the fins' roll forcing over the dynamic pressure [m^3] and roll damping integral [m^4])
+# P_TY, P_TZ: a misaligned thrust's parts along body y and z [N]; P_TOY, P_TOZ: the axial thrust times the thrust
+# line's lateral offset along y and z [N m] (6dof)
 (P_MASS, P_CM, P_INERTIA, P_IDOT, P_THRUST, P_MDOT, P_CNA, P_CP, P_DAMP, P_XNOZ, P_AREF, P_IXX, P_IZZ, P_XREF,
- P_ROLL_F, P_ROLL_D) = range(16)
-NPROP = 16
+ P_ROLL_F, P_ROLL_D, P_TY, P_TZ, P_TOY, P_TOZ) = range(20)
+NPROP = 20
 
 # atmosphere columns against u = ln(1 + h/H0)
 A_T, A_P, A_RHO, A_SOUND, A_MU, A_WE, A_WN = range(7)

@@ -40,12 +40,12 @@ from rocketsim_cli.flight.kernel.geodesy import geodetic, gravitation, ned_axes
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
-    A_MU, A_P, A_RHO, A_SOUND, A_T, A_WE, A_WN, AERO_ROCKET, C_CD, C_CL, C_CM, C_CN, C_CY, JP, JQ, JQ0, JQ1, JQ2, JQ3,
-    JR, JRX, JRY, JRZ, JVX, JVY, JVZ, NSTATE, P_AREF, P_CM, P_CNA, P_CP, P_DAMP, P_IDOT, P_INERTIA, P_IXX, P_IZZ,
-    P_MASS, P_MDOT, P_ROLL_D, P_ROLL_F, P_THRUST, P_XNOZ, P_XREF, PH_DESCENT, PH_RAIL, PR_A_EARTH, PR_AERO, PR_ANG0,
-    PR_CHORD, PR_CLP, PR_CMQ, PR_CNR, PR_DAMP_AIR, PR_DANG, PR_DMACH, PR_DRE, PR_DU, PR_E2, PR_EARTH, PR_EL_X,
-    PR_EL_Y, PR_EL_Z, PR_GRAVITY, PR_GROUND_H, PR_H0, PR_J2, PR_MACH0, PR_MU, PR_OMEGA, PR_ORIGIN_X, PR_ORIGIN_Y,
-    PR_ORIGIN_Z, PR_RE0, PR_SPAN, PR_VMIN_DAMP,
+    AERO_ROCKET, A_MU, A_P, A_RHO, A_SOUND, A_T, A_WE, A_WN, C_CD, C_CL, C_CM, C_CN, C_CY, JP, JQ, JQ0, JQ1, JQ2, JQ3,
+    JR, JRX, JRY, JRZ, JVX, JVY, JVZ, NSTATE, PH_DESCENT, PH_RAIL, PR_AERO, PR_ANG0, PR_A_EARTH, PR_CHORD, PR_CLP,
+    PR_CMQ, PR_CNR, PR_DAMP_AIR, PR_DANG, PR_DMACH, PR_DRE, PR_DU, PR_E2, PR_EARTH, PR_EL_X, PR_EL_Y, PR_EL_Z,
+    PR_GRAVITY, PR_GROUND_H, PR_H0, PR_J2, PR_MACH0, PR_MU, PR_OMEGA, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z, PR_RE0,
+    PR_SPAN, PR_VMIN_DAMP, P_AREF, P_CM, P_CNA, P_CP, P_DAMP, P_IDOT, P_INERTIA, P_IXX, P_IZZ, P_MASS, P_MDOT, P_ROLL_D,
+    P_ROLL_F, P_THRUST, P_TOY, P_TOZ, P_TY, P_TZ, P_XNOZ, P_XREF,
 )
 
 # diagnostics: the first 21 as forces.D_* (the 3-DOF outputs' meaning), then the 6-DOF's own
@@ -125,6 +125,7 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
     sound = atm[A_SOUND]
     mach = vair / sound if sound > 0.0 else 0.0
     re_unit = rho * vair / atm[A_MU] if atm[A_MU] > 0.0 else 0.0
+    ty = tz = 0.0  # the thrust across the axis (a misaligned motor)
     if p[PR_AERO] == AERO_ROCKET:
         cd = (drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
               + k_ind[cfg] * alpha_t * alpha_t)  # eq. 4.55 as k alpha^2
@@ -140,6 +141,11 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
         ml = qbar * prop[P_ROLL_F] - 0.5 * rho * vair * prop[P_ROLL_D] * pd
         mm = arm * fz - c_md * qd
         mn = -arm * fy - c_md * rd
+        # a misaligned or offset thrust line: its lateral part at the nozzle, lever behind the CM, and the
+        # axial thrust's moment about the offset (r x F with r = (-lever, o_y, o_z))
+        ty, tz = prop[P_TY], prop[P_TZ]
+        mm += lever * tz + prop[P_TOZ]
+        mn += -lever * ty - prop[P_TOY]
     else:
         ang0, dang = p[PR_ANG0], p[PR_DANG]
         cd = coefficient(aero, C_CD, ang0, dang, alpha_t)
@@ -205,9 +211,10 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
         for i in range(JQ0, JR + 1):  # the attitude is held under canopies
             dy[i] = 0.0
     else:
-        ax = gx + (c11 * fxt + c12 * fy + c13 * fz) / mass + cfx + cox
-        ay = gy + (c21 * fxt + c22 * fy + c23 * fz) / mass + cfy + coy
-        az = gz + (c31 * fxt + c32 * fy + c33 * fz) / mass
+        fyt, fzt = fy + ty, fz + tz
+        ax = gx + (c11 * fxt + c12 * fyt + c13 * fzt) / mass + cfx + cox
+        ay = gy + (c21 * fxt + c22 * fyt + c23 * fzt) / mass + cfy + coy
+        az = gz + (c31 * fxt + c32 * fyt + c33 * fzt) / mass
         # rotation: Euler's equations in principal axes
         ixx, iyy, izz = prop[P_IXX], prop[P_INERTIA], prop[P_IZZ]
         dy[JP] = (ml - (izz - iyy) * qr * rr) / ixx
