@@ -237,32 +237,34 @@ def _has_apogee(result) -> bool:
 
 
 def figure_properties(result):
-    """Fig. 6.1 from the stored series until apogee: thrust, mass, CM and CP, inertia, reference area, margin."""
+    """Fig. 6.1 from the stored series until apogee: thrust, mass, CM and CP, inertia, reference area, margin; a
+    6dof body's thrust, mass, CM and moment reference, inertia over its flight (no CP, no static margin)."""
     s = result.series
     t = s["time"]
-    burn = _ascent(result) if _is_body(result) else t <= (result.summary.get("apogee_time_s") or t[-1])
+    body = _is_body(result)
+    burn = _ascent(result) if body else t <= (result.summary.get("apogee_time_s") or t[-1])
     tb = t[burn]
-    if _is_body(result):
-        return _body_properties(result, burn)
     f_unit, f_k = pick_unit(s["thrust"][burn], "force")
     m_unit, m_k = pick_unit(s["mass"][burn], "mass")
     x_unit, x_k = pick_unit(np.r_[s["cm"][burn], s["cp"][burn]], "position")
     i_unit, i_k = pick_unit(s["inertia"][burn], "inertia")
-    a_unit, a_k = pick_unit(s["reference_area"][burn], "area")
-    fig, axes = new_figure(3, 2, figsize=(11, 9), sharex=True)
+    fig, axes = new_figure(2 if body else 3, 2, figsize=(11, 7 if body else 9), sharex=True)
     panels = [(axes[0, 0], s["thrust"] / f_k, f"thrust [{f_unit}]"), (axes[0, 1], s["mass"] / m_k, f"mass [{m_unit}]"),
-              (axes[1, 1], s["inertia"] / i_k, f"transverse inertia [{i_unit}]"),
-              (axes[2, 0], s["reference_area"] / a_k, f"reference area [{a_unit}]"),
-              (axes[2, 1], s["static_margin"], "static margin [cal]")]
+              (axes[1, 1], s["inertia"] / i_k, f"{'pitch inertia Iyy' if body else 'transverse inertia'} [{i_unit}]")]
+    if not body:
+        a_unit, a_k = pick_unit(s["reference_area"][burn], "area")
+        panels += [(axes[2, 0], s["reference_area"] / a_k, f"reference area [{a_unit}]"),
+                   (axes[2, 1], s["static_margin"], "static margin [cal]")]
     for ax, y, ylabel in panels:
         ax.plot(tb, y[burn], lw=1.3)
         fit(ax, None, y[burn])
         ax.set_ylabel(ylabel)
     ax = axes[1, 0]
     ax.plot(tb, s["cm"][burn] / x_k, lw=1.3, label="CM")
-    ax.plot(tb, s["cp"][burn] / x_k, "--", lw=1.3, color="C3", label="CP")  # the design figure's colour
+    ax.plot(tb, s["cp"][burn] / x_k, "--", lw=1.3, color="C3",  # the design figure's colour
+            label="moment reference" if body else "CP")
     fit(ax, None, np.r_[s["cm"][burn], s["cp"][burn]] / x_k)
-    ax.set_ylabel(f"from the nose tip [{x_unit}]")
+    ax.set_ylabel(f"{'aft of the nose' if body else 'from the nose tip'} [{x_unit}]")
     ax.legend(fontsize=8, loc="best")
     for ax in axes.flat:
         fit(ax, tb)
@@ -270,38 +272,7 @@ def figure_properties(result):
         ax.grid(alpha=0.3)
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
-    fig.suptitle(titled("rocket properties until apogee", result.name))
-    return fig
-
-
-def _body_properties(result, burn):
-    """A body's thrust, mass, CM and moment reference, inertia over the flight (no CP, no static margin)."""
-    s = result.series
-    tb = s["time"][burn]
-    f_unit, f_k = pick_unit(s["thrust"][burn], "force")
-    m_unit, m_k = pick_unit(s["mass"][burn], "mass")
-    x_unit, x_k = pick_unit(np.r_[s["cm"][burn], s["cp"][burn]], "position")
-    i_unit, i_k = pick_unit(s["inertia"][burn], "inertia")
-    fig, axes = new_figure(2, 2, figsize=(11, 7), sharex=True)
-    for ax, y, ylabel in ((axes[0, 0], s["thrust"] / f_k, f"thrust [{f_unit}]"),
-                          (axes[0, 1], s["mass"] / m_k, f"mass [{m_unit}]"),
-                          (axes[1, 1], s["inertia"] / i_k, f"pitch inertia Iyy [{i_unit}]")):
-        ax.plot(tb, y[burn], lw=1.3)
-        fit(ax, None, y[burn])
-        ax.set_ylabel(ylabel)
-    ax = axes[1, 0]
-    ax.plot(tb, s["cm"][burn] / x_k, lw=1.3, label="CM")
-    ax.plot(tb, s["cp"][burn] / x_k, "--", lw=1.3, color="C3", label="moment reference")
-    fit(ax, None, np.r_[s["cm"][burn], s["cp"][burn]] / x_k)
-    ax.set_ylabel(f"aft of the nose [{x_unit}]")
-    ax.legend(fontsize=8, loc="best")
-    for ax in axes.flat:
-        fit(ax, tb)
-        _mark_events(ax, result, tb[-1])
-        ax.grid(alpha=0.3)
-    for ax in axes[-1]:
-        ax.set_xlabel("time [s]")
-    fig.suptitle(titled("body properties", result.name))
+    fig.suptitle(titled("body properties" if body else "rocket properties until apogee", result.name))
     return fig
 
 
