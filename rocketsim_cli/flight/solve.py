@@ -9,7 +9,7 @@ import numpy as np
 
 from rocketsim_cli.environment.earth import enu_to_geodetic
 from rocketsim_cli.flight.kernel import layout as L
-from rocketsim_cli.flight.kernel.forces import (
+from rocketsim_cli.flight.kernel.diagnostics import (
     D_ALPHA, D_AREF, D_AX, D_AY, D_AZ, D_ALONG, D_CD, D_CM, D_CP, D_DRAG, D_INERTIA, D_MACH, D_MASS, D_Q, D_REUNIT, D_RHO,
     D_THRUST, D_VAIR, D_WE, D_WN, NDIAG,
 )
@@ -30,7 +30,7 @@ def run_kernel(model):
     if is_6dof(model):
         from rocketsim_cli.flight.kernel.integrate_body import evaluate_body_outputs as evaluate_outputs
         from rocketsim_cli.flight.kernel.integrate_body import integrate_body as integrate
-        from rocketsim_cli.flight.kernel.rigid_body import NDIAG6 as ndiag
+        from rocketsim_cli.flight.kernel.diagnostics import NDIAG6 as ndiag
     else:
         from rocketsim_cli.flight.kernel.integrate import evaluate_outputs, integrate
         ndiag = NDIAG

@@ -9,7 +9,7 @@ import numpy as np
 from rocketsim_cli.environment.earth import ecef_to_geodetic
 from rocketsim_cli.flight import frames
 from rocketsim_cli.flight.kernel import layout as L
-from rocketsim_cli.flight.kernel.rigid_body import D_AOA, D_BETA, D_FX, D_FY, D_FZ, D_ML, D_MM, D_MN
+from rocketsim_cli.flight.kernel.diagnostics import D_AOA, D_BETA, D_FX, D_FY, D_FZ, D_ML, D_MM, D_MN
 
 # the 6-DOF series and their units (result.SERIES_UNITS holds them too)
 BODY_SERIES = ("yaw", "pitch", "roll", "roll_rate", "pitch_rate", "yaw_rate", "quaternion_w", "quaternion_x",

@@ -8,7 +8,8 @@ import pytest
 from rocketsim_cli.config.issues import load_config
 from rocketsim_cli.flight.build import build_flight_model
 from rocketsim_cli.flight.kernel import layout as L
-from rocketsim_cli.flight.kernel.forces import NDIAG, derivatives
+from rocketsim_cli.flight.kernel.diagnostics import NDIAG
+from rocketsim_cli.flight.kernel.forces import derivatives
 from tests.conftest import CONFIGS
 
 

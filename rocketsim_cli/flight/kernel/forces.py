@@ -10,6 +10,7 @@ centrifugal term is balanced by; keeping it would push every rocket ~1.7 cm/s^2 
 import math
 
 from rocketsim_cli.constants import G0_MPS2
+from rocketsim_cli.flight.kernel.diagnostics import write_common
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
@@ -20,10 +21,7 @@ from rocketsim_cli.flight.kernel.layout import (
     PR_RE0, PR_ROTATION,
 )
 
-# diagnostics written next to the derivatives
-(D_MACH, D_Q, D_CD, D_THRUST, D_DRAG, D_RHO, D_WE, D_WN, D_AX, D_AY, D_AZ, D_ALONG, D_MASS, D_CM, D_CP, D_VAIR,
- D_G, D_REUNIT, D_AREF, D_INERTIA, D_ALPHA) = range(21)
-NDIAG = 21
+# the diagnostics written next to the derivatives (their layout: diagnostics.py, read by flight/solve.py)
 
 
 @njit_inline
@@ -165,27 +163,8 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind,
                 dy[IBX] = wy * y[IBZ] - wz * y[IBY]
                 dy[IBY] = wz * y[IBX] - wx * y[IBZ]
                 dy[IBZ] = wx * y[IBY] - wy * y[IBX]
-    diag[D_MACH] = mach
-    diag[D_Q] = q
-    diag[D_CD] = cd
-    diag[D_THRUST] = thrust
-    diag[D_DRAG] = drag
-    diag[D_RHO] = rho
-    diag[D_WE] = atm[A_WE]
-    diag[D_WN] = atm[A_WN]
-    diag[D_AX] = dy[IVX]
-    diag[D_AY] = dy[IVY]
-    diag[D_AZ] = dy[IVZ]
-    diag[D_ALONG] = (thrust - drag) / mass
-    diag[D_MASS] = mass
-    diag[D_CM] = prop[P_CM]
-    diag[D_CP] = prop[P_CP]
-    diag[D_VAIR] = vair
-    diag[D_G] = g
-    diag[D_REUNIT] = re_unit
-    diag[D_AREF] = aref
-    diag[D_INERTIA] = prop[P_INERTIA]
-    diag[D_ALPHA] = alpha
+    write_common(diag, mach, q, cd, thrust, drag, rho, atm[A_WE], atm[A_WN], dy[IVX], dy[IVY], dy[IVZ],
+                 (thrust - drag) / mass, mass, prop[P_CM], prop[P_CP], vair, g, re_unit, aref, prop[P_INERTIA], alpha)
 
 
 @njit

@@ -11,17 +11,19 @@ import math
 
 import numpy as np
 
-from rocketsim_cli.flight.kernel.devices import INF, at_apogee, initial_schedule, open_device
+from rocketsim_cli.flight.kernel.devices import at_apogee, initial_schedule, open_device
 from rocketsim_cli.flight.kernel.dopri54 import dense, step, step_ros2
-from rocketsim_cli.flight.kernel.forces import NDIAG, derivatives, derivatives_once
+from rocketsim_cli.flight.kernel.diagnostics import NDIAG
+from rocketsim_cli.flight.kernel.forces import derivatives, derivatives_once
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit
 from rocketsim_cli.flight.kernel.stepping import (
-    all_finite, illinois_theta, illinois_update, next_step, output_theta, rejected_step,
+    all_finite, clip_step, first_same_as_last, illinois_theta, illinois_update, next_step, next_time_event,
+    output_theta, rejected_step,
 )
 from rocketsim_cli.flight.kernel.layout import (
     A_RHO, A_WE, A_WN, P_MASS, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT,
-    ATT_PITCH, ATT_THESIS, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_ATTITUDE, PR_EL_X, PR_EL_Y,
+    ATT_THESIS, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_ATTITUDE, PR_EL_X, PR_EL_Y,
     PR_EL_Z, PR_DU, PR_H0, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
     ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, MAX_STEPS, TR_ALTITUDE, TR_DYNQ,
 
@@ -214,23 +216,10 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             status = ST_MAX_TIME
             n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_MAXTIME), np.int64(0), y)
             break
-        t_evt = tmax
-        if ST1[seg] < t_evt:
-            t_evt = ST1[seg]
-        for d in range(ndev):
-            if not dev_done[d] and dev_sched[d] < t_evt:
-                t_evt = dev_sched[d]
+        t_evt = next_time_event(tmax, ST1[seg], dev_done, dev_sched)
         if gi < GT.shape[0] and GT[gi] < t_evt:
             t_evt = GT[gi]
-        hit_time_event = False
-        hstep = hfix if hfix > 0 else h
-        if hstep > hmax:
-            hstep = hmax
-        if t + hstep >= t_evt - 1e-12:
-            hstep = t_evt - t
-            hit_time_event = True
-        if hstep <= 0.0:
-            hstep = 0.0
+        hstep, hit_time_event = clip_step(t, h, hfix, hmax, t_evt)
         if hstep > 0.0 and phase == PH_DESCENT and hfix <= 0.0 and STIFF_DESCENT:
             atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
             segment_rows(SO, SN, SD, PT, PR, seg, t, prop)
@@ -395,10 +384,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             derivatives_once(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
             g0_valid = False
         else:
-            for i in range(NSTATE):
-                k[0, i] = k[6, i]
-            for j in range(nse):
-                g0[j] = g1[j]
+            first_same_as_last(k, g0, g1)
             g0_valid = True
         if hfix <= 0.0 and hstep > 0.0:
             h, err_old = next_step(h, hstep, err, err_old, order, rejected, best >= 0 or (hit_time_event and hstep < h))

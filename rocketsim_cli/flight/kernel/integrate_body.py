@@ -19,7 +19,8 @@ from rocketsim_cli.flight.kernel.dopri54 import (
 from rocketsim_cli.flight.kernel.integrate import DESCENT_TOL_FACTOR, STIFF_DESCENT, _log, _record
 from rocketsim_cli.flight.kernel.jit import njit
 from rocketsim_cli.flight.kernel.stepping import (
-    all_finite, illinois_theta, illinois_update, next_step, output_theta, rejected_step,
+    all_finite, clip_step, first_same_as_last, illinois_theta, illinois_update, next_step, next_time_event,
+    output_theta, rejected_step,
 )
 from rocketsim_cli.flight.kernel.layout import (
     EV_APOGEE, EV_DEPLOY, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, JP, JQ, JQ0, JQ1, JQ2, JQ3,
@@ -27,10 +28,8 @@ from rocketsim_cli.flight.kernel.layout import (
     PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME, ST_NOT_FINITE,
     ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_DYNQ,
 )
-from rocketsim_cli.flight.kernel.rigid_body import (
-    D_MASS, D_Q, D_RHO, D_UX, D_UY, D_UZ, NDIAG6, body_derivatives, body_derivatives_once, height_and_climb,
-    rail_travel,
-)
+from rocketsim_cli.flight.kernel.diagnostics import D_MASS, D_Q, D_RHO, D_UX, D_UY, D_UZ, NDIAG6
+from rocketsim_cli.flight.kernel.rigid_body import body_derivatives, body_derivatives_once, height_and_climb, rail_travel
 
 NMOVE = JR + 1  # the 13 components that move
 SE_RAIL_EXIT, SE_RAIL_STALL, SE_APOGEE, SE_LANDING = 0, 1, 2, 3
@@ -167,15 +166,8 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
             status = ST_MAX_TIME
             n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_MAXTIME), np.int64(0), y)
             break
-        t_evt = min(tmax, ST1[seg])
-        for d in range(ndev):
-            if not dev_done[d] and dev_sched[d] < t_evt:
-                t_evt = dev_sched[d]
-        hstep = min(hfix if hfix > 0 else h, hmax)
-        hit_time_event = False
-        if t + hstep >= t_evt - 1e-12:
-            hstep = max(t_evt - t, 0.0)
-            hit_time_event = True
+        t_evt = next_time_event(tmax, ST1[seg], dev_done, dev_sched)
+        hstep, hit_time_event = clip_step(t, h, hfix, hmax, t_evt)
         order = 5.0
         if hstep > 0.0 and phase == PH_DESCENT and hfix <= 0.0 and STIFF_DESCENT:
             # diag holds the last evaluation at y (k[0]'s): the air speed and drag factor to linearise in
@@ -287,11 +279,8 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
                                   atm)
             _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop,
                     atm)
-        else:  # first same as last (the quaternion's renormalisation moves it by the integration error only)
-            for i in range(NSTATE):
-                k[0, i] = k[6, i]
-            for j in range(nse):
-                g0[j] = g1[j]
+        else:  # the quaternion's renormalisation moves the state by the integration error only
+            first_same_as_last(k, g0, g1)
         if hfix <= 0.0 and hstep > 0.0:
             h, err_old = next_step(h, hstep, err, err_old, order, rejected, best >= 0 or (hit_time_event and hstep < h))
             rejected = False

@@ -36,6 +36,10 @@ drag 1/2 rho |u| CdA u of section 4.5.3 and an attitude held where it was.
 
 import math
 
+from rocketsim_cli.flight.kernel.diagnostics import (
+    D_AOA, D_BETA, D_FX, D_FY, D_FZ, D_H, D_LAT, D_LON, D_ML, D_MM, D_MN, D_PRES, D_SOUND, D_TEMP, D_UX, D_UY, D_UZ,
+    write_common,
+)
 from rocketsim_cli.flight.kernel.geodesy import geodetic, gravitation, ned_axes
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
@@ -48,11 +52,6 @@ from rocketsim_cli.flight.kernel.layout import (
     P_ROLL_F, P_THRUST, P_TOY, P_TOZ, P_TY, P_TZ, P_XNOZ, P_XREF,
 )
 
-# diagnostics: the first 21 as forces.D_* (the 3-DOF outputs' meaning), then the 6-DOF's own
-(D_MACH, D_Q, D_CD, D_THRUST, D_DRAG, D_RHO, D_WE, D_WN, D_AX, D_AY, D_AZ, D_ALONG, D_MASS, D_CM, D_CP, D_VAIR,
- D_G, D_REUNIT, D_AREF, D_INERTIA, D_ALPHA, D_FX, D_FY, D_FZ, D_ML, D_MM, D_MN, D_AOA, D_BETA, D_LAT, D_LON, D_H,
- D_TEMP, D_PRES, D_SOUND, D_UX, D_UY, D_UZ) = range(38)
-NDIAG6 = 38
 
 
 @njit_inline
@@ -225,35 +224,19 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
     dy[JVZ] = az
     for i in range(JR + 1, NSTATE):
         dy[i] = 0.0
-    diag[D_MACH] = mach
-    diag[D_Q] = qbar
-    diag[D_CD] = cd
-    diag[D_THRUST] = thrust
-    diag[D_DRAG] = drag
-    diag[D_RHO] = rho
-    diag[D_WE] = we
-    diag[D_WN] = wn
-    # the acceleration relative to the Earth on the local east, north and up axes
-    diag[D_AX] = ax * ex + ay * ey + az * ez
-    diag[D_AY] = ax * nx + ay * ny + az * nz
-    diag[D_AZ] = -(ax * dx + ay * dy_ + az * dz)
-    diag[D_ALONG] = fxt / mass  # the specific force along the body axis (what an accelerometer on it reads)
-    diag[D_MASS] = mass
-    diag[D_CM] = prop[P_CM]
-    diag[D_CP] = prop[P_XREF]
-    diag[D_VAIR] = vair
-    diag[D_G] = math.sqrt(gx * gx + gy * gy + gz * gz)
-    diag[D_REUNIT] = re_unit
-    diag[D_AREF] = sref
-    diag[D_INERTIA] = prop[P_INERTIA]
-    diag[D_ALPHA] = alpha_t if phase != PH_DESCENT and phase != PH_RAIL else 0.0  # the rail holds it; a point mass
+    held = phase == PH_DESCENT or phase == PH_RAIL  # the rail holds the axis; under canopies: a point mass
+    # the acceleration relative to the Earth on the local east, north and up axes; along the body axis the specific
+    # force (what an accelerometer on it reads)
+    write_common(diag, mach, qbar, cd, thrust, drag, rho, we, wn, ax * ex + ay * ey + az * ez,
+                 ax * nx + ay * ny + az * nz, -(ax * dx + ay * dy_ + az * dz), fxt / mass, mass, prop[P_CM],
+                 prop[P_XREF], vair, math.sqrt(gx * gx + gy * gy + gz * gz), re_unit, sref, prop[P_INERTIA],
+                 alpha_t if not held else 0.0)
     diag[D_FX] = fx
     diag[D_FY] = fy
     diag[D_FZ] = fz
     diag[D_ML] = ml
     diag[D_MM] = mm
     diag[D_MN] = mn
-    held = phase == PH_DESCENT or phase == PH_RAIL  # the rail holds the axis; under canopies: a point mass
     diag[D_AOA] = alpha if not held else 0.0
     diag[D_BETA] = beta if not held else 0.0
     diag[D_LAT] = lat

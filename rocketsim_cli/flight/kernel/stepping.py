@@ -62,3 +62,32 @@ def output_theta(next_out, t, hstep):
     """Where in the step [t, t + hstep] the output instant next_out lies."""
     theta = (next_out - t) / hstep if hstep > 0 else 0.0
     return min(max(theta, 0.0), 1.0)
+
+
+@njit_inline
+def next_time_event(tmax, t_segment_end, dev_done, dev_sched):
+    """The first of the time limit, the segment's end and the scheduled openings of devices not yet open."""
+    t_evt = min(tmax, t_segment_end)
+    for d in range(dev_sched.shape[0]):
+        if not dev_done[d] and dev_sched[d] < t_evt:
+            t_evt = dev_sched[d]
+    return t_evt
+
+
+@njit_inline
+def clip_step(t, h, hfix, hmax, t_evt):
+    """(the step to try, whether it lands on the time event t_evt): the controller's (or the fixed) step, at most
+    hmax, cut to end exactly on the event."""
+    hstep = min(hfix if hfix > 0 else h, hmax)
+    if t + hstep >= t_evt - 1e-12:
+        return max(t_evt - t, 0.0), True
+    return hstep, False
+
+
+@njit_inline
+def first_same_as_last(k, g0, g1):
+    """After a step that changed nothing discontinuously: its end's derivative and event values start the next."""
+    for i in range(k.shape[1]):
+        k[0, i] = k[6, i]
+    for j in range(g0.shape[0]):
+        g0[j] = g1[j]
