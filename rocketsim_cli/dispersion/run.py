@@ -62,9 +62,9 @@ def lean_flight(model, buffers: _Buffers | None = None):
     kinds = b.ev_kind[:ne]
     ev_t, ev_y = b.ev_t, b.ev_y
     if is_6dof(model):  # the events' Earth-fixed states as east/north/up about the site
-        from rocketsim_cli.flight.solve_body import body_states
+        from rocketsim_cli.flight.solve_body import site_rows
 
-        ev_y, _ = body_states(model, b.ev_t[:ne], b.ev_y[:ne])
+        ev_y = site_rows(model, b.ev_y[:ne])
     vals = np.full(len(FIELDS), np.nan)
 
     def ev(kind):

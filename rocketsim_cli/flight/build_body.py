@@ -142,6 +142,12 @@ def earth_params(p: np.ndarray, cfg) -> str:
     p[L.PR_OMEGA] = omega
     p[L.PR_A_EARTH], p[L.PR_E2], p[L.PR_J2] = a, e2, J2_EARTH
     p[L.PR_GROUND_H] = site.altitude
+    site_r = frames.earth_fixed(earth, site.latitude, site.longitude, site.altitude,
+                                (site.latitude, site.longitude, site.altitude))
+    ned = frames.ned_axes(earth, math.radians(site.latitude), math.radians(site.longitude))
+    p[L.PR_SITE_X], p[L.PR_SITE_Y], p[L.PR_SITE_Z] = site_r
+    p[L.PR_SITE_NX], p[L.PR_SITE_NY], p[L.PR_SITE_NZ] = ned[0]
+    p[L.PR_SITE_EX], p[L.PR_SITE_EY], p[L.PR_SITE_EZ] = ned[1]
     p[L.PR_DAMP_AIR] = 1.0 if sim.damping_rates == "air" else 0.0
     return earth
 

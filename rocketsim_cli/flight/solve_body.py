@@ -6,9 +6,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from rocketsim_cli.environment.earth import ecef_to_geodetic
+from rocketsim_cli.environment.earth import enu_to_geodetic
 from rocketsim_cli.flight import frames
 from rocketsim_cli.flight.kernel import layout as L
+from rocketsim_cli.flight.kernel.site_frame import site_states
 from rocketsim_cli.flight.kernel.diagnostics import D_AOA, D_BETA, D_FX, D_FY, D_FZ, D_ML, D_MM, D_MN
 
 # the 6-DOF series and their units (result.SERIES_UNITS holds them too)
@@ -18,49 +19,29 @@ BODY_SERIES = ("yaw", "pitch", "roll", "roll_rate", "pitch_rate", "yaw_rate", "q
                "eci_velocity_y", "eci_velocity_z")
 
 
-def _geodetic(earth: str, r_ecef: np.ndarray, site: dict):
-    if earth == "wgs84":
-        lat, lon, h = ecef_to_geodetic(r_ecef)
-        return np.radians(lat), np.radians(lon), h
-    if earth == "sphere":
-        p = np.hypot(r_ecef[:, 0], r_ecef[:, 1])
-        return (np.arctan2(r_ecef[:, 2], p), np.arctan2(r_ecef[:, 1], r_ecef[:, 0]),
-                np.linalg.norm(r_ecef, axis=1) - frames.R_AUTHALIC_M)
-    from rocketsim_cli.environment.earth import enu_to_geodetic
-
-    lat, lon, _ = enu_to_geodetic(r_ecef[:, 0], r_ecef[:, 1], 0.0, site["latitude_deg"], site["longitude_deg"],
-                                  site["altitude_m"])
-    return np.radians(lat), np.radians(lon), r_ecef[:, 2]
-
-
 def body_states(model, t: np.ndarray, y: np.ndarray):
     """(y_enu, series): the states in the 3-DOF layout (IX.. east/north/up of the site, height above it, and
     the velocity relative to the Earth on the local east/north/up axes) and the 6-DOF series."""
     p = model.kernel.params
-    earth = model.site["earth"]
-    origin = np.array([p[L.PR_ORIGIN_X], p[L.PR_ORIGIN_Y], p[L.PR_ORIGIN_Z]])
+    site = model.site
+    y_enu, local = _on_site_axes(model, y)
+    lat, lon, h = local[:, 6], local[:, 7], local[:, 8]
+    earth = site["earth"]
+    if earth == "flat":  # the plane's points placed on the map about the site
+        la, lo, _ = enu_to_geodetic(y_enu[:, L.IX], y_enu[:, L.IY], 0.0, site["latitude_deg"],
+                                    site["longitude_deg"], site["altitude_m"])
+        lat, lon = np.radians(la), np.radians(lo)
     om = p[L.PR_OMEGA]
+    origin = np.array([p[L.PR_ORIGIN_X], p[L.PR_ORIGIN_Y], p[L.PR_ORIGIN_Z]])
     r_ecef = origin + y[:, L.JRX:L.JRZ + 1]
     v_rel = y[:, L.JVX:L.JVZ + 1]
     th = om * (t - p[L.PR_T0])  # the Earth's turn since the start, when ECI and ECEF coincide
     r_eci = frames.rotate_z(r_ecef, th)
     v_eci = frames.rotate_z(v_rel + np.stack([-om * r_ecef[:, 1], om * r_ecef[:, 0], np.zeros(len(t))], -1), th)
-    lat, lon, h = _geodetic(earth, r_ecef, model.site)
     ned = frames.ned_axes(earth, lat, lon)  # (n, 3, 3) rows n, e, d in ECEF
-    v_ned = np.einsum("nij,nj->ni", ned, v_rel)
     c_be = frames.quaternion_to_dcm(y[:, L.JQ0:L.JQ3 + 1])
     c_nb = np.einsum("nij,njk->nki", ned, c_be)  # NED -> body: (N C)^T, N the rows n, e, d
     yaw, pitch, roll = frames.dcm_to_euler(c_nb)
-    site = model.site
-    site_ecef = frames.earth_fixed(earth, site["latitude_deg"], site["longitude_deg"], site["altitude_m"],
-                                   (site["latitude_deg"], site["longitude_deg"], site["altitude_m"]))
-    site_ned = frames.ned_axes(earth, np.radians(site["latitude_deg"]), np.radians(site["longitude_deg"]))
-    d = r_ecef - site_ecef
-    y_enu = np.zeros((len(t), L.NSTATE))
-    y_enu[:, L.IX] = d @ site_ned[1]
-    y_enu[:, L.IY] = d @ site_ned[0]
-    y_enu[:, L.IZ] = h - site["altitude_m"]
-    y_enu[:, L.IVX], y_enu[:, L.IVY], y_enu[:, L.IVZ] = v_ned[:, 1], v_ned[:, 0], -v_ned[:, 2]
     series = {
         "latitude": np.degrees(lat), "longitude": np.degrees(lon), "altitude_msl": h,
         "yaw": np.degrees(yaw), "pitch": np.degrees(pitch), "roll": np.degrees(roll),
@@ -71,6 +52,20 @@ def body_states(model, t: np.ndarray, y: np.ndarray):
         "eci_velocity_x": v_eci[:, 0], "eci_velocity_y": v_eci[:, 1], "eci_velocity_z": v_eci[:, 2],
     }
     return y_enu, series
+
+
+def _on_site_axes(model, y: np.ndarray):
+    """(y_enu, site_frame.site_states' rows): 6-DOF states in the 3-DOF layout on the site's axes."""
+    local = site_states(model.kernel.params, np.ascontiguousarray(y))
+    y_enu = np.zeros((len(y), L.NSTATE))
+    for j, i in enumerate((L.IX, L.IY, L.IZ, L.IVX, L.IVY, L.IVZ)):
+        y_enu[:, i] = local[:, j]
+    return y_enu, local
+
+
+def site_rows(model, y: np.ndarray) -> np.ndarray:
+    """Only the 3-DOF layout's rows of 6-DOF states (a dispersion's events)."""
+    return _on_site_axes(model, y)[0]
 
 
 def body_diagnostics(diag: np.ndarray) -> dict:

@@ -7,11 +7,11 @@ from rocketsim_cli.flight.kernel.jit import njit_inline
 (D_MACH, D_Q, D_CD, D_THRUST, D_DRAG, D_RHO, D_WE, D_WN, D_AX, D_AY, D_AZ, D_ALONG, D_MASS, D_CM, D_CP, D_VAIR,
  D_G, D_REUNIT, D_AREF, D_INERTIA, D_ALPHA) = range(21)
 NDIAG = 21
-# 6-DOF: aerodynamic forces and moments in body axes, alpha and beta, the geodetic position, the air's state and
+# 6-DOF: aerodynamic forces and moments in body axes, alpha and beta, the geodetic height, the air's state and
 # the air speed's components (the descent's Rosenbrock step linearises the drag in it)
-(D_FX, D_FY, D_FZ, D_ML, D_MM, D_MN, D_AOA, D_BETA, D_LAT, D_LON, D_H, D_TEMP, D_PRES, D_SOUND, D_UX, D_UY,
- D_UZ) = range(NDIAG, NDIAG + 17)
-NDIAG6 = NDIAG + 17
+(D_FX, D_FY, D_FZ, D_ML, D_MM, D_MN, D_AOA, D_BETA, D_H, D_TEMP, D_PRES, D_SOUND, D_UX, D_UY,
+ D_UZ) = range(NDIAG, NDIAG + 15)
+NDIAG6 = NDIAG + 15
 
 
 @njit_inline

@@ -13,20 +13,8 @@ from rocketsim_cli.constants import G0_MPS2
 
 
 @njit_inline
-def geodetic(earth, a, e2, x, y, z):
-    """(latitude, longitude, height) of the Earth-fixed point (x, y, z).
-
-    WGS-84: Heikkinen's closed form (1982; as given by Zhu 1994), exact to well under a millimetre at the
-    heights rockets fly. Sphere: geocentric latitude and the height above the radius a. Flat: the point is in
-    the site's east/north/up plane, (x, y, z) = (east, north, up): the latitude and longitude are 0 and the
-    height is z (the flight's outputs place it on the map)."""
-    if earth == EARTH_FLAT:
-        return 0.0, 0.0, z
-    p = math.sqrt(x * x + y * y)
-    lon = math.atan2(y, x)
-    if earth == EARTH_SPHERE:
-        r = math.sqrt(p * p + z * z)
-        return math.atan2(z, p), lon, r - a
+def _heikkinen(a, e2, p, z):
+    """(z + e'^2 z0, h): the numerator of tan(latitude) over p, and the height (Heikkinen 1982, as Zhu 1994)."""
     b = a * math.sqrt(1.0 - e2)
     ep2 = e2 / (1.0 - e2)
     f = 54.0 * b * b * z * z
@@ -41,9 +29,46 @@ def geodetic(earth, a, e2, x, y, z):
     u = math.sqrt((p - e2 * r0) ** 2 + z * z)
     v = math.sqrt((p - e2 * r0) ** 2 + (1.0 - e2) * z * z)
     z0 = b * b * z / (a * v)
-    h = u * (1.0 - b * b / (a * v))
-    lat = math.atan2(z + ep2 * z0, p)
-    return lat, lon, h
+    return z + ep2 * z0, u * (1.0 - b * b / (a * v))
+
+
+@njit_inline
+def geodetic(earth, a, e2, x, y, z):
+    """(latitude, longitude, height) of the Earth-fixed point (x, y, z).
+
+    WGS-84: Heikkinen's closed form (1982; as given by Zhu 1994), exact to well under a millimetre at the
+    heights rockets fly. Sphere: geocentric latitude and the height above the radius a. Flat: the point is in
+    the site's east/north/up plane, (x, y, z) = (east, north, up): the latitude and longitude are 0 and the
+    height is z (the flight's outputs place it on the map)."""
+    if earth == EARTH_FLAT:
+        return 0.0, 0.0, z
+    p = math.sqrt(x * x + y * y)
+    lon = math.atan2(y, x)
+    if earth == EARTH_SPHERE:
+        r = math.sqrt(p * p + z * z)
+        return math.atan2(z, p), lon, r - a
+    tz, h = _heikkinen(a, e2, p, z)
+    return math.atan2(tz, p), lon, h
+
+
+@njit_inline
+def height_and_axes(earth, a, e2, x, y, z):
+    """The geodetic height of (x, y, z) and the local north, east and down unit vectors there (as ned_axes of
+    geodetic's latitude and longitude, from the same ratios without their angles: the right-hand side's form)."""
+    if earth == EARTH_FLAT:
+        return z, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0
+    p = math.sqrt(x * x + y * y)
+    co, so = (x / p, y / p) if p > 0.0 else (1.0, 0.0)
+    if earth == EARTH_SPHERE:
+        r = math.sqrt(p * p + z * z)
+        sl, cl, h = z / r, p / r, r - a
+    else:
+        tz, h = _heikkinen(a, e2, p, z)
+        d = math.sqrt(tz * tz + p * p)
+        sl, cl = tz / d, p / d
+    return (h, -sl * co, -sl * so, cl,
+            -so, co, 0.0,
+            -cl * co, -cl * so, -sl)
 
 
 @njit_inline

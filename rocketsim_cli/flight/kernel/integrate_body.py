@@ -23,8 +23,8 @@ from rocketsim_cli.flight.kernel.stepping import (
     output_theta, rejected_step,
 )
 from rocketsim_cli.flight.kernel.layout import (
-    EV_APOGEE, EV_DEPLOY, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, JP, JQ, JQ0, JQ1, JQ2, JQ3,
-    JR, MAX_STEPS, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_GROUND_H, PR_HFIX,
+    AERO_ROCKET, EV_APOGEE, EV_DEPLOY, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, JP, JQ, JQ0, JQ1,
+    JQ2, JQ3, JR, MAX_STEPS, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_AERO, PR_ATOL, PR_GROUND_H, PR_HFIX,
     PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME, ST_NOT_FINITE,
     ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_DYNQ,
 )
@@ -46,7 +46,9 @@ def step_body(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, h, phase, seg, cfg, c
         stage_state(y, k, s, h, NMOVE, dst)
         body_derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s],
                          diag, prop, atm)
-    return error_and_dense(y, ynew, k, h, NMOVE, cont, rtol, atol, NSTATE)
+    # a rocket's attitude (quaternion, rates) with the 3-DOF attitude models' looser atol (dopri54.ALPHA_ATOL_FACTOR:
+    # it acts through the angle of attack); a body's attitude, the result of NASA's check-cases, with atol itself
+    return error_and_dense(y, ynew, k, h, NMOVE, cont, rtol, atol, JQ0 if P[PR_AERO] == AERO_ROCKET else NSTATE)
 
 
 @njit

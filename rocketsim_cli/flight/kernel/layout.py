@@ -49,8 +49,10 @@ NATM = 7
  PR_TMAX, PR_OUTDT, PR_T0, PR_ELEV, PR_FRAME_Z,
  # 6-DOF: Earth, the start point in ECI, the ground, the body's reference lengths and damping derivatives
  PR_EARTH, PR_GRAVITY, PR_OMEGA, PR_A_EARTH, PR_E2, PR_J2, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z, PR_GROUND_H,
- PR_AERO, PR_SPAN, PR_CHORD, PR_CLP, PR_CMQ, PR_CNR, PR_DAMP_AIR, PR_ANG0, PR_DANG, PR_VMIN_DAMP) = range(48)
-NPARAM = 48
+ PR_AERO, PR_SPAN, PR_CHORD, PR_CLP, PR_CMQ, PR_CNR, PR_DAMP_AIR, PR_ANG0, PR_DANG, PR_VMIN_DAMP,
+ # 6-DOF: the launch site (Earth-fixed position, its north and east axes) the outputs' east/north/up refer to
+ PR_SITE_X, PR_SITE_Y, PR_SITE_Z, PR_SITE_NX, PR_SITE_NY, PR_SITE_NZ, PR_SITE_EX, PR_SITE_EY, PR_SITE_EZ) = range(57)
+NPARAM = 57
 
 # phases
 PH_RAIL, PH_FREE, PH_DESCENT, PH_ALIGNED = 1, 2, 3, 5  # ALIGNED: free flight, axis on the air speed

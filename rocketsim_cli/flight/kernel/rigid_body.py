@@ -37,10 +37,10 @@ drag 1/2 rho |u| CdA u of section 4.5.3 and an attitude held where it was.
 import math
 
 from rocketsim_cli.flight.kernel.diagnostics import (
-    D_AOA, D_BETA, D_FX, D_FY, D_FZ, D_H, D_LAT, D_LON, D_ML, D_MM, D_MN, D_PRES, D_SOUND, D_TEMP, D_UX, D_UY, D_UZ,
+    D_AOA, D_BETA, D_FX, D_FY, D_FZ, D_H, D_ML, D_MM, D_MN, D_PRES, D_SOUND, D_TEMP, D_UX, D_UY, D_UZ,
     write_common,
 )
-from rocketsim_cli.flight.kernel.geodesy import geodetic, gravitation, ned_axes
+from rocketsim_cli.flight.kernel.geodesy import gravitation, height_and_axes
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
@@ -93,8 +93,7 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
     segment_rows(seg_off, seg_n, seg_dt, prop_t, props, seg, t, prop)
     earth = int(p[PR_EARTH])
     rx, ry, rz = position(p, y)
-    lat, lon, h = geodetic(earth, p[PR_A_EARTH], p[PR_E2], rx, ry, rz)
-    nx, ny, nz, ex, ey, ez, dx, dy_, dz = ned_axes(earth, lat, lon)
+    h, nx, ny, nz, ex, ey, ez, dx, dy_, dz = height_and_axes(earth, p[PR_A_EARTH], p[PR_E2], rx, ry, rz)
     atmosphere_rows(atm_t, p[PR_H0], p[PR_DU], h - p[PR_GROUND_H], atm)
     rho = atm[A_RHO]
     om = p[PR_OMEGA]
@@ -104,100 +103,26 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
     ux = vx - we * ex - wn * nx
     uy = vy - we * ey - wn * ny
     uz = vz - we * ez - wn * nz
-    c11, c12, c13, c21, c22, c23, c31, c32, c33 = attitude_matrix(y)
-    # in body axes (C^T u)
-    ub = c11 * ux + c21 * uy + c31 * uz
-    vb = c12 * ux + c22 * uy + c32 * uz
-    wb = c13 * ux + c23 * uy + c33 * uz
-    vair = math.sqrt(ub * ub + vb * vb + wb * wb)
-    qbar = 0.5 * rho * vair * vair
-    alpha = math.atan2(wb, ub) if vair > 0.0 else 0.0
-    beta = math.asin(max(-1.0, min(1.0, vb / vair))) if vair > 0.0 else 0.0
-    alpha_t = math.atan2(math.sqrt(vb * vb + wb * wb), ub) if vair > 0.0 else 0.0
-    # body rates, and those relative to the air (the Earth's rate, C^T (0, 0, omega), taken off)
-    pr, qr, rr = y[JP], y[JQ], y[JR]
-    pe, qe, re_ = pr - c31 * om, qr - c32 * om, rr - c33 * om  # relative to the Earth (the attitude's rates)
-    pd, qd, rd = pr, qr, rr
-    if p[PR_DAMP_AIR] > 0.5:
-        pd, qd, rd = pe, qe, re_
     sref = prop[P_AREF]
     sound = atm[A_SOUND]
-    mach = vair / sound if sound > 0.0 else 0.0
-    re_unit = rho * vair / atm[A_MU] if atm[A_MU] > 0.0 else 0.0
-    ty = tz = 0.0  # the thrust across the axis (a misaligned motor)
-    if p[PR_AERO] == AERO_ROCKET:
-        cd = (drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
-              + k_ind[cfg] * alpha_t * alpha_t)  # eq. 4.55 as k alpha^2
-        drag = qbar * sref * cd
-        fx = -drag
-        kn = -qbar * sref * prop[P_CNA] / vair if vair > 0.0 else 0.0  # |(vb, wb)| / V = sin(alpha_t)
-        fy = kn * vb
-        fz = kn * wb
-        arm = prop[P_CP] - prop[P_CM]  # the CP behind the CM (eq. 3.38)
-        lever = prop[P_XNOZ] - prop[P_CM]
-        c_md = (0.5 * rho * vair * sref * prop[P_DAMP] + prop[P_MDOT] * lever * lever  # eq. 3.40, 3.43
-                + prop[P_IDOT])  # the inertia's rate, as in eq. 3.47
-        ml = qbar * prop[P_ROLL_F] - 0.5 * rho * vair * prop[P_ROLL_D] * pd
-        mm = arm * fz - c_md * qd
-        mn = -arm * fy - c_md * rd
-        # a misaligned or offset thrust line: its lateral part at the nozzle, lever behind the CM, and the
-        # axial thrust's moment about the offset (r x F with r = (-lever, o_y, o_z))
-        ty, tz = prop[P_TY], prop[P_TZ]
-        mm += lever * tz + prop[P_TOZ]
-        mn += -lever * ty - prop[P_TOY]
-    else:
-        ang0, dang = p[PR_ANG0], p[PR_DANG]
-        cd = coefficient(aero, C_CD, ang0, dang, alpha_t)
-        cl = coefficient(aero, C_CL, ang0, dang, alpha)
-        cy = coefficient(aero, C_CY, ang0, dang, beta)
-        cm = coefficient(aero, C_CM, ang0, dang, alpha)
-        cn = coefficient(aero, C_CN, ang0, dang, beta)
-        drag = qbar * sref * cd
-        lift = qbar * sref * cl
-        side = qbar * sref * cy
-        ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
-        # into body axes: the drag along the air speed (cos a cos b, sin b, sin a cos b), the lift normal to it in
-        # the plane of symmetry (sin a, 0, -cos a), the side force along body y (the DAVE-ML convention)
-        fx = -drag * ca * cb + lift * sa
-        fy = -drag * sb + side
-        fz = -drag * sa * cb - lift * ca
-        span, chord = p[PR_SPAN], p[PR_CHORD]
-        vd = max(vair, p[PR_VMIN_DAMP])
-        k2v = 0.5 / vd if vd > 0.0 else 0.0  # qbar carries V^2: the rate terms vanish with the air speed
-        ml = qbar * sref * span * p[PR_CLP] * pd * span * k2v
-        mm = qbar * sref * chord * (cm + p[PR_CMQ] * qd * chord * k2v)
-        mn = qbar * sref * span * (cn + p[PR_CNR] * rd * span * k2v)
-        # the moment reference point is dx_ref = x_cm - x_ref ahead of the CM on the body axis: r x F
-        dref = prop[P_CM] - prop[P_XREF]
-        mm -= dref * fz
-        mn += dref * fy
     thrust = prop[P_THRUST]
     mass = prop[P_MASS]
-    fxt = fx + thrust
-    # translation
     gx, gy, gz = gravitation(int(p[PR_GRAVITY]), earth, p[PR_MU], p[PR_A_EARTH], p[PR_J2], rx, ry, rz, h)
-    dy[JRX] = vx
-    dy[JRY] = vy
-    dy[JRZ] = vz
-    q0, q1, q2, q3 = y[JQ0], y[JQ1], y[JQ2], y[JQ3]
-    dy[JQ0] = 0.5 * (-q1 * pe - q2 * qe - q3 * re_)
-    dy[JQ1] = 0.5 * (q0 * pe + q2 * re_ - q3 * qe)
-    dy[JQ2] = 0.5 * (q0 * qe - q1 * re_ + q3 * pe)
-    dy[JQ3] = 0.5 * (q0 * re_ + q1 * qe - q2 * pe)
     # the frame's accelerations: centrifugal -Omega x (Omega x r) and Coriolis -2 Omega x v (Omega along Z)
     cfx, cfy = om * om * rx, om * om * ry
     cox, coy = 2.0 * om * vy, -2.0 * om * vx
-    if phase == PH_RAIL:
-        # along the rail, fixed to the Earth: the Coriolis acceleration is across it (the rail takes it)
-        lx, ly, lz = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
-        along = fxt / mass + (gx + cfx) * lx + (gy + cfy) * ly + gz * lz  # eq. 3.35 along the rail
-        ax = along * lx
-        ay = along * ly
-        az = along * lz
-        dy[JP] = dy[JQ] = dy[JR] = 0.0
-        fy = fz = 0.0
-        ml = mm = mn = 0.0
-    elif phase == PH_DESCENT:
+    dy[JRX] = vx
+    dy[JRY] = vy
+    dy[JRZ] = vz
+    for i in range(JQ0, NSTATE):
+        dy[i] = 0.0
+    vair = math.sqrt(ux * ux + uy * uy + uz * uz)
+    qbar = 0.5 * rho * vair * vair
+    mach = vair / sound if sound > 0.0 else 0.0
+    re_unit = rho * vair / atm[A_MU] if atm[A_MU] > 0.0 else 0.0
+    fx = fy = fz = ml = mm = mn = alpha = beta = alpha_t = 0.0
+    if phase == PH_DESCENT:
+        # under canopies a point mass with the attitude held (its derivatives stay 0)
         kd = 0.5 * rho * vair * cda / mass  # section 4.5.3: D = 1/2 rho |u| CdA u
         ax = gx - kd * ux + cfx + cox
         ay = gy - kd * uy + cfy + coy
@@ -205,42 +130,109 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
         drag = kd * mass * vair
         cd = cda / sref
         fxt = -drag
-        fx = fy = fz = 0.0
-        ml = mm = mn = 0.0
-        for i in range(JQ0, JR + 1):  # the attitude is held under canopies
-            dy[i] = 0.0
     else:
-        fyt, fzt = fy + ty, fz + tz
-        ax = gx + (c11 * fxt + c12 * fyt + c13 * fzt) / mass + cfx + cox
-        ay = gy + (c21 * fxt + c22 * fyt + c23 * fzt) / mass + cfy + coy
-        az = gz + (c31 * fxt + c32 * fyt + c33 * fzt) / mass
-        # rotation: Euler's equations in principal axes
-        ixx, iyy, izz = prop[P_IXX], prop[P_INERTIA], prop[P_IZZ]
-        dy[JP] = (ml - (izz - iyy) * qr * rr) / ixx
-        dy[JQ] = (mm - (ixx - izz) * rr * pr) / iyy
-        dy[JR] = (mn - (iyy - ixx) * pr * qr) / izz
+        c11, c12, c13, c21, c22, c23, c31, c32, c33 = attitude_matrix(y)
+        # in body axes (C^T u)
+        ub = c11 * ux + c21 * uy + c31 * uz
+        vb = c12 * ux + c22 * uy + c32 * uz
+        wb = c13 * ux + c23 * uy + c33 * uz
+        if vair > 0.0:
+            alpha = math.atan2(wb, ub)
+            beta = math.asin(max(-1.0, min(1.0, vb / vair)))
+            alpha_t = math.atan2(math.sqrt(vb * vb + wb * wb), ub)
+        # body rates, and those relative to the air (the Earth's rate, C^T (0, 0, omega), taken off)
+        pr, qr, rr = y[JP], y[JQ], y[JR]
+        pe, qe, re_ = pr - c31 * om, qr - c32 * om, rr - c33 * om  # relative to the Earth (the attitude's rates)
+        pd, qd, rd = pr, qr, rr
+        if p[PR_DAMP_AIR] > 0.5:
+            pd, qd, rd = pe, qe, re_
+        ty = tz = 0.0  # the thrust across the axis (a misaligned motor)
+        if p[PR_AERO] == AERO_ROCKET:
+            cd = (drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
+                  + k_ind[cfg] * alpha_t * alpha_t)  # eq. 4.55 as k alpha^2
+            drag = qbar * sref * cd
+            fx = -drag
+            kn = -qbar * sref * prop[P_CNA] / vair if vair > 0.0 else 0.0  # |(vb, wb)| / V = sin(alpha_t)
+            fy = kn * vb
+            fz = kn * wb
+            arm = prop[P_CP] - prop[P_CM]  # the CP behind the CM (eq. 3.38)
+            lever = prop[P_XNOZ] - prop[P_CM]
+            c_md = (0.5 * rho * vair * sref * prop[P_DAMP] + prop[P_MDOT] * lever * lever  # eq. 3.40, 3.43
+                    + prop[P_IDOT])  # the inertia's rate, as in eq. 3.47
+            ml = qbar * prop[P_ROLL_F] - 0.5 * rho * vair * prop[P_ROLL_D] * pd
+            mm = arm * fz - c_md * qd
+            mn = -arm * fy - c_md * rd
+            # a misaligned or offset thrust line: its lateral part at the nozzle, lever behind the CM, and the
+            # axial thrust's moment about the offset (r x F with r = (-lever, o_y, o_z))
+            ty, tz = prop[P_TY], prop[P_TZ]
+            mm += lever * tz + prop[P_TOZ]
+            mn += -lever * ty - prop[P_TOY]
+        else:
+            ang0, dang = p[PR_ANG0], p[PR_DANG]
+            cd = coefficient(aero, C_CD, ang0, dang, alpha_t)
+            cl = coefficient(aero, C_CL, ang0, dang, alpha)
+            cy = coefficient(aero, C_CY, ang0, dang, beta)
+            cm = coefficient(aero, C_CM, ang0, dang, alpha)
+            cn = coefficient(aero, C_CN, ang0, dang, beta)
+            drag = qbar * sref * cd
+            lift = qbar * sref * cl
+            side = qbar * sref * cy
+            ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
+            # into body axes: the drag along the air speed (cos a cos b, sin b, sin a cos b), the lift normal to it
+            # in the plane of symmetry (sin a, 0, -cos a), the side force along body y (the DAVE-ML convention)
+            fx = -drag * ca * cb + lift * sa
+            fy = -drag * sb + side
+            fz = -drag * sa * cb - lift * ca
+            span, chord = p[PR_SPAN], p[PR_CHORD]
+            vd = max(vair, p[PR_VMIN_DAMP])
+            k2v = 0.5 / vd if vd > 0.0 else 0.0  # qbar carries V^2: the rate terms vanish with the air speed
+            ml = qbar * sref * span * p[PR_CLP] * pd * span * k2v
+            mm = qbar * sref * chord * (cm + p[PR_CMQ] * qd * chord * k2v)
+            mn = qbar * sref * span * (cn + p[PR_CNR] * rd * span * k2v)
+            # the moment reference point is dx_ref = x_cm - x_ref ahead of the CM on the body axis: r x F
+            dref = prop[P_CM] - prop[P_XREF]
+            mm -= dref * fz
+            mn += dref * fy
+        fxt = fx + thrust
+        if phase == PH_RAIL:
+            # along the rail, fixed to the Earth: the Coriolis acceleration is across it (the rail takes it)
+            lx, ly, lz = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
+            along = fxt / mass + (gx + cfx) * lx + (gy + cfy) * ly + gz * lz  # eq. 3.35 along the rail
+            ax = along * lx
+            ay = along * ly
+            az = along * lz
+            fy = fz = ml = mm = mn = alpha = beta = alpha_t = 0.0  # the rail holds the axis
+        else:
+            q0, q1, q2, q3 = y[JQ0], y[JQ1], y[JQ2], y[JQ3]
+            dy[JQ0] = 0.5 * (-q1 * pe - q2 * qe - q3 * re_)
+            dy[JQ1] = 0.5 * (q0 * pe + q2 * re_ - q3 * qe)
+            dy[JQ2] = 0.5 * (q0 * qe - q1 * re_ + q3 * pe)
+            dy[JQ3] = 0.5 * (q0 * re_ + q1 * qe - q2 * pe)
+            fyt, fzt = fy + ty, fz + tz
+            ax = gx + (c11 * fxt + c12 * fyt + c13 * fzt) / mass + cfx + cox
+            ay = gy + (c21 * fxt + c22 * fyt + c23 * fzt) / mass + cfy + coy
+            az = gz + (c31 * fxt + c32 * fyt + c33 * fzt) / mass
+            # rotation: Euler's equations in principal axes
+            ixx, iyy, izz = prop[P_IXX], prop[P_INERTIA], prop[P_IZZ]
+            dy[JP] = (ml - (izz - iyy) * qr * rr) / ixx
+            dy[JQ] = (mm - (ixx - izz) * rr * pr) / iyy
+            dy[JR] = (mn - (iyy - ixx) * pr * qr) / izz
     dy[JVX] = ax
     dy[JVY] = ay
     dy[JVZ] = az
-    for i in range(JR + 1, NSTATE):
-        dy[i] = 0.0
-    held = phase == PH_DESCENT or phase == PH_RAIL  # the rail holds the axis; under canopies: a point mass
     # the acceleration relative to the Earth on the local east, north and up axes; along the body axis the specific
     # force (what an accelerometer on it reads)
     write_common(diag, mach, qbar, cd, thrust, drag, rho, we, wn, ax * ex + ay * ey + az * ez,
                  ax * nx + ay * ny + az * nz, -(ax * dx + ay * dy_ + az * dz), fxt / mass, mass, prop[P_CM],
-                 prop[P_XREF], vair, math.sqrt(gx * gx + gy * gy + gz * gz), re_unit, sref, prop[P_INERTIA],
-                 alpha_t if not held else 0.0)
+                 prop[P_XREF], vair, math.sqrt(gx * gx + gy * gy + gz * gz), re_unit, sref, prop[P_INERTIA], alpha_t)
     diag[D_FX] = fx
     diag[D_FY] = fy
     diag[D_FZ] = fz
     diag[D_ML] = ml
     diag[D_MM] = mm
     diag[D_MN] = mn
-    diag[D_AOA] = alpha if not held else 0.0
-    diag[D_BETA] = beta if not held else 0.0
-    diag[D_LAT] = lat
-    diag[D_LON] = lon
+    diag[D_AOA] = alpha
+    diag[D_BETA] = beta
     diag[D_H] = h
     diag[D_TEMP] = atm[A_T]
     diag[D_PRES] = atm[A_P]
@@ -261,10 +253,8 @@ def body_derivatives_once(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t,
 @njit
 def height_and_climb(p, t, y):
     """Geodetic height of the state and its rate (the velocity along the local up)."""
-    earth = int(p[PR_EARTH])
     rx, ry, rz = position(p, y)
-    lat, lon, h = geodetic(earth, p[PR_A_EARTH], p[PR_E2], rx, ry, rz)
-    nx, ny, nz, ex, ey, ez, dx, dy, dz = ned_axes(earth, lat, lon)
+    h, nx, ny, nz, ex, ey, ez, dx, dy, dz = height_and_axes(int(p[PR_EARTH]), p[PR_A_EARTH], p[PR_E2], rx, ry, rz)
     return h, -(y[JVX] * dx + y[JVY] * dy + y[JVZ] * dz)
 
 
