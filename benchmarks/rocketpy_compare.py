@@ -1,5 +1,5 @@
 """Calisto, RocketPy's getting-started rocket, flown by RocketPy 1.13 and by rocketsim (6dof) with the same inputs,
-in still air and in a constant wind, in the same run.
+in still air, in a constant wind, and in that wind with a propellant too light to move the CM, in the same run.
 
 RocketPy is a peer to compare with, never a dependency: this script installs it into its own virtual environment
 (.venv-rocketpy, from PyPI) the first time, and runs it there in a child process. The inputs are those of RocketPy's
@@ -24,20 +24,23 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 VENV = ROOT / ".venv-rocketpy"
 DATA = ROOT / "configs" / "examples" / "data"
-WINDS = {"still air": 0.0, "wind 5 m/s from the west": 5.0}
+# (wind from the west [m/s], grain density [kg/m^3]); the last case's propellant weighs 0.3 g: the CM stays at the dry
+# CM, where RocketPy 1.13 takes its aerodynamic moments (see RESULTS.md: its lever arm with a propellant CM offset)
+CASES = {"still air": (0.0, 1815.0), "wind 5 m/s from the west": (5.0, 1815.0),
+         "wind 5 m/s, propellant 1e-4 as dense": (5.0, 0.1815)}
 
 ROCKETPY_SCRIPT = textwrap.dedent("""
     import json, sys, warnings
     warnings.filterwarnings("ignore")
     from rocketpy import Environment, Flight, Rocket, SolidMotor
 
-    data, wind_east = sys.argv[1], float(sys.argv[2])
+    data, wind_east, density = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
     env = Environment(latitude=32.990254, longitude=-106.974998, elevation=1400)
     env.set_atmospheric_model(type="custom_atmosphere", pressure=None, temperature=None,
                               wind_u=[(0, wind_east), (30000, wind_east)], wind_v=[(0, 0.0), (30000, 0.0)])
     motor = SolidMotor(
         thrust_source=data + "/Cesaroni_M1670_rocketpy.eng", dry_mass=1.815, dry_inertia=(0.125, 0.125, 0.002),
-        nozzle_radius=33 / 1000, grain_number=5, grain_density=1815, grain_outer_radius=33 / 1000,
+        nozzle_radius=33 / 1000, grain_number=5, grain_density=density, grain_outer_radius=33 / 1000,
         grain_initial_inner_radius=15 / 1000, grain_initial_height=120 / 1000, grain_separation=5 / 1000,
         grains_center_of_mass_position=0.397, center_of_dry_mass_position=0.317, nozzle_position=0,
         burn_time=3.9, throat_radius=11 / 1000, coordinate_system_orientation="nozzle_to_combustion_chamber")
@@ -70,29 +73,30 @@ def rocketpy_python() -> Path:
     return py
 
 
-def rocketpy_flight(wind_east: float) -> dict:
-    out = subprocess.run([str(rocketpy_python()), "-c", ROCKETPY_SCRIPT, str(DATA), str(wind_east)], check=True,
-                         capture_output=True, text=True)
+def rocketpy_flight(wind_east: float, density: float) -> dict:
+    out = subprocess.run([str(rocketpy_python()), "-c", ROCKETPY_SCRIPT, str(DATA), str(wind_east), str(density)],
+                         check=True, capture_output=True, text=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-def rocketsim_flight(wind_east: float, attitude: str) -> dict:
+def rocketsim_flight(wind_east: float, density: float, attitude: str) -> dict:
     from rocketsim_cli.api import load
 
     case = load(ROOT / "configs" / "examples" / "calisto-curve.yaml",
                 {"simulation.attitude": attitude, "rocket.stages[0].fins.cant": "0.5 deg",
                  "environment.wind.speed": f"{wind_east} m/s", "environment.wind.from_direction": "270 deg",
                  # RocketPy flies the last parachute opened alone: its main replaces the drogue
-                 "rocket.recovery[1].replaces": "drogue"})
+                 "rocket.recovery[1].replaces": "drogue",
+                 "rocket.stages[0].motor.grains.density": f"{density} kg/m^3"})
     return case.fly().summary
 
 
 def main():
     rows = []
-    for label, w in WINDS.items():
-        peer = rocketpy_flight(w)
+    for label, (w, density) in CASES.items():
+        peer = rocketpy_flight(w, density)
         for attitude in ("6dof", "pitch"):
-            ours = rocketsim_flight(w, attitude)
+            ours = rocketsim_flight(w, density, attitude)
             rows.append((label, attitude, peer, ours))
     print("| case | rocketsim | " + " | ".join(KEYS) + " |")
     print("|---|---|" + "---|" * len(KEYS))

@@ -7,6 +7,7 @@ name: thesis high-power rocket
 rocket:
   name: HPR M1550
   drag: {model: thesis}        # section 4.5 as printed (the default build-up is for real rockets)
+  fin_lift: barrowman        # eq. 4.48 at every Mach number (the default is compressible)
   stages:
     - nose:
         shape: ogive

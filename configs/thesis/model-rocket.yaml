@@ -5,6 +5,7 @@ name: thesis model rocket, vertical
 rocket:
   name: two-stage model rocket (D12-0 + C6-0)
   drag: {model: thesis}        # section 4.5 as printed (the default build-up is for real rockets)
+  fin_lift: barrowman        # eq. 4.48 at every Mach number (the default is compressible)
   stages:
     # First stage (fires first): Table 6.1 column 1, fins Table 6.2 column 1.
     - name: booster

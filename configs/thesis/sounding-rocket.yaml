@@ -6,6 +6,7 @@ name: thesis sounding rocket (Nike-Orion), vertical
 rocket:
   name: Nike-Orion
   drag: {model: thesis}        # section 4.5 as printed (the default build-up is for real rockets)
+  fin_lift: barrowman        # eq. 4.48 at every Mach number (the default is compressible)
   stages:
     - name: Nike
       connector:                     # 30 cm, shaped to fit both stages (section 6.1.2)

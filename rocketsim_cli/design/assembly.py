@@ -56,6 +56,7 @@ class Piece:
     roll_forcing: float = 0.0
     roll_damping: float = 0.0
     guide: bool = False  # a launch lug or rail buttons: what holds the rocket on the rail
+    cna_mach: np.ndarray | None = None  # fins: cna_area at the drag tables' Mach numbers (compressible lift)
 
 
 @dataclass
@@ -146,6 +147,9 @@ class Configuration:
     drag_model: dragmod.DragModel
     cd_table: np.ndarray | None = None
     induced_factor: float = 0.0
+    # at the drag tables' Mach numbers (dragmod.MACH_GRID): sum CNa_i, sum CNa_i x_cp,i, sum CNa_i x_cp,i^2 on the
+    # reference area (eq. 4.40: the CP is the second over the first; eq. 3.40's damping expands into all three)
+    lift_table: np.ndarray | None = None
 
 
 @dataclass
@@ -302,6 +306,7 @@ def fin_piece(fins, body, x_body_top: float, stage: int, name: str, ref_diameter
     one_fin = cna_area / (kf * g.count / 2)  # sum of sin^2 over N >= 3 fins is N/2 (eq. 4.48 without eq. 4.49)
     return Piece(name, stage, "structure", mass, x_le + xbar, inertia,
                  cna_area=cna_area, cp=x_le + finmod.barrowman_cp(g), drag=[comp],
+                 cna_mach=cna_area * finmod.compressibility_factor(g, dragmod.MACH_GRID),
                  diameter=0.0, x_top=x_le, x_bottom=x_le + fins.root_chord,
                  axial_inertia=2 * i_radial,  # int (r + y)^2 dm over the set (the transverse part is half)
                  roll_forcing=finmod.roll_forcing(g, r_body, one_fin, getattr(fins, "cant", 0.0)),
@@ -379,7 +384,8 @@ def assemble(rocket, resolve_motor, drag_options: dict | None = None) -> Assembl
     if motor_ejection is not None:
         events.append(Event(motor_ejection, "motor ejection charge", "ejection"))
     events.sort(key=lambda e: (e.time_s, e.kind != "burnout"))
-    configurations, segments = _configurations_and_segments(pieces, motors, events, drag_options)
+    configurations, segments = _configurations_and_segments(pieces, motors, events, drag_options,
+                                                            rocket.fin_lift == "compressible")
     _check_proportions_and_stability(rocket, length, configurations, segments, warnings)
     guides = [p.x_bottom for p in pieces if p.guide]
     return Assembly(configurations, segments, events, names, float(segments[0].mass[0]), motor_ejection,
@@ -604,7 +610,7 @@ def _boosters(b, stages, body_tops, ref_diameter_nose, resolve_motor):
     return piece, motors, events
 
 
-def _configurations_and_segments(pieces, motors, events, drag_options):
+def _configurations_and_segments(pieces, motors, events, drag_options, compressible=False):
     """One configuration per set of parts flying (from lift-off and each drop) and the segments between
     consecutive event times, each with its configuration."""
     def present(t):
@@ -627,7 +633,7 @@ def _configurations_and_segments(pieces, motors, events, drag_options):
         start = "lift-off" if i == 0 else ", ".join(e.name for e in events if e.kind.startswith("drop")
                                                     and abs(e.time_s - t) < 1e-12)
         config_at[t] = len(configurations)
-        configurations.append(_configuration(ps, ms, start, drag_options))
+        configurations.append(_configuration(ps, ms, start, drag_options, compressible))
 
     # segments between consecutive event times
     times = sorted({0.0} | {e.time_s for e in events})
@@ -660,9 +666,13 @@ def _check_proportions_and_stability(rocket, length, configurations, segments, w
             f"weight, or set rocket.allow_unstable: true").at("rocket")
 
 
-def _configuration(ps, ms, start, drag_options=None) -> Configuration:
+def _configuration(ps, ms, start, drag_options=None, compressible=False) -> Configuration:
     diam = max(p.diameter for p in ps if p.group != "booster")
     aref = math.pi * diam**2 / 4
+    lift = np.zeros((len(dragmod.MACH_GRID), 3))
+    for p in ps:
+        c = p.cna_mach if (compressible and p.cna_mach is not None) else p.cna_area
+        lift += np.stack(np.broadcast_arrays(c, c * p.cp, c * p.cp**2), -1) / aref
     cna_area = sum(p.cna_area for p in ps)
     cp = sum(p.cna_area * p.cp for p in ps) / cna_area if cna_area != 0 else 0.0  # eq. 4.40, 4.41
     length = max(p.x_bottom for p in ps if p.group != "booster")
@@ -684,7 +694,7 @@ def _configuration(ps, ms, start, drag_options=None) -> Configuration:
         fin_sets=fin_sets, **(drag_options or {}))
     return Configuration(name=start, start_event=start, pieces=ps, motors=ms,
                          reference_area=aref, reference_diameter=diam, length=length, cna=cna_area / aref, cp=cp,
-                         drag_model=model, induced_factor=dragmod.induced_drag_factor(model))
+                         drag_model=model, induced_factor=dragmod.induced_drag_factor(model), lift_table=lift)
 
 
 def _segment(t0, t1, ci, conf: Configuration, ps, ms) -> Segment:

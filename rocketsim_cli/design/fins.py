@@ -76,6 +76,23 @@ def barrowman_cna(g: FinGeometry, body_radius: float, d_ref: float) -> float:
             / (1 + math.sqrt(1 + (2 * g.mid_chord_length / (g.root_chord + g.tip_chord)) ** 2)))
 
 
+def compressibility_factor(g: FinGeometry, mach):
+    """The fin set's CNa at the Mach numbers ``mach`` over its incompressible value (eq. 4.48).
+
+    Subsonic: Diederich's planform formula, which is eq. 4.48 with the mid-chord term 2 l_c / (c_r + c_t) times
+    beta = sqrt(1 - M^2) (OpenRocket and RocketPy use it; at M = 0 it is eq. 4.48). From M = 1 the sonic value
+    holds until Ackeret's supersonic lift slope of a thin plate, 4 / sqrt(M^2 - 1) on the fin's planform, falls
+    below it (eq. 4.48 per fin on the planform is 2 pi s^2 / (A_f (1 + sqrt(1 + x^2))))."""
+    import numpy as np
+
+    m = np.asarray(mach, float)
+    x2 = (2 * g.mid_chord_length / (g.root_chord + g.tip_chord)) ** 2
+    denominator = 1 + math.sqrt(1 + x2)
+    sub = denominator / (1 + np.sqrt(1 + np.clip(1 - m * m, 0.0, None) * x2))
+    ackeret = 4 * g.area * denominator / (2 * math.pi * g.span**2 * np.sqrt(np.clip(m * m - 1, 1e-12, None)))
+    return np.where(m <= 1.0, sub, np.minimum(sub, ackeret))
+
+
 def barrowman_cp(g: FinGeometry) -> float:
     """eq. 4.51: from the root leading edge."""
     cr, ct, s = g.root_chord, g.tip_chord, g.sweep

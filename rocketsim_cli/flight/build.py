@@ -228,7 +228,13 @@ def build_flight_model(cfg, library=None) -> FlightModel:
         rows_t.append(s.time_s)
         off += n
     cd = np.stack(asm.drag_tables or [c.cd_table for c in asm.configurations])
-    k_ind = np.array(asm.drag_induced or [c.induced_factor for c in asm.configurations])
+    # per drag table: its configuration's normal force over Mach, and the induced-drag factor
+    conf_of = {c: s.configuration for s, c in zip(asm.segments, seg_cfg)}
+    induced = asm.drag_induced or [c.induced_factor for c in asm.configurations]
+    lift = np.zeros((len(cd), len(dragmod.MACH_GRID), L.NLIFT))
+    for i in range(len(cd)):
+        lift[i, :, L.LF_KIND] = induced[i]
+        lift[i, :, L.LF_CNA:] = asm.configurations[conf_of.get(i, i)].lift_table
 
     atm = np.empty((len(env.height_m), L.NATM))
     atm[:, L.A_T] = env.temperature_k
@@ -276,7 +282,7 @@ def build_flight_model(cfg, library=None) -> FlightModel:
     km = L.KernelModel(
         params=p, seg_t0=np.array(seg_t0), seg_t1=np.array(seg_t1), seg_off=np.array(seg_off, np.int64),
         seg_n=np.array(seg_n, np.int64), seg_cfg=np.array(seg_cfg, np.int64), seg_dt=np.array(seg_dt), prop_t=np.concatenate(rows_t),
-        props=np.ascontiguousarray(np.concatenate(rows)), cd=np.ascontiguousarray(cd), k_ind=k_ind,
+        props=np.ascontiguousarray(np.concatenate(rows)), cd=np.ascontiguousarray(cd), lift=lift,
         atm=np.ascontiguousarray(atm), dev_trigger=trig, dev_value=value, dev_delay=delay, dev_cda=cda,
         dev_replaces=_replacements(cfg.rocket.recovery),
         gust_t=gt, gust_e=ge, gust_n=gn, aero=np.zeros((1, L.NAERO)))

@@ -153,7 +153,7 @@ def earth_params(p: np.ndarray, cfg) -> str:
 
 
 def build_body_model(cfg):
-    from rocketsim_cli.flight.build import FlightModel
+    from rocketsim_cli.flight.build import FlightModel, gust_arrays
 
     body, sim, site = cfg.body, cfg.simulation, cfg.site
     env = build_environment(cfg)
@@ -183,18 +183,19 @@ def build_body_model(cfg):
         p[L.PR_CLP], p[L.PR_CMQ], p[L.PR_CNR] = ae.clp, ae.cmq, ae.cnr
         p[L.PR_VMIN_DAMP] = ae.min_damping_speed
     p[L.PR_ANG0], p[L.PR_DANG] = ang0, dang
+    gt, ge, gn = gust_arrays(cfg, env)
     km = L.KernelModel(
         params=p, seg_t0=np.array([s[0] for s in segs]), seg_t1=np.array([min(s[1], 1e300) for s in segs]),
         seg_off=np.cumsum([0] + [len(r) for r in rows[:-1]]).astype(np.int64),
         seg_n=np.array([len(r) for r in rows], np.int64), seg_cfg=np.zeros(len(segs), np.int64),
         seg_dt=np.array(seg_dt), prop_t=prop_t, props=np.ascontiguousarray(np.concatenate(rows)),
-        cd=np.zeros((1, 2, 2)), k_ind=np.zeros(1), atm=np.ascontiguousarray(atm),
+        cd=np.zeros((1, 2, 2)), lift=np.zeros((1, 2, L.NLIFT)), atm=np.ascontiguousarray(atm),
         dev_trigger=np.zeros(0, np.int64), dev_value=np.zeros(0), dev_delay=np.zeros(0), dev_cda=np.zeros(0),
-        dev_replaces=np.zeros(0, np.int64), gust_t=np.zeros(0), gust_e=np.zeros(0), gust_n=np.zeros(0),
+        dev_replaces=np.zeros(0, np.int64), gust_t=gt, gust_e=ge, gust_n=gn,
         aero=np.ascontiguousarray(aero))
     timeline = BodyTimeline(events=events, last_burnout_s=last_burnout)
     return FlightModel(kernel=km, y0=y0, liftoff_s=0.0, assembly=timeline, environment=env, device_names=[],
-                       gust_count=0, name=cfg.name or body.name,
+                       gust_count=len(gt), name=cfg.name or body.name,
                        site={"latitude_deg": site.latitude, "longitude_deg": site.longitude,
                              "altitude_m": site.altitude, "earth": earth},
                        output_rate_hz=sim.output_rate, max_time_s=sim.max_time)

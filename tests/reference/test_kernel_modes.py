@@ -37,7 +37,7 @@ def test_numba_disabled_kernel_gives_the_same_flight():
         assert out["1"][k] == pytest.approx(out["0"][k], rel=1e-9)
 
 
-@pytest.mark.parametrize("attitude", ["thesis", "pitch"])
+@pytest.mark.parametrize("attitude", ["thesis", "pitch", "6dof"])
 def test_a_gust_restarts_the_angle_of_attack_oscillation_fig_5_14(attitude):
     cfg, _ = load_config(CONFIGS / "thesis" / "model-rocket.yaml",
                          ['environment.gusts=[{"time": 2.0, "speed": 25}]', "simulation.output_rate=200",

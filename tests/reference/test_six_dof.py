@@ -61,6 +61,29 @@ def test_canted_fins_spin_the_rocket_up_to_the_equilibrium_roll_rate():
     assert seg.roll_damping == pytest.approx(damping, rel=1e-3)
 
 
+def test_a_gust_turns_the_rigid_body_as_it_turns_the_pitch_model():
+    """A 25 m/s gust at 2 s (thesis Fig. 5.14): the body noses into the gusted air speed, so the angle of attack
+    right after it is eq. 2.2's angle between the air speeds with and without the gust, the pitch model's start
+    (found 16.171 deg against 16.151: the rigid body's wind is taken at the CM, the pitch model's at the nose), and
+    the oscillation that follows has the pitch model's period (peaks found at the same instants to 10 ms) and
+    nearly its damping (the first three peaks 2.6-6.2 % higher: the rigid body's damping moment)."""
+    from scipy.signal import find_peaks
+
+    gust = ['environment.gusts=[{"time": 2.0, "speed": 25}]', "simulation.output_rate=200"]
+    peaks = {}
+    for attitude in ("pitch", "6dof"):
+        r = fly("thesis/model-rocket.yaml", gust + [f"simulation.attitude={attitude}"])[1]
+        t, a = r.series["time"], np.abs(r.series["angle_of_attack"])
+        m = (t >= 2.0) & (t < 2.6)
+        i = find_peaks(a[m])[0][:3]
+        peaks[attitude] = (a[np.searchsorted(t, 2.0 - 1e-9)], t[m][i], a[m][i])
+        assert "gust 1" in [e.name for e in r.events]
+    (a0, tp, ap), (b0, tq, bq) = peaks["pitch"], peaks["6dof"]
+    assert b0 == pytest.approx(a0, abs=0.05) and b0 > 15.0
+    assert np.abs(tq - tp).max() <= 0.011
+    assert np.all(np.abs(bq / ap - 1.0) < 0.08)
+
+
 def test_a_rail_elevation_sample_flies_the_same_fast_and_rebuilt():
     """dispersion/apply.py's fast path for a rail sample takes the rail and the start state from the same place as
     a full build (flight/build.launch_state), in 6dof as in the pitch model."""

@@ -509,6 +509,10 @@ class Rocket(Model):
     recovery: list[RecoveryDevice] = Field(default_factory=list, description="recovery devices of the last "
                                                                                    "stage, in any order")
     drag: Drag = Field(default_factory=Drag, description="drag model: build-up, constant or table")
+    fin_lift: Literal["compressible", "barrowman"] = Field(
+        "compressible", description="the fins' normal-force slope: compressible (Diederich subsonic, Ackeret "
+                                    "supersonic: CNa and CP change with Mach, as in OpenRocket and RocketPy) or "
+                                    "barrowman (eq. 4.48 at every Mach number, the thesis's)")
     allow_unstable: bool = Field(False, description="fly even if the CP is ahead of the CM at lift-off")
 
     @model_validator(mode="after")

@@ -45,10 +45,6 @@ class Config(Model):
             raise ValueError("a start: state with a body (it has no rail to start from), found none")
         if self.start is not None and self.rocket is not None:
             raise ValueError("start: with a body only, found it with a rocket (a rocket starts on its rail)")
-        if self.simulation.attitude == "6dof" and self.environment.gusts:
-            raise ValueError(f"no discrete environment.gusts with attitude: 6dof (they restart the angle-of-attack "
-                             f"oscillation of the other models; environment.turbulence gives 6dof its gusts), found "
-                             f"{len(self.environment.gusts)}")
         if self.body is not None and (self.dispersion is not None or self.optimize is not None):
             raise ValueError("no dispersion: or optimize: section with a body (they vary rockets), found one")
         return self

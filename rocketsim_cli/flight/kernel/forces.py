@@ -11,9 +11,10 @@ import math
 
 from rocketsim_cli.constants import G0_MPS2
 from rocketsim_cli.flight.kernel.diagnostics import write_common
-from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, segment_rows
+from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, lift_rows, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
+    LF_KIND,
     A_MU, A_RHO, A_SOUND, A_WE, A_WN, ATT_PITCH, ATT_THESIS, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY,
     IZ, P_AREF, P_CM, P_CNA, P_CP,
     P_DAMP, P_IDOT, P_INERTIA, P_MASS, P_MDOT, P_THRUST, P_XNOZ, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATTITUDE, PR_DMACH, PR_DRE,
@@ -41,7 +42,7 @@ def axis_angle(y, ux, uy, uz, vair):
 
 
 @njit_inline
-def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind,
+def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t,
                 t, y, phase, seg, cfg, cda, dy, diag, prop, atm):
     """dy/dt of the state y in ``phase``; diagnostics into ``diag``. ``prop`` and ``atm`` are work arrays.
 
@@ -87,6 +88,7 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind,
         speed_for_cd = math.sqrt(vx * vx + vy * vy + vz * vz)
     mach = speed_for_cd / sound if sound > 0 else 0.0
     re_unit = rho * speed_for_cd / atm[A_MU] if atm[A_MU] > 0 else 0.0
+    lift_rows(lift_t, p[PR_MACH0], p[PR_DMACH], cfg, mach, prop)  # CNa, CP and damping at this Mach number
     model = int(p[PR_ATTITUDE] + 0.5) if phase == PH_FREE else 0
     alpha, cos_a = 0.0, 1.0
     bx = by = bz = nx = ny = nz = 0.0
@@ -96,7 +98,7 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind,
         alpha = y[IA]
         cos_a = math.cos(alpha)
     cd = (drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
-          + k_ind[cfg] * alpha * alpha)  # eq. 4.55 as k alpha^2
+          + lift_t[cfg, 0, LF_KIND] * alpha * alpha)  # eq. 4.55 as k alpha^2
     q = 0.5 * rho * vair * vair
     dy[IX] = vx
     dy[IY] = vy
@@ -168,11 +170,11 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind,
 
 
 @njit
-def derivatives_once(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind, t, y, phase, seg, cfg, cda, dy,
+def derivatives_once(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, t, y, phase, seg, cfg, cda, dy,
                      diag, prop, atm):
     """`derivatives` as a function of its own, for the call sites off the integrator's hot path (after an
     event, the descent's Rosenbrock step): numba inlines the right-hand side only where a call per stage or
     per output sample matters, so it compiles the body three times rather than at every call site (first
     compile 34 -> 18 s of CPU)."""
-    derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind, t, y, phase, seg, cfg, cda, dy, diag,
+    derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, t, y, phase, seg, cfg, cda, dy, diag,
                 prop, atm)

@@ -147,7 +147,7 @@ def _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, kind, info, y):
 def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
     """Fly from the lift-off state y0 at params[PR_T0]. Returns (status, n_out, n_ev)."""
     p = m.params
-    SO, SN, SD, PT, PR, AT, CD, KI = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.k_ind
+    SO, SN, SD, PT, PR, AT, CD, KI = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift
     DT, DV = m.dev_trigger, m.dev_value
     DD, DC, DR = m.dev_delay, m.dev_cda, m.dev_replaces
     ST0, ST1, SC = m.seg_t0, m.seg_t1, m.seg_cfg
@@ -400,7 +400,7 @@ def evaluate_outputs(m, out_t, out_y, out_phase, out_seg, out_cda, n, diag_out):
     prop = np.empty(NPROP)
     atm = np.empty(NATM)
     p = m.params
-    SO, SN, SD, PT, PR, AT, CD, KI = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.k_ind
+    SO, SN, SD, PT, PR, AT, CD, KI = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift
     SC = m.seg_cfg
     for i in range(n):
         seg = out_seg[i]

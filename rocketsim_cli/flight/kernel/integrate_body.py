@@ -1,7 +1,7 @@
 """The 6-DOF phase loop: Dormand-Prince 5(4) steps of rigid_body.body_derivatives with the same step control,
 dense output and event location as the 3-DOF loop (integrate.py), and the same recovery devices (devices.py).
 
-Time events (segment boundaries: ignitions, burnouts, drops; scheduled deployments; the time limit) are hit
+Time events (segment boundaries: ignitions, burnouts, drops; scheduled deployments; gusts; the time limit) are hit
 exactly by clipping the step; state events (rail exit: the travel along the rail through its length; a stall on
 the rail; apogee: the climb rate through zero; deployment altitudes and dynamic pressures; landing: the CM's
 geodetic height through the ground's) are located by the Illinois method on the dense output. The quaternion is
@@ -23,13 +23,15 @@ from rocketsim_cli.flight.kernel.stepping import (
     output_theta, rejected_step,
 )
 from rocketsim_cli.flight.kernel.layout import (
-    AERO_ROCKET, EV_APOGEE, EV_DEPLOY, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, JP, JQ, JQ0, JQ1,
+    AERO_ROCKET, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, JP, JQ, JQ0, JQ1,
     JQ2, JQ3, JR, MAX_STEPS, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_AERO, PR_ATOL, PR_GROUND_H, PR_HFIX,
     PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME, ST_NOT_FINITE,
     ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_DYNQ,
 )
 from rocketsim_cli.flight.kernel.diagnostics import D_MASS, D_Q, D_RHO, D_UX, D_UY, D_UZ, NDIAG6
-from rocketsim_cli.flight.kernel.rigid_body import body_derivatives, body_derivatives_once, height_and_climb, rail_travel
+from rocketsim_cli.flight.kernel.rigid_body import (
+    body_derivatives, body_derivatives_once, height_and_climb, nose_into_gust, rail_travel,
+)
 
 NMOVE = JR + 1  # the 13 components that move
 SE_RAIL_EXIT, SE_RAIL_STALL, SE_APOGEE, SE_LANDING = 0, 1, 2, 3
@@ -113,9 +115,10 @@ def _normalise(y):
 def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
     """Fly the 6-DOF state y0 from params[PR_T0]. Returns (status, n_out, n_ev), as integrate.integrate."""
     p = m.params
-    SO, SN, SD, PT, PR, AT, CD, KI, AE = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.k_ind, m.aero
+    SO, SN, SD, PT, PR, AT, CD, KI, AE = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.aero
     DT, DV, DD, DC, DR = m.dev_trigger, m.dev_value, m.dev_delay, m.dev_cda, m.dev_replaces
     ST1, SC = m.seg_t1, m.seg_cfg
+    GT, GE, GN = m.gust_t, m.gust_e, m.gust_n
     t = p[PR_T0]
     tmax = p[PR_TMAX]
     rtol, atol = p[PR_RTOL], p[PR_ATOL]
@@ -142,6 +145,9 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
     while seg < nseg - 1 and ST1[seg] <= t:
         seg += 1
     cfg = SC[seg]
+    gi = 0  # the next gust
+    while gi < GT.shape[0] and GT[gi] < t:
+        gi += 1
     phase = PH_RAIL if p[PR_RAIL_LEN] > 0.0 else PH_FREE
     cda = 0.0
     apogee_found = False
@@ -169,6 +175,8 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
             n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_MAXTIME), np.int64(0), y)
             break
         t_evt = next_time_event(tmax, ST1[seg], dev_done, dev_sched)
+        if gi < GT.shape[0] and GT[gi] < t_evt:
+            t_evt = GT[gi]
         hstep, hit_time_event = clip_step(t, h, hfix, hmax, t_evt)
         order = 5.0
         if hstep > 0.0 and phase == PH_DESCENT and hfix <= 0.0 and STIFF_DESCENT:
@@ -263,6 +271,12 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
             cfg = SC[seg]
             restart = True
             n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_SEGMENT), seg, y)
+        while hit_time_event and best < 0 and gi < GT.shape[0] and GT[gi] <= t + 1e-12:
+            if phase == PH_FREE:  # on the rail and under canopies a gust does not turn the rocket
+                nose_into_gust(p, y, GE[gi], GN[gi], AT, atm)
+            n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_GUST), gi, y)
+            gi += 1
+            restart = True
         if not stop:
             for d in range(ndev):
                 if not dev_done[d] and dev_sched[d] <= t + 1e-12:
@@ -300,7 +314,7 @@ def evaluate_body_outputs(m, out_t, out_y, out_phase, out_seg, out_cda, n, diag_
     for i in range(n):
         seg = out_seg[i]
         # not inlined: one call per output sample, and one compiled body fewer (the first compile)
-        body_derivatives_once(p, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.k_ind, m.aero,
+        body_derivatives_once(p, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.aero,
                               out_t[i], out_y[i], out_phase[i], seg, m.seg_cfg[seg], out_cda[i], dy, diag, prop, atm)
         for j in range(NDIAG6):
             diag_out[i, j] = diag[j]

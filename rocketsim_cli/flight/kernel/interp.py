@@ -3,8 +3,8 @@ left them)."""
 
 import math
 
-from rocketsim_cli.flight.kernel.jit import njit
-from rocketsim_cli.flight.kernel.layout import NATM, NPROP
+from rocketsim_cli.flight.kernel.jit import njit, njit_inline
+from rocketsim_cli.flight.kernel.layout import LF_CNA, LF_CNA_X, LF_CNA_X2, NATM, NPROP, P_CM, P_CNA, P_CP, P_DAMP
 
 
 @njit
@@ -64,3 +64,25 @@ def drag_table(table, mach0, dmach, re0, dre, cfg, mach, re_unit):
     c01 = table[cfg, i, j + 1]
     c11 = table[cfg, i + 1, j + 1]
     return (c00 * (1 - fx) * (1 - fy) + c10 * fx * (1 - fy) + c01 * (1 - fx) * fy + c11 * fx * fy)
+
+
+@njit_inline
+def lift_rows(lift_t, mach0, dmach, cfg, mach, prop):
+    """The normal force of configuration cfg at Mach ``mach`` into prop: CNa, the CP (eq. 4.40: the moments'
+    sum over the forces') and eq. 3.40's damping sum CNa_i (x_cp,i - x_cm)^2 about the current CM, expanded into
+    the three sums. A body's table (zeros, no Mach grid) leaves prop as it is."""
+    if dmach <= 0.0:
+        return
+    n = lift_t.shape[1]
+    x = min(max((mach - mach0) / dmach, 0.0), n - 1.000001)
+    i = int(x)
+    w = x - i
+    s0 = lift_t[cfg, i, LF_CNA] + w * (lift_t[cfg, i + 1, LF_CNA] - lift_t[cfg, i, LF_CNA])
+    if s0 == 0.0:
+        return
+    s1 = lift_t[cfg, i, LF_CNA_X] + w * (lift_t[cfg, i + 1, LF_CNA_X] - lift_t[cfg, i, LF_CNA_X])
+    s2 = lift_t[cfg, i, LF_CNA_X2] + w * (lift_t[cfg, i + 1, LF_CNA_X2] - lift_t[cfg, i, LF_CNA_X2])
+    xcm = prop[P_CM]
+    prop[P_CNA] = s0
+    prop[P_CP] = s1 / s0
+    prop[P_DAMP] = s2 - 2.0 * xcm * s1 + xcm * xcm * s0

@@ -39,6 +39,11 @@ NAERO = 5
  P_ROLL_F, P_ROLL_D, P_TY, P_TZ, P_TOY, P_TOZ) = range(20)
 NPROP = 20
 
+# per configuration and Mach number (the drag tables' grid): the induced-drag factor k of eq. 4.55, and the sums
+# over the parts of CNa_i, CNa_i x_cp,i and CNa_i x_cp,i^2 on the reference area (design/assembly.Configuration)
+LF_KIND, LF_CNA, LF_CNA_X, LF_CNA_X2 = range(4)
+NLIFT = 4
+
 # atmosphere columns against u = ln(1 + h/H0)
 A_T, A_P, A_RHO, A_SOUND, A_MU, A_WE, A_WN = range(7)
 NATM = 7
@@ -91,7 +96,7 @@ class KernelModel(NamedTuple):
     prop_t: np.ndarray  # (nrows,) time of each row
     props: np.ndarray  # (nrows, NPROP)
     cd: np.ndarray  # (ncfg, nmach, nre)
-    k_ind: np.ndarray  # (ncfg,) induced-drag factor
+    lift: np.ndarray  # (ncfg, nmach, NLIFT) induced-drag factor and normal-force sums per configuration (LF_*)
     atm: np.ndarray  # (natm_rows, NATM)
     dev_trigger: np.ndarray  # int64 (ndev,)
     dev_value: np.ndarray

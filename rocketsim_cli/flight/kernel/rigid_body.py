@@ -41,9 +41,10 @@ from rocketsim_cli.flight.kernel.diagnostics import (
     write_common,
 )
 from rocketsim_cli.flight.kernel.geodesy import gravitation, height_and_axes
-from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, segment_rows
+from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, lift_rows, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
+    LF_KIND,
     AERO_ROCKET, A_MU, A_P, A_RHO, A_SOUND, A_T, A_WE, A_WN, C_CD, C_CL, C_CM, C_CN, C_CY, JP, JQ, JQ0, JQ1, JQ2, JQ3,
     JR, JRX, JRY, JRZ, JVX, JVY, JVZ, NSTATE, PH_DESCENT, PH_RAIL, PR_AERO, PR_ANG0, PR_A_EARTH, PR_CHORD, PR_CLP,
     PR_CMQ, PR_CNR, PR_DAMP_AIR, PR_DANG, PR_DMACH, PR_DRE, PR_DU, PR_E2, PR_EARTH, PR_EL_X, PR_EL_Y, PR_EL_Z,
@@ -86,10 +87,10 @@ def position(p, y):
 
 
 @njit_inline
-def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind, aero, t, y, phase, seg, cfg, cda,
+def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, aero, t, y, phase, seg, cfg, cda,
                      dy, diag, prop, atm):
     """dy/dt of the 6-DOF state y in ``phase``; diagnostics into ``diag`` (NDIAG6). ``prop`` and ``atm`` are work
-    arrays; cd_t and k_ind the drag tables of a rocket, cfg the segment's row of them, cda the open canopies'."""
+    arrays; cd_t and lift_t the drag tables of a rocket, cfg the segment's row of them, cda the open canopies'."""
     segment_rows(seg_off, seg_n, seg_dt, prop_t, props, seg, t, prop)
     earth = int(p[PR_EARTH])
     rx, ry, rz = position(p, y)
@@ -120,6 +121,7 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
     qbar = 0.5 * rho * vair * vair
     mach = vair / sound if sound > 0.0 else 0.0
     re_unit = rho * vair / atm[A_MU] if atm[A_MU] > 0.0 else 0.0
+    lift_rows(lift_t, p[PR_MACH0], p[PR_DMACH], cfg, mach, prop)  # a rocket's CNa, CP and damping at this Mach
     fx = fy = fz = ml = mm = mn = alpha = beta = alpha_t = 0.0
     if phase == PH_DESCENT:
         # under canopies a point mass with the attitude held (its derivatives stay 0)
@@ -149,7 +151,7 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
         ty = tz = 0.0  # the thrust across the axis (a misaligned motor)
         if p[PR_AERO] == AERO_ROCKET:
             cd = (drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
-                  + k_ind[cfg] * alpha_t * alpha_t)  # eq. 4.55 as k alpha^2
+                  + lift_t[cfg, 0, LF_KIND] * alpha_t * alpha_t)  # eq. 4.55 as k alpha^2
             drag = qbar * sref * cd
             fx = -drag
             kn = -qbar * sref * prop[P_CNA] / vair if vair > 0.0 else 0.0  # |(vb, wb)| / V = sin(alpha_t)
@@ -224,7 +226,7 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
     # force (what an accelerometer on it reads)
     write_common(diag, mach, qbar, cd, thrust, drag, rho, we, wn, ax * ex + ay * ey + az * ez,
                  ax * nx + ay * ny + az * nz, -(ax * dx + ay * dy_ + az * dz), fxt / mass, mass, prop[P_CM],
-                 prop[P_XREF], vair, math.sqrt(gx * gx + gy * gy + gz * gz), re_unit, sref, prop[P_INERTIA], alpha_t)
+                 prop[P_CP] if p[PR_AERO] == AERO_ROCKET else prop[P_XREF], vair, math.sqrt(gx * gx + gy * gy + gz * gz), re_unit, sref, prop[P_INERTIA], alpha_t)
     diag[D_FX] = fx
     diag[D_FY] = fy
     diag[D_FZ] = fz
@@ -243,10 +245,10 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_in
 
 
 @njit
-def body_derivatives_once(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind, aero, t, y, phase, seg, cfg,
+def body_derivatives_once(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, aero, t, y, phase, seg, cfg,
                           cda, dy, diag, prop, atm):
     """`body_derivatives` as a function of its own, for the call sites off the step loop."""
-    body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, k_ind, aero, t, y, phase, seg, cfg, cda,
+    body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, aero, t, y, phase, seg, cfg, cda,
                      dy, diag, prop, atm)
 
 
@@ -263,3 +265,38 @@ def rail_travel(p, t, y):
     """Distance travelled along the rail (from the start point) and the speed along it."""
     lx, ly, lz = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
     return y[JRX] * lx + y[JRY] * ly + y[JRZ] * lz, y[JVX] * lx + y[JVY] * ly + y[JVZ] * lz
+
+
+@njit
+def nose_into_gust(p, y, gust_e, gust_n, atm_t, atm):
+    """Section 5.4.1 in 6-DOF, as the other attitude models read it: a gust (east, north) turns the body axis onto
+    the air speed with the gust added, by the shortest rotation (the roll is kept), and stops the pitch and yaw
+    relative to the Earth; the restoring moment then turns the rocket back onto the air speed without it, from the
+    angle of eq. 2.2."""
+    rx, ry, rz = position(p, y)
+    h, nx, ny, nz, ex, ey, ez, dx, dy, dz = height_and_axes(int(p[PR_EARTH]), p[PR_A_EARTH], p[PR_E2], rx, ry, rz)
+    atmosphere_rows(atm_t, p[PR_H0], p[PR_DU], h - p[PR_GROUND_H], atm)
+    we, wn = atm[A_WE] + gust_e, atm[A_WN] + gust_n
+    ux = y[JVX] - we * ex - wn * nx
+    uy = y[JVY] - we * ey - wn * ny
+    uz = y[JVZ] - we * ez - wn * nz
+    un = math.sqrt(ux * ux + uy * uy + uz * uz)
+    c11, c12, c13, c21, c22, c23, c31, c32, c33 = attitude_matrix(y)
+    cth = (c11 * ux + c21 * uy + c31 * uz) / un if un > 0.0 else 1.0
+    w = math.sqrt(max(0.5 * (1.0 + cth), 0.0))  # cos(theta / 2) of the turn from the body axis onto u
+    if w < 1e-6:
+        return  # an air speed from behind: no shortest turn
+    # the rotation's quaternion (cos theta/2, sin theta/2 k) with k along axis x u: (axis x u / |u|) / (2 cos theta/2)
+    s = 0.5 / (w * un)
+    r1 = (c21 * uz - c31 * uy) * s
+    r2 = (c31 * ux - c11 * uz) * s
+    r3 = (c11 * uy - c21 * ux) * s
+    q0, q1, q2, q3 = y[JQ0], y[JQ1], y[JQ2], y[JQ3]
+    y[JQ0] = w * q0 - r1 * q1 - r2 * q2 - r3 * q3  # r (x) q: turned in the Earth-fixed frame
+    y[JQ1] = w * q1 + r1 * q0 + r2 * q3 - r3 * q2
+    y[JQ2] = w * q2 - r1 * q3 + r2 * q0 + r3 * q1
+    y[JQ3] = w * q3 + r1 * q2 - r2 * q1 + r3 * q0
+    c11, c12, c13, c21, c22, c23, c31, c32, c33 = attitude_matrix(y)
+    om = p[PR_OMEGA]
+    y[JQ] = c32 * om  # at rest in pitch and yaw relative to the Earth: the inertial rates are the Earth's
+    y[JR] = c33 * om
