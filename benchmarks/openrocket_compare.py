@@ -1,10 +1,10 @@
 """Fly every stored simulation of OpenRocket's example designs through `rocketsim import` and compare.
 
     python benchmarks/openrocket_compare.py [../shared/reference/openrocket-examples] [--laminar] [--thesis-attitude]
-                                            [--thesis-drag]
+                                            [--thesis-drag] [--pitch]
 
-Imports fly with the default drag build-up (its boundary layer turbulent from the nose tip) and the pitch
-attitude model. --laminar flies them with eq. 4.61's smooth-plate transition at Re 5e5 instead;
+Imports fly with the default drag build-up (its boundary layer turbulent from the nose tip) and the default
+attitude model (6dof); --pitch with the pitch model (the default before session 6). --laminar flies them with eq. 4.61's smooth-plate transition at Re 5e5 instead;
 --thesis-attitude with the thesis's oscillator and the thrust along the air speed (simulation.attitude: thesis);
 --thesis-drag with the thesis's section 4.5 (rocket.drag.model: thesis).
 
@@ -37,6 +37,7 @@ DEFAULT = ROOT.parent / "shared" / "reference" / "openrocket-examples"
 LAMINAR = False
 THESIS_ATTITUDE = False
 THESIS_DRAG = False
+PITCH = False
 
 
 def _config(path, i, allow_unstable=False):
@@ -48,6 +49,8 @@ def _config(path, i, allow_unstable=False):
         drag["model"] = "thesis"
     if THESIS_ATTITUDE:
         imp.config.setdefault("simulation", {})["attitude"] = "thesis"
+    if PITCH:
+        imp.config.setdefault("simulation", {})["attitude"] = "pitch"
     if allow_unstable:
         imp.config["rocket"]["allow_unstable"] = True
     return imp, validate(RawDocument(imp.config, {}, path))
@@ -129,11 +132,12 @@ def drag_split(stored, stems=("simple-model-rocket", "clustered-motors", "dual-p
 
 
 def main():
-    global LAMINAR, THESIS_ATTITUDE, THESIS_DRAG
+    global LAMINAR, THESIS_ATTITUDE, THESIS_DRAG, PITCH
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     LAMINAR = "--laminar" in sys.argv
     THESIS_ATTITUDE = "--thesis-attitude" in sys.argv
     THESIS_DRAG = "--thesis-drag" in sys.argv
+    PITCH = "--pitch" in sys.argv
     folder = Path(args[0]) if args else DEFAULT
     stored = json.loads((folder / "stored_results.json").read_text())
     for f in stored["files"]:

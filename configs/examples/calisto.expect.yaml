@@ -4,4 +4,4 @@
 apogee_m: {value: 3290.83, rel: 0.01, why: "regression baseline"}
 max_mach: {value: 0.8601, rel: 0.01, why: "regression baseline"}
 rail_exit_speed_mps: {value: 30.47, rel: 0.01, why: "regression baseline"}
-landing_distance_m: {value: 681.92, rel: 0.03, why: "regression baseline"}
+landing_distance_m: {value: 647.65, rel: 0.03, why: "regression baseline (6dof; the pitch model: 681.9 m)"}

@@ -45,5 +45,4 @@ environment:
   atmosphere: {model: us1976}
   wind: {model: constant, speed: 0 m/s, from_direction: 0 deg}
 simulation:
-  attitude: pitch
   output_rate: 20 Hz

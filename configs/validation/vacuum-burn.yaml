@@ -20,6 +20,7 @@ site: {latitude: 38.72, longitude: -9.14, altitude: 0, nose_height: 9 m, rail: {
 environment:
   atmosphere: {model: vacuum}
 simulation:
+  attitude: none        # eq. 5.2 is the point mass's on the tangent plane (6dof's exact cases: verification/nesc)
   earth_rotation: false
   gravity: constant
   rtol: 1.0e-10

@@ -37,11 +37,12 @@ class Simulation(Model):
                            "air (the turning Earth) or to inertial space")
     attitude: Annotated[Literal["pitch", "thesis", "none", "6dof"], WithJsonSchema(
         {"anyOf": [{"enum": ["pitch", "thesis", "none", "6dof"]}, {"type": "boolean"}]})] = Field(
-        "pitch", description="pitch: the body axis turns under the restoring and damping moments (eq. 3.38-3.47 in "
-        "vector form) and the thrust and normal force act along and across it; thesis: the oscillator of eq. "
-        "3.47 with the thrust T cos(alpha) along the air speed (eq. 3.32); none: thrust along the air speed; 6dof: "
-        "a rigid body (quaternion attitude, Euler's equations) on the real Earth (earth, gravity) - a `body:` "
-        "flown from a `start:` state (true and false mean pitch and none)")
+        "6dof", description="6dof (the default): a rigid body (quaternion attitude, Euler's equations) on the real "
+        "Earth (earth, gravity), also a `body:` flown from a `start:` state; pitch: the body axis turns under the "
+        "restoring and damping moments (eq. 3.38-3.47 in vector form) on the site's tangent plane, the thrust and "
+        "normal force along and across it; thesis: the oscillator of eq. 3.47 with the thrust T cos(alpha) along "
+        "the air speed (eq. 3.32; configs/thesis use it); none: thrust along the air speed (true and false mean "
+        "pitch and none)")
 
     @field_validator("attitude", mode="before")
     @classmethod

@@ -14,6 +14,7 @@ from rocketsim_cli.flight.kernel.diagnostics import write_common
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, lift_rows, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
+    PR_Z0,
     LF_KIND,
     A_MU, A_RHO, A_SOUND, A_WE, A_WN, ATT_PITCH, ATT_THESIS, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY,
     IZ, P_AREF, P_CM, P_CNA, P_CP,
@@ -113,6 +114,8 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t,
         drag = 0.5 * rho * s * abs(s) * aref * cd  # eq. 3.35 uses the ground speed on the rail
         thrust = thrust_p
         along = (thrust - drag) / mass - g * ez + (cx * ex + cy * ey + cz * ez)  # eq. 3.35 projected on e_l
+        if along < 0.0 and y[IX] * ex + y[IY] * ey + (y[IZ] - p[PR_Z0]) * ez <= 0.0:
+            along = 0.0  # the pad holds the rocket until the thrust exceeds its weight along the rail
         dy[IVX] = along * ex
         dy[IVY] = along * ey
         dy[IVZ] = along * ez

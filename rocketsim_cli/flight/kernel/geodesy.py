@@ -84,18 +84,19 @@ def ned_axes(earth, lat, lon):
 
 
 @njit_inline
-def gravitation(model, earth, mu, a, j2, x, y, z, h):
+def gravitation(model, earth, mu, a, j2, x, y, z, h, dx, dy, dz):
     """Gravitational acceleration at (x, y, z) (ECI or ECEF: the field is symmetric about the polar axis).
 
-    Constant: g0 down; inverse square: -mu r / |r|^3 (eq. 3.34 in vector form; on a flat Earth mu / (a + h)^2
-    down); J2: the point mass plus the oblateness term of the second zonal harmonic."""
+    Constant: g0 along the local down (dx, dy, dz: the ellipsoid's normal, as a plumb line would hang without
+    the Earth's rotation to deflect it); inverse square: -mu r / |r|^3 (eq. 3.34 in vector form; on a flat Earth
+    mu / (a + h)^2 down); J2: the point mass plus the oblateness term of the second zonal harmonic."""
     if earth == EARTH_FLAT:
         g = G0_MPS2 if model == GRAV_CONSTANT else mu / ((a + h) * (a + h))
         return 0.0, 0.0, -g
+    if model == GRAV_CONSTANT:
+        return G0_MPS2 * dx, G0_MPS2 * dy, G0_MPS2 * dz
     r2 = x * x + y * y + z * z
     r = math.sqrt(r2)
-    if model == GRAV_CONSTANT:
-        return -G0_MPS2 * x / r, -G0_MPS2 * y / r, -G0_MPS2 * z / r
     k = mu / (r2 * r)
     if model == GRAV_J2:
         s = 1.5 * j2 * a * a / r2

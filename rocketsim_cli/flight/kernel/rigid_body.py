@@ -22,8 +22,8 @@ L = qbar S b Clp p b/2V, M = qbar S c (Cm(alpha) + Cmq q c/2V), N = qbar S b (Cn
 rates relative to the air (PR_DAMP_AIR) or to inertial space, and V no less than PR_VMIN_DAMP in the rate terms.
 Thrust acts along the body x axis through the CM.
 
-Rocket aerodynamics (AERO_ROCKET, a rocket of parts): the axial force -qbar A CD(Mach, Re) (the drag tables, with
-the induced k alpha_t^2 of eq. 4.55) along the body axis; the normal force qbar A CNa sin(alpha_t) (eq. 4.29 ff.)
+Rocket aerodynamics (AERO_ROCKET, a rocket of parts): the axial force -qbar A CD(Mach, Re) cos(alpha_t) (the drag
+tables, with the induced k alpha_t^2 of eq. 4.55) along the body axis; the normal force qbar A CNa sin(alpha_t) (eq. 4.29 ff.)
 against the air speed's lateral part, at the CP (eq. 3.38 as a moment about the CM); pitch and yaw damping
 (C_md of eq. 3.40 with the jet damping of eq. 3.43, and the inertia's rate as in eq. 3.47) on the rates relative
 to the air; roll from the fins' cant, qbar times P_ROLL_F, against the roll damping rho V p P_ROLL_D / 2.
@@ -108,7 +108,8 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift
     sound = atm[A_SOUND]
     thrust = prop[P_THRUST]
     mass = prop[P_MASS]
-    gx, gy, gz = gravitation(int(p[PR_GRAVITY]), earth, p[PR_MU], p[PR_A_EARTH], p[PR_J2], rx, ry, rz, h)
+    gx, gy, gz = gravitation(int(p[PR_GRAVITY]), earth, p[PR_MU], p[PR_A_EARTH], p[PR_J2], rx, ry, rz, h, dx, dy_,
+                             dz)
     # the frame's accelerations: centrifugal -Omega x (Omega x r) and Coriolis -2 Omega x v (Omega along Z)
     cfx, cfy = om * om * rx, om * om * ry
     cox, coy = 2.0 * om * vy, -2.0 * om * vx
@@ -153,7 +154,9 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift
             cd = (drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
                   + lift_t[cfg, 0, LF_KIND] * alpha_t * alpha_t)  # eq. 4.55 as k alpha^2
             drag = qbar * sref * cd
-            fx = -drag
+            # the axial force against the air speed's axial part: cos(alpha_t) on the drag tables' CD, so that a
+            # rocket falling tail first is braked, not pushed (CD along -x at every angle would drive it)
+            fx = -drag * ub / vair if vair > 0.0 else 0.0
             kn = -qbar * sref * prop[P_CNA] / vair if vair > 0.0 else 0.0  # |(vb, wb)| / V = sin(alpha_t)
             fy = kn * vb
             fz = kn * wb
@@ -200,6 +203,8 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift
             # along the rail, fixed to the Earth: the Coriolis acceleration is across it (the rail takes it)
             lx, ly, lz = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
             along = fxt / mass + (gx + cfx) * lx + (gy + cfy) * ly + gz * lz  # eq. 3.35 along the rail
+            if along < 0.0 and y[JRX] * lx + y[JRY] * ly + y[JRZ] * lz <= 0.0:
+                along = 0.0  # the pad holds the rocket until the thrust exceeds its weight along the rail
             ax = along * lx
             ay = along * ly
             az = along * lz
