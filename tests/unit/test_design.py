@@ -451,3 +451,51 @@ def test_a_side_body_s_cna_and_cp_by_hand():
     cna2, cp2 = side_body_aerodynamics("conical", 0.06, 0.01, 0.02, [(4, 0.04, 0.02, 0.03, 0.02, 0.002, 0.2)])
     assert cna2 == pytest.approx(0.5 + cna_f)
     assert cp2 == pytest.approx((0.5 * 0.04 + cna_f * (0.2 + finmod.barrowman_cp(g))) / (0.5 + cna_f))
+
+
+def test_fin_lift_with_mach_is_diederich_subsonic_and_ackeret_supersonic():
+    """Calisto's fins (root 0.120, tip 0.060, span 0.110 m): at Mach 0 the factor is 1 (eq. 4.48 itself); at Mach
+    0.5 the mid-chord term x = 2 l_c / (c_r + c_t) is multiplied by beta = sqrt(0.75) (Diederich); at Mach 3 the
+    slope is Ackeret's 4 / sqrt(M^2 - 1) on the fin's planform over eq. 4.48's 2 pi s^2 / (A_f (1 + sqrt(1 + x^2)))
+    per fin. The whole rocket's CNa at Mach 0.5 is RocketPy 1.13's for the same rocket (7.538041, its
+    total_lift_coeff_der) to 1e-6."""
+    from rocketsim_cli.design.assembly import fin_geometry
+
+    cfg, _ = load_config(CONFIGS / "examples" / "calisto.yaml")
+    fins = cfg.rocket.stages[0].fins
+    g = fin_geometry(fins)
+    x2 = (2 * g.mid_chord_length / (g.root_chord + g.tip_chord)) ** 2
+    d = 1 + math.sqrt(1 + x2)
+    f = finmod.compressibility_factor(g, np.array([0.0, 0.5, 1.0, 3.0]))
+    assert f[0] == pytest.approx(1.0, abs=1e-15)
+    assert f[1] == pytest.approx(d / (1 + math.sqrt(1 + 0.75 * x2)), rel=1e-12)
+    assert f[2] == pytest.approx(d / 2, rel=1e-12)  # sonic: the mid-chord term vanishes
+    assert f[3] == pytest.approx(4 * g.area * d / (2 * math.pi * g.span**2 * math.sqrt(8.0)), rel=1e-12)
+    asm = build_assembly(cfg)
+    lift = asm.configurations[0].lift_table  # sums CNa, CNa x, CNa x^2 on the reference area
+    cna = np.interp([0.0, 0.5], dragmod.MACH_GRID, lift[:, 0])
+    assert cna[0] == pytest.approx(asm.configurations[0].cna, rel=1e-12)
+    assert cna[1] == pytest.approx(7.538041, rel=1e-6)
+    assert np.interp(0.0, dragmod.MACH_GRID, lift[:, 1]) / cna[0] == pytest.approx(asm.configurations[0].cp, rel=1e-12)
+    plain, _ = load_config(CONFIGS / "examples" / "calisto.yaml", ["rocket.fin_lift=barrowman"])
+    flat = build_assembly(plain).configurations[0].lift_table[:, 0]
+    assert np.ptp(flat) == pytest.approx(0.0, abs=1e-12)  # eq. 4.48 at every Mach number
+
+
+def test_the_kernel_flies_the_cp_of_the_mach_number():
+    """The CP series of a flight is the lift table's at the flight's Mach number (interp.lift_rows), in 6dof and
+    in the pitch model: it moves aft as Calisto speeds up (the fins' lift grows with Mach, the nose's does not)."""
+    from rocketsim_cli.flight.build import build_flight_model
+    from rocketsim_cli.flight.solve import solve
+
+    for attitude in ("6dof", "pitch"):
+        cfg, _ = load_config(CONFIGS / "examples" / "calisto.yaml", [f"simulation.attitude={attitude}"])
+        model = build_flight_model(cfg)
+        r = solve(model)
+        s = r.series
+        free = np.isin(s["phase"], (2, 5)) & (s["mach"] > 0.05)  # free flight (the pitch model's settled: 5)
+        lift = model.kernel.lift[0]
+        expect = (np.interp(s["mach"][free], dragmod.MACH_GRID, lift[:, 2])
+                  / np.interp(s["mach"][free], dragmod.MACH_GRID, lift[:, 1]))
+        assert np.max(np.abs(s["cp"][free] - expect)) < 2e-3  # linear interpolation of the quotient's parts
+        assert s["cp"][free].max() - s["cp"][free].min() > 0.03
