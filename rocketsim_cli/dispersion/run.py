@@ -7,7 +7,6 @@ where the summary quantities are taken.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -44,7 +43,7 @@ class _Buffers:
 
 def lean_flight(model, buffers: _Buffers | None = None):
     """(values per FIELDS, status) of one model with sparse outputs."""
-    from rocketsim_cli.flight.solve import is_6dof
+    from rocketsim_cli.flight.solve import event_values, is_6dof
 
     if is_6dof(model):
         from rocketsim_cli.flight.kernel.integrate_body import integrate_body as integrate
@@ -60,30 +59,15 @@ def lean_flight(model, buffers: _Buffers | None = None):
     status, n, ne = integrate(km, model.y0, b.out_t, b.out_y, b.out_phase, b.out_seg, b.out_cda, b.ev_t, b.ev_kind,
                               b.ev_info, b.ev_y)
     kinds = b.ev_kind[:ne]
-    ev_t, ev_y = b.ev_t, b.ev_y
+    ev_y = b.ev_y
     if is_6dof(model):  # the events' Earth-fixed states as east/north/up about the site
         from rocketsim_cli.flight.solve_body import site_rows
 
         ev_y = site_rows(model, b.ev_y[:ne])
-    vals = np.full(len(FIELDS), np.nan)
-
-    def ev(kind):
-        idx = np.flatnonzero(kinds == kind)
-        return (ev_t[idx[0]], ev_y[idx[0]]) if len(idx) else (None, None)
-
-    t_apo, y_apo = ev(L.EV_APOGEE)
-    t_land, y_land = ev(L.EV_LANDING)
-    _, y_rail = ev(L.EV_RAIL_EXIT)
-    if y_apo is not None:
-        vals[0], vals[1] = y_apo[L.IZ], t_apo
-    if y_land is not None:
-        vals[2], vals[3], vals[4] = y_land[L.IX], y_land[L.IY], t_land
-        vals[5] = math.hypot(y_land[L.IX], y_land[L.IY])
-        vals[6] = abs(y_land[L.IVZ])
-    if y_rail is not None:
-        vals[7] = float(np.linalg.norm(y_rail[L.IVX:L.IVZ + 1]))
+    ev = event_values(b.ev_t[:ne], kinds, ev_y[:ne])
+    vals = np.array([np.nan if ev.get(f) is None else ev[f] for f in FIELDS], float)
     v = b.out_y[:n, L.IVX:L.IVZ + 1]  # the velocity relative to the Earth (6dof: its ECEF components)
-    vals[8] = float(np.sqrt((v * v).sum(axis=1)).max()) if n else np.nan
+    vals[FIELDS.index("max_speed_mps")] = float(np.sqrt((v * v).sum(axis=1)).max()) if n else np.nan
     return vals, (STATUS_OK if status == L.ST_LANDED else L.STATUS_TEXT[int(status)])
 
 

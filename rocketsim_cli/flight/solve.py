@@ -234,11 +234,36 @@ def _event_state(ev_t, ev_kind, ev_y, kind):
     return (float(ev_t[idx[0]]), ev_y[idx[0]]) if len(idx) else (None, None)
 
 
-def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
-    t = s["time"]
+def event_values(ev_t, ev_kind, ev_y) -> dict:
+    """The summary's numbers that come from the events' states (east/north/up layout): apogee, rail exit,
+    landing; None where the flight had no such event. A single flight's summary and a dispersion sample's
+    (dispersion/run.lean_flight) both take them from here."""
     t_apo, y_apo = _event_state(ev_t, ev_kind, ev_y, L.EV_APOGEE)
     t_rail, y_rail = _event_state(ev_t, ev_kind, ev_y, L.EV_RAIL_EXIT)
     t_land, y_land = _event_state(ev_t, ev_kind, ev_y, L.EV_LANDING)
+    return {
+        # a flight stopped before apogee has none (its highest point so far is max_altitude_m)
+        "apogee_m": float(y_apo[L.IZ]) if y_apo is not None else None,
+        "apogee_time_s": t_apo,
+        "apogee_east_m": float(y_apo[L.IX]) if y_apo is not None else None,
+        "apogee_north_m": float(y_apo[L.IY]) if y_apo is not None else None,
+        "rail_exit_speed_mps": float(np.linalg.norm(y_rail[L.IVX:L.IVZ + 1])) if y_rail is not None else None,
+        "rail_exit_time_s": t_rail,
+        "landing_time_s": t_land,
+        "landing_east_m": float(y_land[L.IX]) if y_land is not None else None,
+        "landing_north_m": float(y_land[L.IY]) if y_land is not None else None,
+        "landing_distance_m": float(math.hypot(y_land[L.IX], y_land[L.IY])) if y_land is not None else None,
+        "descent_speed_mps": float(abs(y_land[L.IVZ])) if y_land is not None else None,
+        # the speed over the ground at landing, the horizontal drift included (OpenRocket's ground-hit velocity)
+        "ground_hit_speed_mps": float(np.linalg.norm(y_land[L.IVX:L.IVZ + 1])) if y_land is not None else None,
+    }
+
+
+def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
+    t = s["time"]
+    ev = event_values(ev_t, ev_kind, ev_y)
+    t_apo, t_rail, y_land = ev["apogee_time_s"], ev["rail_exit_time_s"], _event_state(ev_t, ev_kind, ev_y,
+                                                                                       L.EV_LANDING)[1]
     t_dep, _ = _event_state(ev_t, ev_kind, ev_y, L.EV_DEPLOY)
     ascent = t <= (t_apo if t_apo is not None else t[-1])
     boost = t < (t_dep if t_dep is not None else np.inf)
@@ -251,26 +276,20 @@ def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
         # why values are null: a flight that did not land has no landing point, time or speed
         "reason": L.STATUS_TEXT[status],
         "liftoff_time_s": model.liftoff_s,
-        # a flight stopped before apogee has none (its highest point so far is max_altitude_m)
-        "apogee_m": float(y_apo[L.IZ]) if y_apo is not None else None,
-        "max_altitude_m": float(max(np.max(s["altitude"]), y_apo[L.IZ] if y_apo is not None else -np.inf)),
+        "apogee_m": ev["apogee_m"],
+        "max_altitude_m": float(max(np.max(s["altitude"]), ev["apogee_m"] if t_apo is not None else -np.inf)),
         "apogee_time_s": t_apo,
-        "apogee_east_m": float(y_apo[L.IX]) if y_apo is not None else None,
-        "apogee_north_m": float(y_apo[L.IY]) if y_apo is not None else None,
+        "apogee_east_m": ev["apogee_east_m"],
+        "apogee_north_m": ev["apogee_north_m"],
         "max_speed_mps": float(np.max(s["speed"])),
         "max_mach": float(np.max(s["mach"])),
         "max_acceleration_mps2": float(np.max(s["acceleration"][boost])) if boost.any() else 0.0,
         "max_dynamic_pressure_pa": float(np.max(s["dynamic_pressure"][boost])) if boost.any() else 0.0,
-        "rail_exit_speed_mps": float(np.linalg.norm(y_rail[L.IVX:L.IVZ + 1])) if y_rail is not None else None,
-        "rail_exit_time_s": t_rail,
-        "landing_time_s": t_land,
-        "landing_east_m": float(y_land[L.IX]) if y_land is not None else None,
-        "landing_north_m": float(y_land[L.IY]) if y_land is not None else None,
-        "landing_distance_m": float(math.hypot(y_land[L.IX], y_land[L.IY])) if y_land is not None else None,
+        **{k: ev[k] for k in ("rail_exit_speed_mps", "rail_exit_time_s", "landing_time_s", "landing_east_m",
+                              "landing_north_m", "landing_distance_m")},
         "landing_latitude_deg": None, "landing_longitude_deg": None,
-        "descent_speed_mps": float(abs(y_land[L.IVZ])) if y_land is not None else None,
-        # the speed over the ground at landing, the horizontal drift included (OpenRocket's ground-hit velocity)
-        "ground_hit_speed_mps": float(np.linalg.norm(y_land[L.IVX:L.IVZ + 1])) if y_land is not None else None,
+        "descent_speed_mps": ev["descent_speed_mps"],
+        "ground_hit_speed_mps": ev["ground_hit_speed_mps"],
         "min_static_margin_cal": float(np.min(s["static_margin"][ascent & free]))
         if np.any(ascent & free) else float(np.min(s["static_margin"][:1])),
         "static_margin_rail_exit_cal": float(np.interp(t_rail, t, s["static_margin"])) if t_rail else None,
