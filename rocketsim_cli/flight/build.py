@@ -171,7 +171,7 @@ def launch_state(cfg, asm, p: np.ndarray) -> tuple[np.ndarray, float]:
     p[L.PR_ELEV] = el
     p[L.PR_T0] = t0
     p[L.PR_Z0] = nose_height
-    if int(p[L.PR_ATTITUDE]) == L.ATT_6DOF:
+    if cfg.simulation.attitude == "6dof":
         from rocketsim_cli.flight.build_body import rail_state
 
         seg = next(s for s in asm.segments if s.t1 > t0)
@@ -251,9 +251,10 @@ def build_flight_model(cfg, library=None) -> FlightModel:
     p[L.PR_OMX], p[L.PR_OMY], p[L.PR_OMZ] = omega
     p[L.PR_R0] = r0
     p[L.PR_MU] = MU_EARTH_M3_S2
-    p[L.PR_GCONST] = 1.0 if sim.gravity == "constant" else 0.0
-    p[L.PR_ROTATION] = 1.0 if sim.earth_rotation else 0.0
-    p[L.PR_ATTITUDE] = {"none": L.ATT_NONE, "thesis": L.ATT_THESIS, "pitch": L.ATT_PITCH, "6dof": L.ATT_6DOF}[
+    flags = np.zeros(L.NFLAG, np.int64)
+    flags[L.FL_GRAVITY] = L.GRAV_CONSTANT if sim.gravity == "constant" else L.GRAV_INVERSE_SQUARE
+    flags[L.FL_ROTATION] = 1 if sim.earth_rotation else 0
+    flags[L.FL_ATTITUDE] = {"none": L.ATT_NONE, "thesis": L.ATT_THESIS, "pitch": L.ATT_PITCH, "6dof": L.ATT_6DOF}[
         sim.attitude]
     from rocketsim_cli.flight.build_environment import H0_M
 
@@ -273,14 +274,14 @@ def build_flight_model(cfg, library=None) -> FlightModel:
     if sim.attitude == "6dof":
         from rocketsim_cli.flight.build_body import earth_params
 
-        earth_params(p, cfg)
-        p[L.PR_AERO] = L.AERO_ROCKET
+        earth_params(p, flags, cfg)
+        flags[L.FL_AERO] = L.AERO_ROCKET
     y0, t0 = launch_state(cfg, asm, p)
 
     trig, value, delay, cda, dev_names = _device_arrays(cfg, asm)
     gt, ge, gn = gust_arrays(cfg, env)
     km = L.KernelModel(
-        params=p, seg_t0=np.array(seg_t0), seg_t1=np.array(seg_t1), seg_off=np.array(seg_off, np.int64),
+        params=p, flags=flags, seg_t0=np.array(seg_t0), seg_t1=np.array(seg_t1), seg_off=np.array(seg_off, np.int64),
         seg_n=np.array(seg_n, np.int64), seg_cfg=np.array(seg_cfg, np.int64), seg_dt=np.array(seg_dt), prop_t=np.concatenate(rows_t),
         props=np.ascontiguousarray(np.concatenate(rows)), cd=np.ascontiguousarray(cd), lift=lift,
         atm=np.ascontiguousarray(atm), dev_trigger=trig, dev_value=value, dev_delay=delay, dev_cda=cda,

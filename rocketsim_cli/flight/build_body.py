@@ -128,17 +128,19 @@ def rail_state(cfg, p: np.ndarray, x_cm: float, nose_height: float) -> np.ndarra
     return state_6dof(earth, p[L.PR_OMEGA], r, ned, (0.0, 0.0, 0.0), az, el, 0.0, (0.0, 0.0, 0.0), True)
 
 
-def earth_params(p: np.ndarray, cfg) -> str:
-    """The 6-DOF Earth, gravity and damping reading in p; returns the Earth's name."""
+def earth_params(p: np.ndarray, flags: np.ndarray, cfg) -> str:
+    """The 6-DOF Earth, gravity and damping reading in p and flags; returns the Earth's name."""
     sim, site = cfg.simulation, cfg.site
     earth = sim.earth
     omega = OMEGA_WGS84_RAD_S if (sim.earth_rotation and earth != "flat") else 0.0
     gravity = sim.gravity or ("j2" if earth == "wgs84" else "inverse_square")
     a, e2 = frames.earth_constants(earth, site.latitude)
-    p[L.PR_ATTITUDE] = L.ATT_6DOF
+    flags[L.FL_ATTITUDE] = L.ATT_6DOF
     p[L.PR_MU] = MU_EARTH_M3_S2
-    p[L.PR_EARTH] = {"flat": L.EARTH_FLAT, "sphere": L.EARTH_SPHERE, "wgs84": L.EARTH_WGS84}[earth]
-    p[L.PR_GRAVITY] = {"constant": L.GRAV_CONSTANT, "inverse_square": L.GRAV_INVERSE_SQUARE, "j2": L.GRAV_J2}[gravity]
+    flags[L.FL_EARTH] = {"flat": L.EARTH_FLAT, "sphere": L.EARTH_SPHERE, "wgs84": L.EARTH_WGS84}[earth]
+    flags[L.FL_GRAVITY] = {"constant": L.GRAV_CONSTANT, "inverse_square": L.GRAV_INVERSE_SQUARE, "j2": L.GRAV_J2}[
+        gravity]
+    flags[L.FL_ROTATION] = 1 if omega != 0.0 else 0
     p[L.PR_OMEGA] = omega
     p[L.PR_A_EARTH], p[L.PR_E2], p[L.PR_J2] = a, e2, J2_EARTH
     p[L.PR_GROUND_H] = site.altitude
@@ -148,7 +150,7 @@ def earth_params(p: np.ndarray, cfg) -> str:
     p[L.PR_SITE_X], p[L.PR_SITE_Y], p[L.PR_SITE_Z] = site_r
     p[L.PR_SITE_NX], p[L.PR_SITE_NY], p[L.PR_SITE_NZ] = ned[0]
     p[L.PR_SITE_EX], p[L.PR_SITE_EY], p[L.PR_SITE_EZ] = ned[1]
-    p[L.PR_DAMP_AIR] = 1.0 if sim.damping_rates == "air" else 0.0
+    flags[L.FL_DAMP_AIR] = 1 if sim.damping_rates == "air" else 0
     return earth
 
 
@@ -168,7 +170,8 @@ def build_body_model(cfg):
     atm[:, L.A_SOUND], atm[:, L.A_MU] = env.sound_speed_mps, env.viscosity_pas
     atm[:, L.A_WE], atm[:, L.A_WN] = env.wind_east_mps, env.wind_north_mps
     p = np.zeros(L.NPARAM)
-    earth = earth_params(p, cfg)
+    flags = np.zeros(L.NFLAG, np.int64)
+    earth = earth_params(p, flags, cfg)
     y0, origin = start_state(cfg, earth, p[L.PR_OMEGA])
     p[L.PR_H0], p[L.PR_DU] = H0_M, env.u_step
     p[L.PR_RTOL], p[L.PR_ATOL] = sim.rtol, sim.atol
@@ -176,7 +179,7 @@ def build_body_model(cfg):
     p[L.PR_OUTDT] = 1.0 / sim.output_rate
     p[L.PR_T0] = 0.0
     set_origin(p, origin)
-    p[L.PR_AERO] = L.AERO_COEFFICIENTS
+    flags[L.FL_AERO] = L.AERO_COEFFICIENTS
     if body.aero is not None:
         ae = body.aero
         p[L.PR_SPAN], p[L.PR_CHORD] = ae.span, ae.chord
@@ -185,7 +188,7 @@ def build_body_model(cfg):
     p[L.PR_ANG0], p[L.PR_DANG] = ang0, dang
     gt, ge, gn = gust_arrays(cfg, env)
     km = L.KernelModel(
-        params=p, seg_t0=np.array([s[0] for s in segs]), seg_t1=np.array([min(s[1], 1e300) for s in segs]),
+        params=p, flags=flags, seg_t0=np.array([s[0] for s in segs]), seg_t1=np.array([min(s[1], 1e300) for s in segs]),
         seg_off=np.cumsum([0] + [len(r) for r in rows[:-1]]).astype(np.int64),
         seg_n=np.array([len(r) for r in rows], np.int64), seg_cfg=np.zeros(len(segs), np.int64),
         seg_dt=np.array(seg_dt), prop_t=prop_t, props=np.ascontiguousarray(np.concatenate(rows)),

@@ -23,7 +23,7 @@ STATUS_WORDS = {L.ST_LANDED: "landed", L.ST_MAX_TIME: "max_time", L.ST_STEP_TOO_
 
 
 def is_6dof(model) -> bool:
-    return int(model.kernel.params[L.PR_ATTITUDE]) == L.ATT_6DOF
+    return int(model.kernel.flags[L.FL_ATTITUDE]) == L.ATT_6DOF
 
 
 def run_kernel(model):

@@ -56,7 +56,7 @@ def body_states(model, t: np.ndarray, y: np.ndarray):
 
 def _on_site_axes(model, y: np.ndarray):
     """(y_enu, site_frame.site_states' rows): 6-DOF states in the 3-DOF layout on the site's axes."""
-    local = site_states(model.kernel.params, np.ascontiguousarray(y))
+    local = site_states(model.kernel.params, model.kernel.flags, np.ascontiguousarray(y))
     y_enu = np.zeros((len(y), L.NSTATE))
     for j, i in enumerate((L.IX, L.IY, L.IZ, L.IVX, L.IVY, L.IVZ)):
         y_enu[:, i] = local[:, j]

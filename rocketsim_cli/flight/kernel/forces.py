@@ -14,13 +14,11 @@ from rocketsim_cli.flight.kernel.diagnostics import write_common
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, lift_rows, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
-    PR_Z0,
-    LF_KIND,
-    A_MU, A_RHO, A_SOUND, A_WE, A_WN, ATT_PITCH, ATT_THESIS, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY,
-    IZ, P_AREF, P_CM, P_CNA, P_CP,
-    P_DAMP, P_IDOT, P_INERTIA, P_MASS, P_MDOT, P_THRUST, P_XNOZ, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATTITUDE, PR_DMACH, PR_DRE,
-    PR_DU, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_FRAME_Z, PR_GCONST, PR_H0, PR_MACH0, PR_MU, PR_OMX, PR_OMY, PR_OMZ, PR_R0,
-    PR_RE0, PR_ROTATION,
+    ATT_NONE, ATT_PITCH, ATT_THESIS, A_MU, A_RHO, A_SOUND, A_WE, A_WN, FL_ATTITUDE, FL_GRAVITY, FL_ROTATION,
+    GRAV_CONSTANT, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, LF_KIND, PH_DESCENT, PH_FREE,
+    PH_RAIL, PR_DMACH, PR_DRE, PR_DU, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_FRAME_Z, PR_H0, PR_MACH0, PR_MU, PR_OMX, PR_OMY,
+    PR_OMZ, PR_R0, PR_RE0, PR_Z0, P_AREF, P_CM, P_CNA, P_CP, P_DAMP, P_IDOT, P_INERTIA, P_MASS, P_MDOT, P_THRUST,
+    P_XNOZ,
 )
 
 # the diagnostics written next to the derivatives (their layout: diagnostics.py, read by flight/solve.py)
@@ -43,7 +41,7 @@ def axis_angle(y, ux, uy, uz, vair):
 
 
 @njit_inline
-def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t,
+def derivatives(p, fl, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t,
                 t, y, phase, seg, cfg, cda, dy, diag, prop, atm):
     """dy/dt of the state y in ``phase``; diagnostics into ``diag``. ``prop`` and ``atm`` are work arrays.
 
@@ -61,12 +59,12 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t,
     az_ = vz
     vair = math.sqrt(ax_ * ax_ + ay_ * ay_ + az_ * az_)
     g = G0_MPS2
-    if p[PR_GCONST] < 0.5:
+    if fl[FL_GRAVITY] != GRAV_CONSTANT:
         r = p[PR_R0] + z
         g = p[PR_MU] / (r * r)  # eq. 3.34
     # Earth rotation (eq. 3.29, 3.31)
     cx = cy = cz = 0.0
-    if p[PR_ROTATION] > 0.5:
+    if fl[FL_ROTATION] == 1:
         ox, oy, oz = p[PR_OMX], p[PR_OMY], p[PR_OMZ]
         # -2 Omega x v
         cx = -2.0 * (oy * vz - oz * vy)
@@ -90,7 +88,7 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t,
     mach = speed_for_cd / sound if sound > 0 else 0.0
     re_unit = rho * speed_for_cd / atm[A_MU] if atm[A_MU] > 0 else 0.0
     lift_rows(lift_t, p[PR_MACH0], p[PR_DMACH], cfg, mach, prop)  # CNa, CP and damping at this Mach number
-    model = int(p[PR_ATTITUDE] + 0.5) if phase == PH_FREE else 0
+    model = fl[FL_ATTITUDE] if phase == PH_FREE else ATT_NONE
     alpha, cos_a = 0.0, 1.0
     bx = by = bz = nx = ny = nz = 0.0
     if model == ATT_PITCH:
@@ -173,11 +171,11 @@ def derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t,
 
 
 @njit
-def derivatives_once(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, t, y, phase, seg, cfg, cda, dy,
+def derivatives_once(p, fl, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, t, y, phase, seg, cfg, cda, dy,
                      diag, prop, atm):
     """`derivatives` as a function of its own, for the call sites off the integrator's hot path (after an
     event, the descent's Rosenbrock step): numba inlines the right-hand side only where a call per stage or
     per output sample matters, so it compiles the body three times rather than at every call site (first
     compile 34 -> 18 s of CPU)."""
-    derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, t, y, phase, seg, cfg, cda, dy, diag,
+    derivatives(p, fl, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, t, y, phase, seg, cfg, cda, dy, diag,
                 prop, atm)

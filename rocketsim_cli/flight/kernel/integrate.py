@@ -22,11 +22,11 @@ from rocketsim_cli.flight.kernel.stepping import (
     output_theta, rejected_step,
 )
 from rocketsim_cli.flight.kernel.layout import (
-    A_RHO, A_WE, A_WN, P_MASS, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT,
-    ATT_THESIS, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_ATTITUDE, PR_EL_X, PR_EL_Y,
-    PR_EL_Z, PR_DU, PR_H0, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
-    ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, MAX_STEPS, TR_ALTITUDE, TR_DYNQ,
-
+    ATT_NONE, ATT_THESIS, A_RHO, A_WE, A_WN, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME,
+    EV_RAIL_EXIT, EV_SEGMENT, FL_ATTITUDE, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, MAX_STEPS,
+    NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_DU, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_H0,
+    PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, P_MASS, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
+    ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_DYNQ,
 )
 
 # state events
@@ -146,7 +146,7 @@ def _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, kind, info, y):
 @njit
 def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
     """Fly from the lift-off state y0 at params[PR_T0]. Returns (status, n_out, n_ev)."""
-    p = m.params
+    p, FL = m.params, m.flags
     SO, SN, SD, PT, PR, AT, CD, KI = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift
     DT, DV = m.dev_trigger, m.dev_value
     DD, DC, DR = m.dev_delay, m.dev_cda, m.dev_replaces
@@ -199,7 +199,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
 
-    derivatives_once(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+    derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
     h = hfix if hfix > 0 else min(1e-3, hmax)
     err_old = 1e-4  # PI step control (Gustafsson; Hairer's DOPRI5 uses beta = 0.04)
     order = 5.0
@@ -224,15 +224,15 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
             segment_rows(SO, SN, SD, PT, PR, seg, t, prop)
             kdrag = 0.5 * atm[A_RHO] * cda / prop[P_MASS]
-            err = step_ros2(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont,
+            err = step_ros2(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont,
                             diag, prop, atm, rtol * DESCENT_TOL_FACTOR, atol * DESCENT_TOL_FACTOR, kdrag,
                             y[IVX] - atm[A_WE], y[IVY] - atm[A_WN], y[IVZ])
             order = 2.0
         elif hstep > 0.0:
             n_act = IA  # positions and velocities; the attitude states of the model in use while it acts
             if phase == PH_FREE:
-                n_act = IBX if int(p[PR_ATTITUDE] + 0.5) == ATT_THESIS else NSTATE
-            err = step(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont,
+                n_act = IBX if FL[FL_ATTITUDE] == ATT_THESIS else NSTATE
+            err = step(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont,
                        diag, prop, atm, rtol, atol, n_act)
             order = 5.0
         else:
@@ -363,8 +363,8 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_DEPLOY), d, y)
         # once the angle-of-attack oscillation has died out the axis follows the air speed (eq. 3.47 is
         # homogeneous): stop integrating it, so that its frequency no longer bounds the step; a gust restarts it
-        if phase == PH_FREE and not stop and p[PR_ATTITUDE] > 0.5:
-            if int(p[PR_ATTITUDE] + 0.5) == ATT_THESIS:
+        if phase == PH_FREE and not stop and FL[FL_ATTITUDE] != ATT_NONE:
+            if FL[FL_ATTITUDE] == ATT_THESIS:
                 a_now, w_now = abs(y[IA]), abs(y[IAD])
             else:
                 atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
@@ -381,7 +381,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         if stop:
             break
         if restart:
-            derivatives_once(p, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+            derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
             g0_valid = False
         else:
             first_same_as_last(k, g0, g1)
@@ -399,12 +399,12 @@ def evaluate_outputs(m, out_t, out_y, out_phase, out_seg, out_cda, n, diag_out):
     diag = np.empty(NDIAG)
     prop = np.empty(NPROP)
     atm = np.empty(NATM)
-    p = m.params
+    p, FL = m.params, m.flags
     SO, SN, SD, PT, PR, AT, CD, KI = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift
     SC = m.seg_cfg
     for i in range(n):
         seg = out_seg[i]
-        derivatives(p, SO, SN, SD, PT, PR, AT, CD, KI, out_t[i], out_y[i], out_phase[i], seg, SC[seg], out_cda[i],
+        derivatives(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, out_t[i], out_y[i], out_phase[i], seg, SC[seg], out_cda[i],
                     dy, diag, prop, atm)
         for j in range(diag.shape[0]):
             diag_out[i, j] = diag[j]

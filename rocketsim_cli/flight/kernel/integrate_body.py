@@ -23,10 +23,10 @@ from rocketsim_cli.flight.kernel.stepping import (
     output_theta, rejected_step,
 )
 from rocketsim_cli.flight.kernel.layout import (
-    AERO_ROCKET, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, JP, JQ, JQ0, JQ1,
-    JQ2, JQ3, JR, MAX_STEPS, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_AERO, PR_ATOL, PR_GROUND_H, PR_HFIX,
-    PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME, ST_NOT_FINITE,
-    ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_DYNQ,
+    AERO_ROCKET, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, FL_AERO,
+    JP, JQ, JQ0, JQ1, JQ2, JQ3, JR, MAX_STEPS, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_GROUND_H,
+    PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
+    ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_DYNQ,
 )
 from rocketsim_cli.flight.kernel.diagnostics import D_MASS, D_Q, D_RHO, D_UX, D_UY, D_UZ, NDIAG6
 from rocketsim_cli.flight.kernel.rigid_body import (
@@ -39,40 +39,40 @@ NSE_FIXED = 4
 
 
 @njit
-def step_body(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop,
+def step_body(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop,
               atm, rtol, atol):
     """One Dormand-Prince step of the 6-DOF equations (as dopri54.step); returns the scaled error norm."""
     carry(y, NMOVE, ytmp, ynew, cont)
     for s in range(1, 7):
         dst = ytmp if s < 6 else ynew
         stage_state(y, k, s, h, NMOVE, dst)
-        body_derivatives(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s],
+        body_derivatives(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s],
                          diag, prop, atm)
     # a rocket's attitude (quaternion, rates) with the 3-DOF attitude models' looser atol (dopri54.ALPHA_ATOL_FACTOR:
     # it acts through the angle of attack); a body's attitude, the result of NASA's check-cases, with atol itself
-    return error_and_dense(y, ynew, k, h, NMOVE, cont, rtol, atol, JQ0 if P[PR_AERO] == AERO_ROCKET else NSTATE)
+    return error_and_dense(y, ynew, k, h, NMOVE, cont, rtol, atol, JQ0 if FL[FL_AERO] == AERO_ROCKET else NSTATE)
 
 
 @njit
-def step_body_ros2(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, h, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop,
+def step_body_ros2(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, h, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop,
                    atm, rtol, atol, kdrag, ux, uy, uz):
     """The descent's ROS2 step (as dopri54.step_ros2; the drag's Jacobian in the ECI air speed u)."""
     gh, c, d = ros2_first(k, y, h, ytmp, kdrag, ux, uy, uz)
-    body_derivatives_once(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + h, ytmp, PH_DESCENT, seg, cfg, cda, k[2], diag,
+    body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + h, ytmp, PH_DESCENT, seg, cfg, cda, k[2], diag,
                           prop, atm)
     ros2_second(k, y, h, ynew, gh, c, d, ux, uy, uz)
-    body_derivatives_once(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + h, ynew, PH_DESCENT, seg, cfg, cda, k[6], diag,
+    body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + h, ynew, PH_DESCENT, seg, cfg, cda, k[6], diag,
                           prop, atm)
     return ros2_error_and_dense(k, y, ynew, h, cont, rtol, atol)
 
 
 @njit
-def _events(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g, dy, diag, prop, atm):
+def _events(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g, dy, diag, prop, atm):
     """Values of every state-event function at (t, y): a crossing of zero in the stated direction."""
     d, v = rail_travel(P, t, y)
     g[SE_RAIL_EXIT] = P[PR_RAIL_LEN] - d  # downward through zero: past the rail's end
     g[SE_RAIL_STALL] = v + 1e-9  # sliding back down
-    h, climb = height_and_climb(P, t, y)
+    h, climb = height_and_climb(P, FL, t, y)
     g[SE_APOGEE] = climb
     g[SE_LANDING] = h - P[PR_GROUND_H]
     need_q = False
@@ -84,7 +84,7 @@ def _events(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg
         else:
             g[NSE_FIXED + j] = 1.0
     if need_q:
-        body_derivatives_once(P, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, dy, diag, prop, atm)
+        body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, dy, diag, prop, atm)
         for j in range(DT.shape[0]):
             if DT[j] == TR_DYNQ:
                 g[NSE_FIXED + j] = DV[j] - diag[D_Q]
@@ -114,7 +114,7 @@ def _normalise(y):
 @njit
 def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
     """Fly the 6-DOF state y0 from params[PR_T0]. Returns (status, n_out, n_ev), as integrate.integrate."""
-    p = m.params
+    p, FL = m.params, m.flags
     SO, SN, SD, PT, PR, AT, CD, KI, AE = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.aero
     DT, DV, DD, DC, DR = m.dev_trigger, m.dev_value, m.dev_delay, m.dev_cda, m.dev_replaces
     ST1, SC = m.seg_t1, m.seg_cfg
@@ -158,8 +158,8 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
     n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, np.int64(0), t, y, phase, seg, 0.0)
     n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
-    body_derivatives_once(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
-    _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop, atm)
+    body_derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+    _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop, atm)
     h = hfix if hfix > 0 else min(1e-3, hmax)
     err_old = 1e-4
     rejected = False
@@ -182,12 +182,12 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         if hstep > 0.0 and phase == PH_DESCENT and hfix <= 0.0 and STIFF_DESCENT:
             # diag holds the last evaluation at y (k[0]'s): the air speed and drag factor to linearise in
             kdrag = 0.5 * diag[D_RHO] * cda / diag[D_MASS]
-            err = step_body_ros2(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, hstep, seg, cfg, cda, k, ytmp, ynew,
+            err = step_body_ros2(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, hstep, seg, cfg, cda, k, ytmp, ynew,
                                  cont, diag, prop, atm, rtol * DESCENT_TOL_FACTOR, atol * DESCENT_TOL_FACTOR, kdrag,
                                  diag[D_UX], diag[D_UY], diag[D_UZ])
             order = 2.0
         elif hstep > 0.0:
-            err = step_body(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew,
+            err = step_body(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew,
                             cont, diag, prop, atm, rtol, atol)
         else:
             err = 0.0
@@ -205,7 +205,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         if not finite:
             status = ST_NOT_FINITE
             break
-        _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t + hstep, ynew, phase, seg, cfg, cda, g1, dwork, diag_ev,
+        _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t + hstep, ynew, phase, seg, cfg, cda, g1, dwork, diag_ev,
                 prop, atm)
         best = -1
         best_theta = 2.0
@@ -222,7 +222,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
                 if (b - a) * hstep < 1e-11:
                     break
                 dense(cont, theta, yev)
-                _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t + theta * hstep, yev, phase, seg, cfg, cda, gm,
+                _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t + theta * hstep, yev, phase, seg, cfg, cda, gm,
                         dwork, diag_ev, prop, atm)
                 fm = gm[j]
                 a, b, fa, fb, side = illinois_update(theta, fm, a, b, fa, fb, side)
@@ -273,7 +273,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
             n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_SEGMENT), seg, y)
         while hit_time_event and best < 0 and gi < GT.shape[0] and GT[gi] <= t + 1e-12:
             if phase == PH_FREE:  # on the rail and under canopies a gust does not turn the rocket
-                nose_into_gust(p, y, GE[gi], GN[gi], AT, atm)
+                nose_into_gust(p, FL, y, GE[gi], GN[gi], AT, atm)
             n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_GUST), gi, y)
             gi += 1
             restart = True
@@ -291,9 +291,9 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         if stop:
             break
         if restart:
-            body_derivatives_once(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop,
+            body_derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop,
                                   atm)
-            _events(p, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop,
+            _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop,
                     atm)
         else:  # the quaternion's renormalisation moves the state by the integration error only
             first_same_as_last(k, g0, g1)
@@ -314,7 +314,7 @@ def evaluate_body_outputs(m, out_t, out_y, out_phase, out_seg, out_cda, n, diag_
     for i in range(n):
         seg = out_seg[i]
         # not inlined: one call per output sample, and one compiled body fewer (the first compile)
-        body_derivatives_once(p, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.aero,
+        body_derivatives_once(p, m.flags, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.aero,
                               out_t[i], out_y[i], out_phase[i], seg, m.seg_cfg[seg], out_cda[i], dy, diag, prop, atm)
         for j in range(NDIAG6):
             diag_out[i, j] = diag[j]

@@ -15,13 +15,13 @@ NSTATE = 14
 # y right, z down); the last component is unused
 JRX, JRY, JRZ, JVX, JVY, JVZ, JQ0, JQ1, JQ2, JQ3, JP, JQ, JR = range(13)
 
-# attitude models (params[PR_ATTITUDE])
+# attitude models (flags[FL_ATTITUDE])
 ATT_NONE, ATT_THESIS, ATT_PITCH, ATT_6DOF = 0, 1, 2, 3
 
-# 6-DOF Earth shapes (params[PR_EARTH]) and gravity models (params[PR_GRAVITY])
+# 6-DOF Earth shapes (flags[FL_EARTH]) and gravity models (flags[FL_GRAVITY])
 EARTH_FLAT, EARTH_SPHERE, EARTH_WGS84 = 0, 1, 2
 GRAV_CONSTANT, GRAV_INVERSE_SQUARE, GRAV_J2 = 0, 1, 2
-# 6-DOF aerodynamics (params[PR_AERO]): the rocket's tables (drag, CNa at the CP, damping) or a rigid body's
+# 6-DOF aerodynamics (flags[FL_AERO]): the rocket's tables (drag, CNa at the CP, damping) or a rigid body's
 # coefficients (CD, CL, CY, Cm, Cn against angles, damping derivatives Clp, Cmq, Cnr; NASA's check-cases)
 AERO_ROCKET, AERO_COEFFICIENTS = 0, 1
 # columns of the coefficient table (KernelModel.aero) against a uniform angle grid [rad]: CD against the total
@@ -49,15 +49,20 @@ A_T, A_P, A_RHO, A_SOUND, A_MU, A_WE, A_WN = range(7)
 NATM = 7
 
 # scalar parameters
-(PR_RAIL_LEN, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_OMX, PR_OMY, PR_OMZ, PR_R0, PR_MU, PR_GCONST, PR_ROTATION,
- PR_ATTITUDE, PR_Z0, PR_H0, PR_DU, PR_MACH0, PR_DMACH, PR_RE0, PR_DRE, PR_RTOL, PR_ATOL, PR_HMAX, PR_HFIX,
- PR_TMAX, PR_OUTDT, PR_T0, PR_ELEV, PR_FRAME_Z,
- # 6-DOF: Earth, the start point in ECI, the ground, the body's reference lengths and damping derivatives
- PR_EARTH, PR_GRAVITY, PR_OMEGA, PR_A_EARTH, PR_E2, PR_J2, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z, PR_GROUND_H,
- PR_AERO, PR_SPAN, PR_CHORD, PR_CLP, PR_CMQ, PR_CNR, PR_DAMP_AIR, PR_ANG0, PR_DANG, PR_VMIN_DAMP,
+(PR_RAIL_LEN, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_OMX, PR_OMY, PR_OMZ, PR_R0, PR_MU, PR_Z0, PR_H0, PR_DU, PR_MACH0,
+ PR_DMACH, PR_RE0, PR_DRE, PR_RTOL, PR_ATOL, PR_HMAX, PR_HFIX, PR_TMAX, PR_OUTDT, PR_T0, PR_ELEV, PR_FRAME_Z,
+ # 6-DOF: the start point in ECI, the ground, the body's reference lengths and damping derivatives
+ PR_OMEGA, PR_A_EARTH, PR_E2, PR_J2, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z, PR_GROUND_H, PR_SPAN, PR_CHORD, PR_CLP,
+ PR_CMQ, PR_CNR, PR_ANG0, PR_DANG, PR_VMIN_DAMP,
  # 6-DOF: the launch site (Earth-fixed position, its north and east axes) the outputs' east/north/up refer to
- PR_SITE_X, PR_SITE_Y, PR_SITE_Z, PR_SITE_NX, PR_SITE_NY, PR_SITE_NZ, PR_SITE_EX, PR_SITE_EY, PR_SITE_EZ) = range(57)
-NPARAM = 57
+ PR_SITE_X, PR_SITE_Y, PR_SITE_Z, PR_SITE_NX, PR_SITE_NY, PR_SITE_NZ, PR_SITE_EX, PR_SITE_EY, PR_SITE_EZ) = range(50)
+NPARAM = 50
+
+# the model's switches (KernelModel.flags, int64): the attitude model (ATT_*), the Earth (EARTH_*; the 3-DOF models
+# fly on the tangent plane whatever it says), gravity (GRAV_*), the Earth's rotation (0 or 1), a 6-DOF body's
+# aerodynamics (AERO_*) and whether its damping acts on the rates relative to the air (1) or to inertial space (0)
+FL_ATTITUDE, FL_EARTH, FL_GRAVITY, FL_ROTATION, FL_AERO, FL_DAMP_AIR = range(6)
+NFLAG = 6
 
 # phases
 PH_RAIL, PH_FREE, PH_DESCENT, PH_ALIGNED = 1, 2, 3, 5  # ALIGNED: free flight, axis on the air speed
@@ -87,6 +92,7 @@ class KernelModel(NamedTuple):
     """Everything the kernel reads, as flat arrays (built by flight/build.py)."""
 
     params: np.ndarray  # (NPARAM,)
+    flags: np.ndarray  # int64 (NFLAG,)
     seg_t0: np.ndarray  # (nseg,)
     seg_t1: np.ndarray
     seg_off: np.ndarray  # int64 offsets into prop rows

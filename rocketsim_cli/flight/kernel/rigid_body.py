@@ -19,7 +19,7 @@ Rigid-body aerodynamics (AERO_COEFFICIENTS, the bodies of NASA's check-cases): w
 reference area S, drag D = qbar S CD(alpha_t) along the air speed, lift L = qbar S CL(alpha) normal to it in the
 plane of symmetry, side force Y = qbar S CY(beta) along the body y axis; moments about the moment reference point (P_XREF from the nose; moved to the CM, P_CM)
 L = qbar S b Clp p b/2V, M = qbar S c (Cm(alpha) + Cmq q c/2V), N = qbar S b (Cn(beta) + Cnr r b/2V), with the
-rates relative to the air (PR_DAMP_AIR) or to inertial space, and V no less than PR_VMIN_DAMP in the rate terms.
+rates relative to the air (FL_DAMP_AIR) or to inertial space, and V no less than PR_VMIN_DAMP in the rate terms.
 Thrust acts along the body x axis through the CM.
 
 Rocket aerodynamics (AERO_ROCKET, a rocket of parts): the axial force -qbar A CD(Mach, Re) cos(alpha_t) (the drag
@@ -44,13 +44,12 @@ from rocketsim_cli.flight.kernel.geodesy import gravitation, height_and_axes
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, lift_rows, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
-    LF_KIND,
-    AERO_ROCKET, A_MU, A_P, A_RHO, A_SOUND, A_T, A_WE, A_WN, C_CD, C_CL, C_CM, C_CN, C_CY, JP, JQ, JQ0, JQ1, JQ2, JQ3,
-    JR, JRX, JRY, JRZ, JVX, JVY, JVZ, NSTATE, PH_DESCENT, PH_RAIL, PR_AERO, PR_ANG0, PR_A_EARTH, PR_CHORD, PR_CLP,
-    PR_CMQ, PR_CNR, PR_DAMP_AIR, PR_DANG, PR_DMACH, PR_DRE, PR_DU, PR_E2, PR_EARTH, PR_EL_X, PR_EL_Y, PR_EL_Z,
-    PR_GRAVITY, PR_GROUND_H, PR_H0, PR_J2, PR_MACH0, PR_MU, PR_OMEGA, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z, PR_RE0,
-    PR_SPAN, PR_VMIN_DAMP, P_AREF, P_CM, P_CNA, P_CP, P_DAMP, P_IDOT, P_INERTIA, P_IXX, P_IZZ, P_MASS, P_MDOT, P_ROLL_D,
-    P_ROLL_F, P_THRUST, P_TOY, P_TOZ, P_TY, P_TZ, P_XNOZ, P_XREF,
+    AERO_ROCKET, A_MU, A_P, A_RHO, A_SOUND, A_T, A_WE, A_WN, C_CD, C_CL, C_CM, C_CN, C_CY, FL_AERO, FL_DAMP_AIR,
+    FL_EARTH, FL_GRAVITY, JP, JQ, JQ0, JQ1, JQ2, JQ3, JR, JRX, JRY, JRZ, JVX, JVY, JVZ, LF_KIND, NSTATE, PH_DESCENT,
+    PH_RAIL, PR_ANG0, PR_A_EARTH, PR_CHORD, PR_CLP, PR_CMQ, PR_CNR, PR_DANG, PR_DMACH, PR_DRE, PR_DU, PR_E2, PR_EL_X,
+    PR_EL_Y, PR_EL_Z, PR_GROUND_H, PR_H0, PR_J2, PR_MACH0, PR_MU, PR_OMEGA, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z,
+    PR_RE0, PR_SPAN, PR_VMIN_DAMP, P_AREF, P_CM, P_CNA, P_CP, P_DAMP, P_IDOT, P_INERTIA, P_IXX, P_IZZ, P_MASS, P_MDOT,
+    P_ROLL_D, P_ROLL_F, P_THRUST, P_TOY, P_TOZ, P_TY, P_TZ, P_XNOZ, P_XREF,
 )
 
 
@@ -87,12 +86,12 @@ def position(p, y):
 
 
 @njit_inline
-def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, aero, t, y, phase, seg, cfg, cda,
+def body_derivatives(p, fl, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, aero, t, y, phase, seg, cfg, cda,
                      dy, diag, prop, atm):
     """dy/dt of the 6-DOF state y in ``phase``; diagnostics into ``diag`` (NDIAG6). ``prop`` and ``atm`` are work
     arrays; cd_t and lift_t the drag tables of a rocket, cfg the segment's row of them, cda the open canopies'."""
     segment_rows(seg_off, seg_n, seg_dt, prop_t, props, seg, t, prop)
-    earth = int(p[PR_EARTH])
+    earth = fl[FL_EARTH]
     rx, ry, rz = position(p, y)
     h, nx, ny, nz, ex, ey, ez, dx, dy_, dz = height_and_axes(earth, p[PR_A_EARTH], p[PR_E2], rx, ry, rz)
     atmosphere_rows(atm_t, p[PR_H0], p[PR_DU], h - p[PR_GROUND_H], atm)
@@ -108,7 +107,7 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift
     sound = atm[A_SOUND]
     thrust = prop[P_THRUST]
     mass = prop[P_MASS]
-    gx, gy, gz = gravitation(int(p[PR_GRAVITY]), earth, p[PR_MU], p[PR_A_EARTH], p[PR_J2], rx, ry, rz, h, dx, dy_,
+    gx, gy, gz = gravitation(fl[FL_GRAVITY], earth, p[PR_MU], p[PR_A_EARTH], p[PR_J2], rx, ry, rz, h, dx, dy_,
                              dz)
     # the frame's accelerations: centrifugal -Omega x (Omega x r) and Coriolis -2 Omega x v (Omega along Z)
     cfx, cfy = om * om * rx, om * om * ry
@@ -147,10 +146,10 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift
         pr, qr, rr = y[JP], y[JQ], y[JR]
         pe, qe, re_ = pr - c31 * om, qr - c32 * om, rr - c33 * om  # relative to the Earth (the attitude's rates)
         pd, qd, rd = pr, qr, rr
-        if p[PR_DAMP_AIR] > 0.5:
+        if fl[FL_DAMP_AIR] == 1:
             pd, qd, rd = pe, qe, re_
         ty = tz = 0.0  # the thrust across the axis (a misaligned motor)
-        if p[PR_AERO] == AERO_ROCKET:
+        if fl[FL_AERO] == AERO_ROCKET:
             cd = (drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
                   + lift_t[cfg, 0, LF_KIND] * alpha_t * alpha_t)  # eq. 4.55 as k alpha^2
             drag = qbar * sref * cd
@@ -231,7 +230,7 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift
     # force (what an accelerometer on it reads)
     write_common(diag, mach, qbar, cd, thrust, drag, rho, we, wn, ax * ex + ay * ey + az * ez,
                  ax * nx + ay * ny + az * nz, -(ax * dx + ay * dy_ + az * dz), fxt / mass, mass, prop[P_CM],
-                 prop[P_CP] if p[PR_AERO] == AERO_ROCKET else prop[P_XREF], vair, math.sqrt(gx * gx + gy * gy + gz * gz), re_unit, sref, prop[P_INERTIA], alpha_t)
+                 prop[P_CP] if fl[FL_AERO] == AERO_ROCKET else prop[P_XREF], vair, math.sqrt(gx * gx + gy * gy + gz * gz), re_unit, sref, prop[P_INERTIA], alpha_t)
     diag[D_FX] = fx
     diag[D_FY] = fy
     diag[D_FZ] = fz
@@ -250,18 +249,18 @@ def body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift
 
 
 @njit
-def body_derivatives_once(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, aero, t, y, phase, seg, cfg,
+def body_derivatives_once(p, fl, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, aero, t, y, phase, seg, cfg,
                           cda, dy, diag, prop, atm):
     """`body_derivatives` as a function of its own, for the call sites off the step loop."""
-    body_derivatives(p, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, aero, t, y, phase, seg, cfg, cda,
+    body_derivatives(p, fl, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_t, aero, t, y, phase, seg, cfg, cda,
                      dy, diag, prop, atm)
 
 
 @njit
-def height_and_climb(p, t, y):
+def height_and_climb(p, fl, t, y):
     """Geodetic height of the state and its rate (the velocity along the local up)."""
     rx, ry, rz = position(p, y)
-    h, nx, ny, nz, ex, ey, ez, dx, dy, dz = height_and_axes(int(p[PR_EARTH]), p[PR_A_EARTH], p[PR_E2], rx, ry, rz)
+    h, nx, ny, nz, ex, ey, ez, dx, dy, dz = height_and_axes(fl[FL_EARTH], p[PR_A_EARTH], p[PR_E2], rx, ry, rz)
     return h, -(y[JVX] * dx + y[JVY] * dy + y[JVZ] * dz)
 
 
@@ -273,13 +272,13 @@ def rail_travel(p, t, y):
 
 
 @njit
-def nose_into_gust(p, y, gust_e, gust_n, atm_t, atm):
+def nose_into_gust(p, fl, y, gust_e, gust_n, atm_t, atm):
     """Section 5.4.1 in 6-DOF, as the other attitude models read it: a gust (east, north) turns the body axis onto
     the air speed with the gust added, by the shortest rotation (the roll is kept), and stops the pitch and yaw
     relative to the Earth; the restoring moment then turns the rocket back onto the air speed without it, from the
     angle of eq. 2.2."""
     rx, ry, rz = position(p, y)
-    h, nx, ny, nz, ex, ey, ez, dx, dy, dz = height_and_axes(int(p[PR_EARTH]), p[PR_A_EARTH], p[PR_E2], rx, ry, rz)
+    h, nx, ny, nz, ex, ey, ez, dx, dy, dz = height_and_axes(fl[FL_EARTH], p[PR_A_EARTH], p[PR_E2], rx, ry, rz)
     atmosphere_rows(atm_t, p[PR_H0], p[PR_DU], h - p[PR_GROUND_H], atm)
     we, wn = atm[A_WE] + gust_e, atm[A_WN] + gust_n
     ux = y[JVX] - we * ex - wn * nx

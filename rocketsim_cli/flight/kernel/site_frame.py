@@ -7,7 +7,7 @@ import numpy as np
 from rocketsim_cli.flight.kernel.geodesy import geodetic, ned_axes
 from rocketsim_cli.flight.kernel.jit import njit
 from rocketsim_cli.flight.kernel.layout import (
-    JRX, JRY, JRZ, JVX, JVY, JVZ, PR_A_EARTH, PR_E2, PR_EARTH, PR_GROUND_H, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z,
+    JRX, JRY, JRZ, JVX, JVY, JVZ, FL_EARTH, PR_A_EARTH, PR_E2, PR_GROUND_H, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z,
     PR_SITE_EX, PR_SITE_EY, PR_SITE_EZ, PR_SITE_NX, PR_SITE_NY, PR_SITE_NZ, PR_SITE_X, PR_SITE_Y, PR_SITE_Z,
 )
 
@@ -15,11 +15,11 @@ NSITE = 9  # east, north, up, v_east, v_north, v_up, latitude [rad], longitude [
 
 
 @njit
-def site_states(p, y):
+def site_states(p, fl, y):
     """The rows of y (Earth-fixed 6-DOF states) as (NSITE) values each."""
     n = y.shape[0]
     out = np.empty((n, NSITE))
-    earth = int(p[PR_EARTH])
+    earth = fl[FL_EARTH]
     for i in range(n):
         rx, ry, rz = p[PR_ORIGIN_X] + y[i, JRX], p[PR_ORIGIN_Y] + y[i, JRY], p[PR_ORIGIN_Z] + y[i, JRZ]
         lat, lon, h = geodetic(earth, p[PR_A_EARTH], p[PR_E2], rx, ry, rz)
