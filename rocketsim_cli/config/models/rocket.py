@@ -274,6 +274,14 @@ class Cluster(Model):
     def _motor_string(cls, v):
         return {"name": v} if isinstance(v, str) else v
 
+    @model_validator(mode="after")
+    def _aligned(self):
+        m = self.motor
+        if m is not None and not isinstance(m, str) and (m.misalignment or m.thrust_offset):
+            raise ValueError("expected no misalignment or thrust_offset on a cluster's motors (they fly aligned, "
+                             "equally spaced: their tilts would cancel); give them to the stage's motor")
+        return self
+
 
 class Delays(Model):
     """Thesis Fig. 5.7: intervals after this stage's burnout."""
