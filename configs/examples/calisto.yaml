@@ -6,8 +6,8 @@
 # edge 2.32756 m behind the tip), a 0.060 m tail from 63.5 to 43.5 mm radius, Cesaroni M1670, 5.2 m rail at
 # 85 deg heading north, drogue CdS 1 m^2 at apogee and main CdS 10 m^2 at 800 m, both 1.5 s after the trigger.
 # Not given, so left at rocketsim's defaults: fin thickness (2 mm) and edges (rounded), finish (regular
-# paint); the rail buttons (RocketPy counts no drag for them); the fin cant (0.5 deg), which only attitude: 6dof
-# rolls with (benchmarks/rocketpy_compare.py flies it so).
+# paint); the rail buttons (RocketPy counts no drag for them). RocketPy's Calisto cants its fins 0.5 deg: so
+# here (the 6-DOF default rolls with it; the pitch model has no roll).
 # The motor as RocketPy's example gives it: 1.815 kg dry (CM 0.317 m from the nozzle, 0.125 kg m^2), five grains
 # of 2.956 kg in all, a 33 mm nozzle exit radius (the .eng header's 3.101 + 2.13 kg are replaced).
 name: Calisto (RocketPy's getting-started rocket), default drag build-up
@@ -23,6 +23,7 @@ rocket:
         tip_chord: 0.060 m
         span: 0.110 m
         position: 1.76927 m        # from the body tube's top: 2.32756 m - 0.55829 m
+        cant: 0.5 deg
       motor:                       # RocketPy's description of the M1670: dry motor, grains, nozzle
         file: data/Cesaroni_M1670_rocketpy.eng
         dry_mass: 1.815 kg

@@ -76,16 +76,17 @@ class Flight:
     # ------------------------------------------------------------------ figures
     def figures(self, only=None) -> dict:
         """The figures of `rocketsim fly --plot` as matplotlib Figures, name -> Figure (for notebooks)."""
-        from rocketsim_cli.plots.flight import FLIGHT_FIGURES
+        from rocketsim_cli.plots.flight import flight_figures
 
-        check_figure_names(only, FLIGHT_FIGURES)
-        return {name: fn(self.result) for name, fn in FLIGHT_FIGURES.items() if not only or name in only}
+        figures = flight_figures(self.result)
+        check_figure_names(only, figures)
+        return {name: fn(self.result) for name, fn in figures.items() if not only or name in only}
 
     def plot(self, out_dir, fmt: str = "png", only=None) -> list[Path]:
         """Write the figures to ``out_dir`` as ``STEM-NAME.FORMAT``; returns the paths."""
-        from rocketsim_cli.plots.flight import FLIGHT_FIGURES, plot_flight
+        from rocketsim_cli.plots.flight import flight_figures, plot_flight
 
-        check_figure_names(only, FLIGHT_FIGURES)
+        check_figure_names(only, flight_figures(self.result))
         return plot_flight(self.result, Path(out_dir), fmt, only, stem=self.stem)
 
     # ------------------------------------------------------------------ files

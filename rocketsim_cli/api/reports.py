@@ -33,12 +33,33 @@ def inspection(cfg, asm) -> dict:
             "static_margin_cal": float((conf.cp - seg.cm[0]) / conf.reference_diameter),
             "inertia_kgm2": float(seg.inertia[0]), "reference_area_m2": conf.reference_area,
             "reference_diameter_m": conf.reference_diameter, "length_m": conf.length, "cd_mach03": cd03,
+            "lift_by_mach": _lift_by_mach(conf, float(seg.cm[0]), dragmod.MACH_GRID),
             "components": comps})
     margins = [(s.t0, float(np.min((s.cp - s.cm) / math.sqrt(4 * s.reference_area[0] / math.pi))))
                for s in asm.segments]
     out["min_static_margin_cal"] = min(m for _, m in margins)
     out["static_margin_over_time"] = [{"time_s": t, "static_margin_cal": m} for t, m in margins]
     return out
+
+
+LIFT_MACHS = (0.0, 0.3, 0.5, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0, 3.0)
+
+
+def lift_at(conf, mach: float) -> tuple[float, float]:
+    """(CNa, CP from the tip [m]) of a configuration at a Mach number (its lift table: rocket.fin_lift)."""
+    from rocketsim_cli.design import drag as dragmod
+
+    s0 = float(np.interp(mach, dragmod.MACH_GRID, conf.lift_table[:, 0]))
+    s1 = float(np.interp(mach, dragmod.MACH_GRID, conf.lift_table[:, 1]))
+    return s0, s1 / s0 if s0 else conf.cp
+
+
+def _lift_by_mach(conf, cm: float, grid) -> list[dict]:
+    rows = []
+    for m in LIFT_MACHS:
+        cna, cp = lift_at(conf, m)
+        rows.append({"mach": m, "cna": cna, "cp_m": cp, "static_margin_cal": (cp - cm) / conf.reference_diameter})
+    return rows
 
 
 DRAG_MACHS = (0.1, 0.3, 0.5, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.5, 2.0, 3.0)

@@ -23,7 +23,9 @@ def inspect_command(file: Path = opt.config_file(),
                     mach_max: float = typer.Option(3.0, "--mach-max", metavar="M", min=0.2, max=6.0,
                                                    help="with --drag: the highest Mach number shown"),
                     at_mach: float = typer.Option(0.3, "--at-mach", metavar="M", min=0.0, max=6.0,
-                                                  help="with --drag: the Mach number of the per-component table"),
+                                                  help="the Mach number of the CNa and CP columns (the fins' lift "
+                                                       "changes with Mach) and, with --drag, of the "
+                                                       "per-component table"),
                     plot: bool = opt.plot("the properties over time (thesis Fig. 6.1)"),
                     fmt: str = opt.figure_format(),
                     out: Path = opt.out_dir()):
@@ -56,13 +58,19 @@ def inspect_command(file: Path = opt.config_file(),
                   f"length {info['length_m'] * 100:.1f} cm, minimum static margin over the burn "
                   f"{info['min_static_margin_cal']:.2f} cal (from lift-off; `fly` reports it from rail exit, "
                   "at the flight's Mach numbers)")
-    t = Table(title="configurations", header_style="bold")
-    for col in ("from", "t s", "mass g", "CM cm", "CP cm", "CNa", "margin cal", "I g m^2", "A ref cm^2", "length cm",
-                "CD M0.3"):
+    from rocketsim_cli.api.reports import lift_at
+
+    m = f"M{at_mach:g}"
+    t = Table(title=f"configurations (CP, CNa and margin at Mach 0 / {at_mach:g}: rocket.fin_lift "
+                    f"{case.config.rocket.fin_lift})", header_style="bold")
+    for col in ("from", "t s", "mass g", "CM cm", f"CP cm M0/{m}", f"CNa M0/{m}", f"margin cal M0/{m}", "I g m^2",
+                "A ref cm^2", "length cm", "CD M0.3"):
         t.add_column(col, justify="right" if col != "from" else "left")
-    for c in info["configurations"]:
+    for c, conf in zip(info["configurations"], asm.configurations):
+        cna_m, cp_m = lift_at(conf, at_mach)
         t.add_row(c["start_event"], f"{c['start_time_s']:.2f}", f"{c['mass_kg'] * 1000:.2f}", f"{c['cm_m'] * 100:.2f}",
-                  f"{c['cp_m'] * 100:.2f}", f"{c['cna']:.3f}", f"{c['static_margin_cal']:.2f}",
+                  f"{c['cp_m'] * 100:.2f} / {cp_m * 100:.2f}", f"{c['cna']:.3f} / {cna_m:.3f}",
+                  f"{c['static_margin_cal']:.2f} / {(cp_m - c['cm_m']) / c['reference_diameter_m']:.2f}",
                   f"{c['inertia_kgm2'] * 1000:.3f}", f"{c['reference_area_m2'] * 1e4:.2f}", f"{c['length_m'] * 100:.1f}",
                   f"{c['cd_mach03']:.3f}")
     console.print(t)

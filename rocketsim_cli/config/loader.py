@@ -139,6 +139,9 @@ def _parse_file(path: Path) -> tuple[dict, dict]:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise ConfigError([ConfigIssue(str(path), None, None, "", "an existing file", "no such file")]) from None
+    except IsADirectoryError:
+        raise ConfigError([ConfigIssue(str(path), None, None, "", "a config file (`rocketsim check` takes a folder)",
+                                       "a folder")]) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError([ConfigIssue(str(path), None, None, "", "a readable UTF-8 text file", str(exc))]) from None
     if path.suffix.lower() == ".toml":

@@ -33,6 +33,7 @@ class FlightModel:
     output_rate_hz: float
     max_time_s: float
     warnings: list[str] = field(default_factory=list)
+    gust_index: tuple = ()  # the environment.gusts entry of each gust the kernel has, in time order
 
 
 def liftoff_time(asm, sin_el: float) -> float:
@@ -91,13 +92,18 @@ def _device_arrays(cfg, asm):
     return (np.array(trig, np.int64), np.array(value, float), np.array(delay, float), np.array(cda, float), names)
 
 
+def gust_order(cfg) -> tuple:
+    """The environment.gusts entries in time order (the order the kernel meets them)."""
+    return tuple(sorted(range(len(cfg.environment.gusts)), key=lambda i: cfg.environment.gusts[i].time))
+
+
 def gust_arrays(cfg, env_tables):
     ts, es, ns = [], [], []
     w = cfg.environment.wind
     default_to = 0.0
     if w.model in ("constant", "abl", "abl_thesis"):
         default_to = w.to_direction if w.to_direction is not None else w.from_direction + math.pi
-    for g in sorted(cfg.environment.gusts, key=lambda g: g.time):
+    for g in (cfg.environment.gusts[i] for i in gust_order(cfg)):
         if g.to_direction is not None:
             d = g.to_direction
         elif g.from_direction is not None:
@@ -288,7 +294,7 @@ def build_flight_model(cfg, library=None) -> FlightModel:
         dev_replaces=_replacements(cfg.rocket.recovery),
         gust_t=gt, gust_e=ge, gust_n=gn, aero=np.zeros((1, L.NAERO)))
     return FlightModel(kernel=km, y0=y0, liftoff_s=t0, assembly=asm, environment=env, device_names=dev_names,
-                       gust_count=len(gt), name=cfg.name or cfg.rocket.name,
+                       gust_count=len(gt), gust_index=gust_order(cfg), name=cfg.name or cfg.rocket.name,
                        site={"latitude_deg": site.latitude, "longitude_deg": site.longitude,
                              "altitude_m": site.altitude, "earth": sim.earth},
                        output_rate_hz=sim.output_rate, max_time_s=sim.max_time,

@@ -155,7 +155,7 @@ def earth_params(p: np.ndarray, flags: np.ndarray, cfg) -> str:
 
 
 def build_body_model(cfg):
-    from rocketsim_cli.flight.build import FlightModel, gust_arrays
+    from rocketsim_cli.flight.build import FlightModel, gust_arrays, gust_order
 
     body, sim, site = cfg.body, cfg.simulation, cfg.site
     env = build_environment(cfg)
@@ -198,7 +198,7 @@ def build_body_model(cfg):
         aero=np.ascontiguousarray(aero))
     timeline = BodyTimeline(events=events, last_burnout_s=last_burnout)
     return FlightModel(kernel=km, y0=y0, liftoff_s=0.0, assembly=timeline, environment=env, device_names=[],
-                       gust_count=len(gt), name=cfg.name or body.name,
+                       gust_count=len(gt), gust_index=gust_order(cfg), name=cfg.name or body.name,
                        site={"latitude_deg": site.latitude, "longitude_deg": site.longitude,
                              "altitude_m": site.altitude, "earth": earth},
                        output_rate_hz=sim.output_rate, max_time_s=sim.max_time)

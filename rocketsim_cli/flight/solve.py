@@ -123,7 +123,7 @@ def solve(model, config_text: str = "") -> FlightResult:
         if kind == L.EV_DEPLOY:
             name = f"{model.device_names[info]} deployed"
         elif kind == L.EV_GUST:
-            name = f"gust {info + 1}"
+            name = f"gust {_gust_number(model, info)}"
         else:
             name = EVENT_NAMES[int(kind)]
         kind_word = {L.EV_LIFTOFF: "liftoff", L.EV_RAIL_EXIT: "rail_exit", L.EV_APOGEE: "apogee",
@@ -135,7 +135,7 @@ def solve(model, config_text: str = "") -> FlightResult:
     if non_finite:  # the flight ends where its numbers stopped being numbers; no event after that happened
         events = [e for e in events if e.time_s <= s["time"][-1]] if len(s["time"]) else []
         keep = ev_t <= (s["time"][-1] if len(s["time"]) else -np.inf)
-        ev_t, ev_kind, ev_y = ev_t[keep], ev_kind[keep], ev_y[keep]
+        ev_t, ev_kind, ev_info, ev_y = ev_t[keep], ev_kind[keep], ev_info[keep], ev_y[keep]
     summary = summarize(model, s, events, ev_t, ev_kind, ev_y, status)
     if six:
         _body_summary(summary, s, ev_kind, ev_body, rocket=hasattr(asm, "configurations"))
@@ -148,7 +148,35 @@ def solve(model, config_text: str = "") -> FlightResult:
     unopened = [f"the {d} never deployed (its trigger was not reached before landing: an altitude above the "
                 "apogee, a time after landing?)" for d in summary["not_deployed"]]
     return FlightResult(model.name, s, events, summary, status == L.ST_LANDED, STATUS_WORDS[status], reason,
-                        config_text, list(model.warnings) + list(asm.warnings) + summary["table_range"] + unopened)
+                        config_text, list(model.warnings) + list(asm.warnings) + summary["table_range"] + unopened
+                        + _idle_gusts(model, s, ev_t, ev_kind, ev_info))
+
+
+def _gust_number(model, info) -> int:
+    """A gust's number as the file lists it (the kernel meets them in time order)."""
+    return (model.gust_index[info] if info < len(model.gust_index) else info) + 1
+
+
+def _idle_gusts(model, s: dict, ev_t, ev_kind, ev_info) -> list[str]:
+    """Warnings for gusts that could not act: on the rail or under a canopy (a gust turns a rocket in free flight
+    only), or after the flight ended."""
+    out, met = [], set()
+    t = s["time"]
+    for tt, kind, info in zip(ev_t, ev_kind, ev_info):
+        if kind != L.EV_GUST or not len(t):
+            continue
+        met.add(int(info))
+        phase = s["phase"][min(np.searchsorted(t, tt), len(t) - 1)]
+        where = {L.PH_RAIL: "on the rail", L.PH_DESCENT: "under a canopy"}.get(int(phase))
+        if where:
+            out.append(f"gust {_gust_number(model, int(info))} at {tt:.3g} s came {where}: it does not turn the "
+                       "rocket (gusts act in free flight)")
+    gust_t = model.kernel.gust_t
+    for i in range(model.gust_count):
+        if i not in met:
+            out.append(f"gust {_gust_number(model, i)} at {gust_t[i]:.3g} s is after the flight's end "
+                       f"({t[-1]:.3g} s): it never blew" if len(t) else f"gust {_gust_number(model, i)} never blew")
+    return out
 
 
 def _body_summary(summary: dict, s: dict, ev_kind, ev_body: dict, rocket: bool) -> None:

@@ -65,7 +65,7 @@ def figure_landing(east, north, statistics, name="", recovery_area=None):
         known = f" (±{conv['relative_half_width'] * 100:.1f} % at {conv['confidence'] * 100:g} %)" \
             if conv and abs(e["level"] - 0.95) < 1e-9 else ""
         ax.plot(poly[:, 0] / k, poly[:, 1] / k, color=color, lw=1.5,
-                label=f"{e['level'] * 100:.0f} % ellipse, {2 * e['semi_major_m'] / k:.3g} {unit} major axis{known}")
+                label=f"{e['level'] * 100:.0f} % ellipse, {_plain(2 * e['semi_major_m'] / k)} {unit} major axis{known}")
     _draw_recovery_area(ax, recovery_area, statistics, unit, k)
     ax.plot([0], [0], "k^", ms=8, label="launch site")
     fit_equal(ax, all_e / k, all_n / k, margin=0.06)
@@ -307,3 +307,8 @@ def plot_dispersion(east, north, apogee, distance, statistics, out_dir, name, fm
         finish(make(*args[key]), path, name)
         written.append(path)
     return written
+
+
+def _plain(x: float) -> str:
+    """A length for a legend: three significant figures, never in exponent notation (1198, not 1.2e+03)."""
+    return f"{x:.0f}" if abs(x) >= 100 else f"{x:.3g}"

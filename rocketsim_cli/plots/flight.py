@@ -105,7 +105,7 @@ def figure_trajectory_3d(result):
     unit, k = pick_unit(np.r_[s["east"], s["north"], s["altitude"]], "length")
     pts = np.column_stack([s["east"], s["north"], s["altitude"]]) / k
     fig = plt.figure(figsize=(10, 7))
-    ax = fig.add_axes((0.0, 0.07, 0.6, 0.85), projection="3d")
+    ax = fig.add_axes((0.0, 0.07, 0.58, 0.85), projection="3d")
     ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], lw=1.5, color="C0", label="trajectory")
     ax.scatter([0], [0], [0], color="k", marker="^", s=40, label="launch site")
     _cube(ax, np.vstack([pts, np.zeros(3)]))
@@ -119,7 +119,7 @@ def figure_trajectory_3d(result):
     ax.set_ylabel(f"north [{unit}]")
     ax.set_zlabel(f"altitude [{unit}]")
     fig.suptitle(titled("trajectory", result.name), x=0.5, y=0.97)
-    fig.legend(*ax.get_legend_handles_labels(), loc="center left", bbox_to_anchor=(0.6, 0.5), fontsize=8,
+    fig.legend(*ax.get_legend_handles_labels(), loc="center left", bbox_to_anchor=(0.64, 0.5), fontsize=8,
                title="axes to scale; events", title_fontsize=8, labelspacing=0.8)
     return fig
 
@@ -276,20 +276,37 @@ def figure_properties(result):
     return fig
 
 
+def _broken_at_wraps(deg):
+    """An angle in degrees with a gap where it wraps from +180 to -180 (no vertical line across the panel)."""
+    out = np.asarray(deg, float).copy()
+    jumps = np.flatnonzero(np.abs(np.diff(out)) > 180.0)
+    return np.insert(out, jumps + 1, np.nan) if len(jumps) else out
+
+
 def figure_attitude(result):
     """6dof: the Euler angles and body rates over the whole flight, the angles of attack and sideslip and the
     aerodynamic moments over the ascent (held attitude under canopies: no rates, no angles of attack)."""
+    from rocketsim_cli.flight.kernel.layout import PH_DESCENT
+
     s = result.series
     t = s["time"]
     up = _ascent(result)
+    flown = s["phase"] != PH_DESCENT  # under canopies the attitude is held: not drawn as if it were flown
     fig, axes = new_figure(2, 2, figsize=(11, 8))
     ax = axes[0, 0]
+    wraps = int(np.sum(np.abs(np.diff(s["roll"][flown])) > 180.0))
     for key, label in (("yaw", "yaw (heading)"), ("pitch", "pitch (elevation)"), ("roll", "roll")):
-        ax.plot(t, s[key], lw=1.1, label=label)
+        if key == "roll" and wraps > 4:  # a spinning rocket: its roll is a saw that hides the other two
+            ax.plot([], [], lw=1.1, label=f"roll: {wraps} turns, see its rate in (b)")
+            continue
+        ax.plot(t[flown], _broken_at_wraps(s[key][flown]), lw=1.1, label=label)
+    if np.nanmax(np.abs(s["pitch"][flown]), initial=0.0) > 80.0:
+        ax.text(0.01, 0.01, "near vertical, yaw and roll turn into each other (their sum is what is defined)",
+                transform=ax.transAxes, fontsize=7, color="0.35")
     ax.set_ylabel("Euler angles from north/east/down [deg]")
     ax = axes[0, 1]
     for key, label in (("roll_rate", "roll rate p"), ("pitch_rate", "pitch rate q"), ("yaw_rate", "yaw rate r")):
-        ax.plot(t, s[key], lw=1.1, label=label)
+        ax.plot(t[flown], s[key][flown], lw=1.1, label=label)
     ax.set_ylabel("body rates, inertial [deg/s]")
     ax = axes[1, 0]
     ax.plot(t[up], s["alpha"][up], lw=1.1, label="angle of attack alpha")
@@ -301,14 +318,17 @@ def figure_attitude(result):
     for key, label in (("aero_moment_l", "roll L"), ("aero_moment_m", "pitch M"), ("aero_moment_n", "yaw N")):
         ax.plot(t[up], s[key][up] / k, lw=1.1, label=label)
     ax.set_ylabel(f"aerodynamic moments about the CM [{unit}]")
+    held = not flown.all()
     for n, ax in enumerate(axes.flat):
-        x = t if n < 2 else t[up]
-        fit(ax, x, np.r_[[ln.get_ydata() for ln in ax.lines]].ravel() if ax.lines else None)
+        x = t[flown] if n < 2 else t[up]
+        ys = [np.asarray(ln.get_ydata(), float) for ln in ax.lines if len(ln.get_ydata())]
+        fit(ax, x, np.concatenate(ys)[np.isfinite(np.concatenate(ys))] if ys else None)
         _mark_events(ax, result, ax.get_xlim()[1])
         ax.set_xlabel("time [s]")
         ax.set_title(f"({'abcd'[n]})", loc="left", fontsize=10)
-        ax.set_title("whole flight" if n < 2 else "ascent, to just past apogee" if not up.all() else "whole flight",
-                     loc="right", fontsize=8, color="0.35")
+        what = ("to the first canopy (held under it)" if held else "whole flight") if n < 2 else \
+            "ascent, to just past apogee" if not up.all() else "whole flight"
+        ax.set_title(what, loc="right", fontsize=8, color="0.35")
         ax.legend(fontsize=8, loc="best")
         ax.grid(alpha=0.3)
     fig.suptitle(titled("attitude (6dof)", result.name))
@@ -334,6 +354,9 @@ def figure_environment(result):
     frm = (np.degrees(np.arctan2(-s["wind_east"], -s["wind_north"])) % 360)[order]
     axes[2].plot(np.where(speed > 1e-6, frm, np.nan), z, ".", ms=2)
     axes[2].set_xlabel("wind from [deg]")
+    if not np.any(speed > 1e-6):
+        for ax in axes[1:]:
+            ax.text(0.5, 0.5, "still air", transform=ax.transAxes, ha="center", va="center", color="0.4")
     axes[2].set_xlim(0, 360)
     axes[2].set_xticks(range(0, 361, 90))
     height_axis(axes[0], z, "altitude", log, unit)
@@ -380,7 +403,12 @@ def figure_compare(results):
 
 FLIGHT_FIGURES = {"trajectory": figure_trajectory_3d, "profile": figure_profile, "ground_track": figure_ground_track,
                   "flight_data": figure_flight_data, "properties": figure_properties,
-                  "environment": figure_environment}
+                  "environment": figure_environment, "attitude": figure_attitude}
+
+
+def flight_figures(result) -> dict:
+    """The figures this flight has: all of FLIGHT_FIGURES, the attitude one only for a 6dof flight."""
+    return {k: fn for k, fn in FLIGHT_FIGURES.items() if k != "attitude" or "yaw" in result.series}
 
 
 def plot_flight(result, out_dir, fmt="png", only=None, stem: str | None = None) -> list:
@@ -389,8 +417,7 @@ def plot_flight(result, out_dir, fmt="png", only=None, stem: str | None = None) 
 
     written = []
     stem = stem or file_stem(result.name)
-    figures = dict(FLIGHT_FIGURES, **({"attitude": figure_attitude} if "yaw" in result.series else {}))
-    for name, fn in figures.items():
+    for name, fn in flight_figures(result).items():
         if only and name not in only:
             continue
         path = Path(out_dir) / f"{stem}-{name}.{fmt}"

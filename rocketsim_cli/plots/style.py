@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+import textwrap
 
 import matplotlib
 import numpy as np
@@ -156,7 +157,8 @@ def titled(what: str, name: str = "") -> str:
     """`what: name`, or the name alone when it already says what the figure is."""
     if not name:
         return what
-    return name if what.lower() in name.lower() else f"{what}: {name}"
+    title = name if what.lower() in name.lower() else f"{what}: {name}"
+    return "\n".join(textwrap.wrap(title, 80)) if len(title) > 80 else title  # a long name breaks, not cut off
 
 
 def file_stem(name: str) -> str:

@@ -157,7 +157,9 @@ def test_a_misaligned_motor_trims_the_rocket_at_the_angle_its_moment_balance_giv
     (x_cp - x_cm) alpha = T tan(delta) l. The pitch oscillation from the rail (2.2 Hz, damping ratio 0.07) has not
     died out in the burn, so the trim is compared as a mean over 2.5-3.8 s: 0.186 against 0.178 deg found (the
     trim falls from 0.27 to 0.08 deg as qbar grows). An aligned motor flies at a few hundredths of a degree."""
-    over = CALM + ["simulation.attitude=6dof", "rocket.stages[0].motor.misalignment=0.2deg",
+    # no fin cant (its roll would turn the moment's plane) and CNa at every Mach the one the trim formula takes
+    over = CALM + ["rocket.stages[0].fins.cant=0deg", "rocket.fin_lift=barrowman",
+                   "simulation.attitude=6dof", "rocket.stages[0].motor.misalignment=0.2deg",
                    "rocket.stages[0].motor.misalignment_roll=90deg", "simulation.output_rate=500Hz",
                    "simulation.max_time=30s"]
     model, r = fly("examples/calisto.yaml", over)
@@ -174,7 +176,25 @@ def test_a_misaligned_motor_trims_the_rocket_at_the_angle_its_moment_balance_giv
                       / (seg.cna[0] * s["dynamic_pressure"][burn] * s["reference_area"][burn] * arm))
     assert np.mean(s["alpha"][burn]) == pytest.approx(np.mean(trim), rel=0.1)
     assert np.max(np.abs(s["sideslip"][burn])) < 0.01 * np.max(np.abs(s["alpha"][burn]))  # in the pitch plane
-    _, straight = fly("examples/calisto.yaml", CALM + ["simulation.attitude=6dof", "simulation.max_time=30s"])
+    _, straight = fly("examples/calisto.yaml", CALM + ["rocket.stages[0].fins.cant=0deg", "simulation.attitude=6dof",
+                                                       "simulation.max_time=30s"])
     t = straight.series["time"]
     # what is left of the gravity turn's own transient off the 85 deg rail: 0.022 deg
     assert np.max(np.abs(straight.series["angle_of_attack"][(t > 2.5) & (t < 3.8)])) < 0.05
+
+
+def test_gusts_are_named_as_listed_and_those_that_cannot_act_are_warned():
+    """A gust acts in free flight only: one on the rail and one after the landing each give a warning; gusts are
+    numbered in the order the file lists them, whatever their times; a 6dof flight's figures include its
+    attitude figure, from the Python API as from `fly --plot`."""
+    gusts = ('environment.gusts=[{"time": 3.0, "speed": 20}, {"time": 0.1, "speed": 20}, '
+             '{"time": 500.0, "speed": 20}]')
+    _, r = fly("examples/model-rocket.yaml", [gusts])
+    names = {e.name: e.time_s for e in r.events if e.kind == "gust"}
+    assert names == {"gust 1": pytest.approx(3.0), "gust 2": pytest.approx(0.1)}
+    assert any("gust 2 at 0.1 s came on the rail" in w for w in r.warnings)
+    assert any("gust 3 at 500 s is after the flight's end" in w for w in r.warnings)
+    assert not any("gust 1" in w for w in r.warnings)
+    from rocketsim_cli.api import load
+
+    assert "attitude" in load(CONFIGS / "examples" / "model-rocket.yaml").fly().figures(only=["attitude"])

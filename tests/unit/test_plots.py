@@ -62,6 +62,8 @@ def drawn(request):
     def get(flight, name):
         if (flight, name) not in cache:
             r = request.getfixturevalue(flight)
+            if name not in pf.flight_figures(r):
+                pytest.skip(f"{flight} has no {name} figure (the attitude figure is 6dof's)")
             fig = pf.FLIGHT_FIGURES[name](r)
             cache[flight, name] = (r, fig, _finished(fig, r.name))
         return cache[flight, name]
@@ -242,7 +244,8 @@ def test_flight_data_says_which_panels_show_the_whole_flight_and_what_the_dotted
 
 @pytest.mark.parametrize("flight", ["dual", "sounding"])
 def test_titles_do_not_repeat_the_axis_labels_or_the_figure_title(flight, drawn):
-    for fig in [drawn(flight, name)[1] for name in pf.FLIGHT_FIGURES]:
+    r = drawn(flight, "profile")[0]
+    for fig in [drawn(flight, name)[1] for name in pf.flight_figures(r)]:
         sup = fig.get_suptitle()
         for ax in fig.axes:
             title = ax.get_title().lower()
