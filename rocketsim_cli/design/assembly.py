@@ -71,6 +71,7 @@ class MotorPlacement:
     misalignment: float = 0.0  # thrust line to the axis [rad] (6dof)
     misalignment_roll: float = 0.0  # towards which body direction, from body y towards z [rad]
     thrust_offset: float = 0.0  # lateral offset of the thrust line at the nozzle [m], in the same direction
+    thrust_scale: float = 1.0  # the factor on the motor's thrust curve (its mass flow is the motor's own)
 
     @property
     def burnout_s(self) -> float:
@@ -129,6 +130,9 @@ class Segment:
     roll_forcing: float = 0.0  # canted fins: roll moment / dynamic pressure [m^3]
     roll_damping: float = 0.0  # fins: N 2 pi int c (r + y)^2 dy [m^4]
     thrust_lateral: np.ndarray | None = None  # (4, n): thrust along body y, z [N]; axial thrust x offset y, z [N m]
+    # each burning motor's share: (its MotorPlacement, axial thrust, its lateral rows), so a sample
+    # that only scales a motor's thrust rescales these instead of rebuilding the rocket (dispersion/apply.py)
+    thrust_parts: list = field(default_factory=list)
 
 
 @dataclass
@@ -533,7 +537,8 @@ def _timeline(stages, names, body_tops, resolve_motor, warnings):
         mp = MotorPlacement(label, k, 1, tables, body_tops[k] + pos, t_ign,
                             misalignment=getattr(st.motor, "misalignment", 0.0),
                             misalignment_roll=getattr(st.motor, "misalignment_roll", 0.0),
-                            thrust_offset=getattr(st.motor, "thrust_offset", 0.0))
+                            thrust_offset=getattr(st.motor, "thrust_offset", 0.0),
+                            thrust_scale=getattr(st.motor, "thrust_scale", 1.0))
         motors.append(mp)
         events.append(Event(t_ign, f"{names[k]} ignition", "ignition", k))
         tb = mp.burnout_s
@@ -547,7 +552,9 @@ def _timeline(stages, names, body_tops, resolve_motor, warnings):
                 raise exc.at("rocket", "stages", k, "cluster")
             c_pos = pos if cl.motor is None or cl.motor.position is None else cl.motor.position
             mc = MotorPlacement(f"{c_label} x{cl.count}", k, cl.count, c_tables, body_tops[k] + c_pos,
-                                t_ign + cl.ignition_delay, cl.radial_distance)
+                                t_ign + cl.ignition_delay, cl.radial_distance,
+                                thrust_scale=getattr(cl.motor if cl.motor is not None else st.motor, "thrust_scale",
+                                                     1.0))
             motors.append(mc)
             if cl.ignition_delay > 0:
                 events.append(Event(mc.ignition_s, f"{names[k]} air start ({c_label} x{cl.count})", "ignition", k))
@@ -602,7 +609,8 @@ def _boosters(b, stages, body_tops, ref_diameter_nose, resolve_motor):
                   x_top=x_b, x_bottom=x_b + b.length)
     if tables is not None:
         mpb = MotorPlacement(f"{label} booster x{b.count}", -1, b.count, tables,
-                             x_b + b.length - tables.length_m, 0.0, r_axis)
+                             x_b + b.length - tables.length_m, 0.0, r_axis,
+                             thrust_scale=getattr(b.motor, "thrust_scale", 1.0))
         motors.append(mpb)
         events.append(Event(mpb.burnout_s, "boosters burnout", "burnout"))
         if b.separates:
@@ -720,6 +728,7 @@ def _segment(t0, t1, ci, conf: Configuration, ps, ms) -> Segment:
     tq = grid.copy()
     tq[-1] = tq[-1] - 1e-9 if len(tq) > 1 else tq[-1]
     tq[0] = tq[0] + 1e-12
+    parts = []
     for m in ms:
         mm, xc, ii, th, md = m.state(tq)
         masses.append(mm)
@@ -727,9 +736,12 @@ def _segment(t0, t1, ci, conf: Configuration, ps, ms) -> Segment:
         inertias.append(ii)
         c, sn = math.cos(m.misalignment_roll), math.sin(m.misalignment_roll)
         axial = th * math.cos(m.misalignment)
-        thrust += axial
-        lateral += np.array([th * math.sin(m.misalignment) * c, th * math.sin(m.misalignment) * sn,
-                             axial * m.thrust_offset * c, axial * m.thrust_offset * sn])
+        side = np.array([th * math.sin(m.misalignment) * c, th * math.sin(m.misalignment) * sn,
+                         axial * m.thrust_offset * c, axial * m.thrust_offset * sn])
+        if np.any(th != 0.0):
+            parts.append((m, axial, side))  # the motor's own curve: a sample's scale multiplies it alike
+        thrust += m.thrust_scale * axial
+        lateral += m.thrust_scale * side
         mdot += md
         if m in burning and m.stage >= 0:
             x_noz = np.full_like(grid, m.x_nozzle)
@@ -745,7 +757,7 @@ def _segment(t0, t1, ci, conf: Configuration, ps, ms) -> Segment:
                    np.full_like(grid, conf.cp), damping, x_noz, np.full_like(grid, aref),
                    axial_inertia=np.broadcast_to(axial, grid.shape).astype(float),
                    roll_forcing=sum(p.roll_forcing for p in ps), roll_damping=sum(p.roll_damping for p in ps),
-                   thrust_lateral=lateral)
+                   thrust_lateral=lateral, thrust_parts=parts)
 
 
 def roll_inertia(p: Piece) -> float:

@@ -150,7 +150,8 @@ def resolve_motor(ref, library: MotorLibrary):
     if dry_cm is not None and not 0 <= dry_cm <= L:
         raise DesignError(f"dry_cm_from_nozzle: expected within the {L * 1000:.0f} mm motor, found "
                           f"{ref.dry_cm_from_nozzle * 1000:.0f} mm")
-    tables = motor_tables(data, delay, ref.grain, ref.thrust_scale, grains=grains, dry_cm_from_top_m=dry_cm,
+    # thrust_scale is the motor placement's (design/assembly.MotorPlacement): the tables hold the motor's own curve
+    tables = motor_tables(data, delay, ref.grain, 1.0, grains=grains, dry_cm_from_top_m=dry_cm,
                           dry_inertia_kgm2=getattr(ref, "dry_inertia", None))
     nozzle = getattr(ref, "nozzle_diameter", None)
     if nozzle is not None:

@@ -102,6 +102,35 @@ def test_a_rail_elevation_sample_flies_the_same_fast_and_rebuilt():
         assert np.allclose(fast, full, rtol=1e-9, equal_nan=True), attitude
 
 
+def test_a_thrust_scale_sample_flies_the_same_fast_and_rebuilt():
+    """A sample that scales a motor's thrust only rescales that motor's thrust rows (dispersion/apply.py) instead
+    of rebuilding the rocket: the same flight to 1e-9 as a full build, for the stage motor of a one-stage rocket
+    (with a misaligned motor in 6dof: the lateral thrust scales too) and for one stage of the two-stage model
+    rocket, and with the rail moved in the same sample."""
+    from rocketsim_cli.config.loader import load_document
+    from rocketsim_cli.dispersion.apply import ModelFactory
+    from rocketsim_cli.dispersion.run import lean_flight
+
+    cases = [("thesis/hpr.yaml", ["rocket.stages[0].motor.thrust_scale=1.07"], "pitch"),
+             ("thesis/hpr.yaml", ["rocket.stages[0].motor.thrust_scale=0.93", "site.rail.elevation=84deg"], "6dof"),
+             ("thesis/model-rocket.yaml", ["rocket.stages[0].motor.thrust_scale=1.05"], "6dof")]
+    for path, over, attitude in cases:
+        doc = load_document(CONFIGS / path)
+        doc.data["simulation"]["attitude"] = attitude
+        if attitude == "6dof" and path.endswith("hpr.yaml"):
+            doc.data["rocket"]["stages"][0]["motor"] = dict(doc.data["rocket"]["stages"][0]["motor"],
+                                                            misalignment="0.1 deg")
+        elif isinstance(doc.data["rocket"]["stages"][0]["motor"], str):
+            doc.data["rocket"]["stages"][0]["motor"] = {"name": doc.data["rocket"]["stages"][0]["motor"]}
+        fac = ModelFactory(doc)
+        model = fac.model_for(over, [o.split("=")[0] for o in over])
+        assert model.kernel.props is not fac.base.kernel.props  # the fast path, not a rebuild
+        fast = lean_flight(model)[0]
+        full = lean_flight(build_flight_model(fac.config_for(over)))[0]
+        assert np.allclose(fast, full, rtol=1e-9, equal_nan=True), (path, over)
+        assert not np.allclose(fast, lean_flight(fac.base)[0], rtol=1e-4, equal_nan=True)  # and it changed it
+
+
 def test_heikkinen_geodetic_agrees_with_the_iterative_inverse():
     from rocketsim_cli.constants import WGS84_A_M
     from rocketsim_cli.environment.earth import E2, ecef_to_geodetic, geodetic_to_ecef
