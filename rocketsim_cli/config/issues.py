@@ -177,6 +177,10 @@ def issues_from_validation(exc: ValidationError, doc: RawDocument, model: type[B
                 close = []
             if close:
                 suggestion = f"did you mean {close[0]!r}?"
+            elif key:
+                home = _section_of(model, str(key[-1]))
+                if home and home != ".".join(str(k) for k in key):
+                    suggestion = f"it belongs at {home}"
             expected = "a known key" if not close and allowed else expected
             if close:
                 expected = "a known key"
@@ -298,3 +302,20 @@ def load_config(path, overrides: list[str] | None = None):
     if overrides:
         doc = apply_overrides(doc, overrides)
     return validate(doc), doc
+
+
+def _section_of(model, name: str) -> str | None:
+    """Where a top-level section's own field of this name lives (`rocket.fin_lift` for 'fin_lift'), if one does:
+    the hint for a key written in the wrong section."""
+    import typing
+
+    from pydantic import BaseModel
+
+    if name in model.model_fields:
+        return None  # a top-level key of its own (name, extends ...): no single home to point at
+    homes = set()
+    for section, info in model.model_fields.items():
+        for sub in (info.annotation, *typing.get_args(info.annotation)):
+            if isinstance(sub, type) and issubclass(sub, BaseModel) and name in sub.model_fields:
+                homes.add(f"{section}.{name}")
+    return homes.pop() if len(homes) == 1 else None  # a name two sections share says nothing

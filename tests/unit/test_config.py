@@ -165,3 +165,16 @@ def test_the_common_units_table_agrees_with_pint():
             fast = units._common(f"2.5 {unit}", dimension)
             slow = ureg.Quantity(2.5, unit.replace("µ", "u")).to(target).magnitude
             assert math.isclose(fast, slow, rel_tol=1e-12), (dimension, unit, fast, slow)
+
+
+def test_a_key_in_the_wrong_section_says_where_it_belongs(tmp_path):
+    p = _write(tmp_path, "misplaced.yaml", f"""
+        extends: {CONFIGS / "examples" / "model-rocket.yaml"}
+        simulation: {{fin_lift: barrowman}}
+        site: {{earth_rotation: false}}
+        """)
+    with pytest.raises(ConfigError) as exc:
+        load_config(p)
+    issues = {i.path: i for i in exc.value.issues}
+    assert issues["simulation.fin_lift"].suggestion == "it belongs at rocket.fin_lift"
+    assert issues["site.earth_rotation"].suggestion == "it belongs at simulation.earth_rotation"
