@@ -22,7 +22,8 @@ def inspection(cfg, asm) -> dict:
         comps = []
         for p in conf.pieces:
             comps.append({"name": p.name, "mass_kg": p.mass, "cm_m": p.cm, "cp_m": p.cp if p.cna_area else None,
-                          "cna": p.cna_area / conf.reference_area, "inertia_kgm2": p.inertia})
+                          "cna": p.cna_area / conf.reference_area, "inertia_kgm2": p.inertia,
+                          "override": p.override_note or None})
         for m in conf.motors:
             mm, xc, ii, _, _ = m.state(np.array([seg.t0 + 1e-9]))
             comps.append({"name": f"motor {m.name}", "mass_kg": float(mm[0]), "cm_m": float(xc[0]), "cp_m": None,

@@ -79,7 +79,8 @@ def inspect_command(file: Path = opt.config_file(),
         for col in ("component", "mass g", "CM cm", "CP cm", "CNa", "I g m^2"):
             t.add_column(col, justify="right" if col != "component" else "left")
         for p in c["components"]:
-            t.add_row(p["name"], f"{p['mass_kg'] * 1000:.2f}", f"{p['cm_m'] * 100:.2f}",
+            name = p["name"] + (f" [dim]({p['override']})[/dim]" if p.get("override") else "")
+            t.add_row(name, f"{p['mass_kg'] * 1000:.2f}", f"{p['cm_m'] * 100:.2f}",
                       f"{p['cp_m'] * 100:.2f}" if p["cp_m"] is not None else "-", f"{p['cna']:.3f}",
                       f"{p['inertia_kgm2'] * 1000:.4f}")
         console.print(t)

@@ -57,6 +57,7 @@ class Piece:
     roll_damping: float = 0.0
     guide: bool = False  # a launch lug or rail buttons: what holds the rocket on the rail
     cna_mach: np.ndarray | None = None  # fins: cna_area at the drag tables' Mach numbers (compressible lift)
+    override_note: str = ""  # a stage override's share: "the stage's" (it carries it) or "in the stage's"
 
 
 @dataclass
@@ -497,7 +498,9 @@ def _apply_stage_overrides(stages, pieces, body_tops) -> None:
         i_new = ov.inertia if ov.inertia is not None else ii
         for p in group:
             p.mass, p.cm, p.inertia = 0.0, xc_new, 0.0
+            p.override_note = "in the stage's override"
         group[0].mass, group[0].inertia = m_new, i_new
+        group[0].override_note = "the stage's override"
         if ov.cd is not None:  # the whole stage's drag: one value on its first part, nothing on the others
             stage_parts = [p for p in pieces if p.stage == k and p.drag]
             for j, p in enumerate(stage_parts):
