@@ -54,9 +54,11 @@ def check_command(paths: list[Path] = typer.Argument(..., metavar="PATH...", sho
                                "results": [r.__dict__ for r in rows]}, indent=2))
     else:
         t = Table(header_style="bold", title="rocketsim check")
+        widest = max((len(_short(r.config)) for r in rows), default=6)
         for col in ("config", "metric", "expected", "got", "difference", "result"):
             t.add_column(col, justify="right" if col in ("got", "difference") else "left",
-                         overflow="fold" if col == "config" else "ellipsis")  # a path folds, never cut
+                         overflow="fold" if col == "config" else "ellipsis",  # a path folds, never cut
+                         min_width=min(widest, 44) if col == "config" else None)  # and not mid-name if it fits
         for r in rows:
             t.add_row(_short(r.config), r.metric, r.expected, "-" if r.got is None else f"{r.got:.6g}", r.difference,
                       "[green]pass[/green]" if r.passed else f"[red]FAIL[/red]{' ' + r.error if r.error else ''}")

@@ -54,7 +54,9 @@ def inspect_command(file: Path = opt.config_file(),
     if as_json:
         typer.echo(json.dumps(info, indent=2))
         return
-    console.print(f"[bold]{info['name']}[/bold]: gross mass {info['gross_mass_kg'] * 1000:.2f} g, "
+    big = info["gross_mass_kg"] >= 10.0  # masses in kg and inertias in kg m^2 for a rocket of 10 kg and more
+    mu, mk, iu, ik = ("kg", 1.0, "kg m^2", 1.0) if big else ("g", 1000.0, "g m^2", 1000.0)
+    console.print(f"[bold]{info['name']}[/bold]: gross mass {info['gross_mass_kg'] * mk:.{3 if big else 2}f} {mu}, "
                   f"length {info['length_m'] * 100:.1f} cm, minimum static margin over the burn "
                   f"{info['min_static_margin_cal']:.2f} cal (from lift-off; `fly` reports it from rail exit, "
                   "at the flight's Mach numbers)")
@@ -63,26 +65,27 @@ def inspect_command(file: Path = opt.config_file(),
     m = f"M{at_mach:g}"
     t = Table(title=f"configurations (CP, CNa and margin at Mach 0 / {at_mach:g}: rocket.fin_lift "
                     f"{case.config.rocket.fin_lift})", header_style="bold")
-    for col in ("from", "t s", "mass g", "CM cm", f"CP cm M0/{m}", f"CNa M0/{m}", f"margin cal M0/{m}", "I g m^2",
+    for col in ("from", "t s", f"mass {mu}", "CM cm", f"CP cm M0/{m}", f"CNa M0/{m}", f"margin cal M0/{m}", f"I {iu}",
                 "A ref cm^2", "length cm", "CD M0.3"):
         t.add_column(col, justify="right" if col != "from" else "left")
     for c, conf in zip(info["configurations"], asm.configurations):
         cna_m, cp_m = lift_at(conf, at_mach)
-        t.add_row(c["start_event"], f"{c['start_time_s']:.2f}", f"{c['mass_kg'] * 1000:.2f}", f"{c['cm_m'] * 100:.2f}",
+        t.add_row(c["start_event"], f"{c['start_time_s']:.2f}", f"{c['mass_kg'] * mk:.{3 if big else 2}f}",
+                  f"{c['cm_m'] * 100:.2f}",
                   f"{c['cp_m'] * 100:.2f} / {cp_m * 100:.2f}", f"{c['cna']:.3f} / {cna_m:.3f}",
                   f"{c['static_margin_cal']:.2f} / {(cp_m - c['cm_m']) / c['reference_diameter_m']:.2f}",
-                  f"{c['inertia_kgm2'] * 1000:.3f}", f"{c['reference_area_m2'] * 1e4:.2f}", f"{c['length_m'] * 100:.1f}",
+                  f"{c['inertia_kgm2'] * ik:.3f}", f"{c['reference_area_m2'] * 1e4:.2f}", f"{c['length_m'] * 100:.1f}",
                   f"{c['cd_mach03']:.3f}")
     console.print(t)
     for c in info["configurations"]:
         t = Table(title=f"components from {c['start_event']}", header_style="bold")
-        for col in ("component", "mass g", "CM cm", "CP cm", "CNa", "I g m^2"):
+        for col in ("component", f"mass {mu}", "CM cm", "CP cm", "CNa", f"I {iu}"):
             t.add_column(col, justify="right" if col != "component" else "left")
         for p in c["components"]:
             name = p["name"] + (f" [dim]({p['override']})[/dim]" if p.get("override") else "")
-            t.add_row(name, f"{p['mass_kg'] * 1000:.2f}", f"{p['cm_m'] * 100:.2f}",
+            t.add_row(name, f"{p['mass_kg'] * mk:.{3 if big else 2}f}", f"{p['cm_m'] * 100:.2f}",
                       f"{p['cp_m'] * 100:.2f}" if p["cp_m"] is not None else "-", f"{p['cna']:.3f}",
-                      f"{p['inertia_kgm2'] * 1000:.4f}")
+                      f"{p['inertia_kgm2'] * ik:.4f}")
         console.print(t)
     t = Table(title="events", header_style="bold")
     t.add_column("t s", justify="right")
