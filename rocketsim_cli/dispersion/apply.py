@@ -5,7 +5,9 @@
 - rail paths and `rocket.drag.scale`: kernel parameters and the drag tables' factor;
 - a stage motor's or its cluster's `thrust_scale`: the thrust rows of the segments it burns in (the motor's
   share, Segment.thrust_parts, times the ratio of the scales) and the lift-off time;
-- anything else (geometry, masses, motors): the whole model is rebuilt.
+- a part's or a stage's mass (or a stage override's CM or inertia): the rocket is assembled again, its drag tables
+  and the atmosphere kept;
+- anything else (geometry, motors): the whole model is rebuilt.
 """
 
 from __future__ import annotations
@@ -22,9 +24,16 @@ THRUST_SCALE = re.compile(r"rocket\.stages\[(\d+)\]\.(cluster\.)?motor\.thrust_s
 THRUST_SCALE_MAX = 3.0  # config.models.rocket.MotorRef.thrust_scale's bound
 
 
+# a part's or a stage's measured mass properties: the rocket's geometry, motors and timeline stay, so its drag
+# tables and the environment do too (flight/build_rocket.build_assembly's drag_from)
+MASS_PROPERTY = re.compile(r"rocket\.(stages\[\d+\]\.)?[\w\[\]\.]*?\b(mass|override\.cm|override\.inertia)$")
+
+
 def _kind(path: str) -> str:
     if THRUST_SCALE.match(path):
         return "thrust"
+    if MASS_PROPERTY.match(path) and ".motor." not in path:
+        return "mass"
     if path.startswith(("environment.wind", "environment.gusts", "environment.turbulence")):
         return "wind"
     if path.startswith(("environment.atmosphere", "environment.date", "environment.month")):
@@ -130,6 +139,8 @@ class ModelFactory:
         kinds = {_kind(p) for p in paths}
         if "rebuild" in kinds:
             return build_flight_model(cfg, self.library)
+        if "mass" in kinds:
+            return self._mass_sample(cfg, kinds)
         base = self.base
         km = base.kernel
         env = base.environment
@@ -158,6 +169,21 @@ class ModelFactory:
                 cd = km.cd * (cfg.rocket.drag.scale / self.base_cfg.rocket.drag.scale)
             km = km._replace(params=p, cd=cd)
         return dataclasses.replace(base, kernel=km, liftoff_s=liftoff, y0=y0, assembly=asm)
+
+    def _mass_sample(self, cfg, kinds):
+        """A sample that changes masses (and perhaps the wind or the rail): the rocket assembled again with the
+        base's drag tables, in the base's atmosphere with the sample's wind."""
+        from rocketsim_cli.flight.build import flight_model_of
+        from rocketsim_cli.flight.build_environment import build_environment, wind_vectors
+        from rocketsim_cli.flight.build_rocket import build_assembly
+
+        env = self.base.environment
+        if "atmosphere" in kinds:
+            env = build_environment(cfg)
+        elif "wind" in kinds:
+            east, north = wind_vectors(cfg, env.height_m)
+            env = dataclasses.replace(env, wind_east_mps=east, wind_north_mps=north)
+        return flight_model_of(cfg, build_assembly(cfg, self.library, drag_from=self.base.assembly), env)
 
     @staticmethod
     def _thrust_scale(cfg, m) -> float:

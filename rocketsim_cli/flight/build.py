@@ -195,8 +195,12 @@ def build_flight_model(cfg, library=None) -> FlightModel:
         from rocketsim_cli.flight.build_body import build_body_model
 
         return build_body_model(cfg)
-    asm = build_assembly(cfg, library)
-    env = build_environment(cfg)
+    return flight_model_of(cfg, build_assembly(cfg, library), build_environment(cfg))
+
+
+def flight_model_of(cfg, asm, env) -> FlightModel:
+    """The kernel's model of a rocket's assembly flown in an environment (build_flight_model's second half: a
+    dispersion sample that changes only masses brings its own assembly and the base's environment)."""
     site = cfg.site
     sim = cfg.simulation
 

@@ -132,7 +132,10 @@ def _is_num(text):
         return False
 
 
-def build_assembly(cfg, library: MotorLibrary | None = None) -> Assembly:
+def build_assembly(cfg, library: MotorLibrary | None = None, drag_from: Assembly | None = None) -> Assembly:
+    """The rocket's timeline of configurations and segments with their drag tables. ``drag_from``: an assembly of
+    the same rocket differing only in masses (a dispersion sample), whose drag tables are taken instead of
+    computed again (the build-up depends on the geometry, the motors and the timeline, not on masses)."""
     if cfg.rocket is None:
         raise DesignError("a body: has no parts to build a rocket of (mass, CM, CP and drag per component): "
                           "`rocketsim fly` flies it as it is given").at("body")
@@ -147,6 +150,16 @@ def build_assembly(cfg, library: MotorLibrary | None = None) -> Assembly:
 
     drag = rocket.drag
     asm = assemble(rocket, resolve, drag_options(drag))
+    if drag_from is not None and _same_timeline(asm, drag_from):
+        for conf, old in zip(asm.configurations, drag_from.configurations):
+            conf.cd_table, conf.induced_factor = old.cd_table, old.induced_factor
+        for seg, old in zip(asm.segments, drag_from.segments):
+            seg.drag_index = old.drag_index
+        asm.drag_tables, asm.drag_induced = drag_from.drag_tables, drag_from.drag_induced
+        if hasattr(drag_from, "drag_mach_max"):
+            asm.drag_mach_max = drag_from.drag_mach_max
+        asm.motor_data = motor_labels
+        return asm
     shape = (len(dragmod.MACH_GRID), len(dragmod.LOG10_RE_GRID))
     build_up = drag.model in ("buildup", "thesis")
     for conf in asm.configurations:
@@ -192,3 +205,13 @@ def build_assembly(cfg, library: MotorLibrary | None = None) -> Assembly:
             seg.drag_index = power_on[key]
     asm.motor_data = motor_labels
     return asm
+
+
+def _same_timeline(asm: Assembly, other: Assembly) -> bool:
+    """The same configurations and segments (names, times, nozzle areas at the base): the drag tables of one are
+    the other's."""
+    return (len(asm.configurations) == len(other.configurations) and len(asm.segments) == len(other.segments)
+            and all(a.name == b.name and a.reference_area == b.reference_area
+                    for a, b in zip(asm.configurations, other.configurations))
+            and all(a.t0 == b.t0 and a.t1 == b.t1 and a.configuration == b.configuration
+                    for a, b in zip(asm.segments, other.segments)))

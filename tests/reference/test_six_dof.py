@@ -131,6 +131,26 @@ def test_a_thrust_scale_sample_flies_the_same_fast_and_rebuilt():
         assert not np.allclose(fast, lean_flight(fac.base)[0], rtol=1e-4, equal_nan=True)  # and it changed it
 
 
+def test_a_mass_sample_flies_the_same_assembled_again_and_rebuilt():
+    """A sample that changes a part's mass assembles the rocket again but keeps the base's drag tables and
+    atmosphere (dispersion/apply.py): the same flight to 1e-9 as a full build, with the wind changed too."""
+    from rocketsim_cli.config.loader import load_document
+    from rocketsim_cli.dispersion.apply import ModelFactory
+    from rocketsim_cli.dispersion.run import lean_flight
+
+    for attitude in ("pitch", "6dof"):
+        doc = load_document(CONFIGS / "thesis" / "hpr.yaml")
+        doc.data["simulation"]["attitude"] = attitude
+        fac = ModelFactory(doc)
+        over = ["rocket.stages[0].nose.mass=0.95 kg", "environment.wind.speed=6 m/s"]
+        model = fac.model_for(over, ["rocket.stages[0].nose.mass", "environment.wind.speed"])
+        assert model.assembly.drag_tables is fac.base.assembly.drag_tables  # taken, not computed again
+        fast = lean_flight(model)[0]
+        full = lean_flight(build_flight_model(fac.config_for(over)))[0]
+        assert np.allclose(fast, full, rtol=1e-9, equal_nan=True), attitude
+        assert not np.allclose(fast, lean_flight(fac.base)[0], rtol=1e-4, equal_nan=True)
+
+
 def test_heikkinen_geodetic_agrees_with_the_iterative_inverse():
     from rocketsim_cli.constants import WGS84_A_M
     from rocketsim_cli.environment.earth import E2, ecef_to_geodetic, geodetic_to_ecef
