@@ -137,11 +137,12 @@ class Case:
         result = solve(self.build(), self.config_text())
         return Flight(result, self.stem, str(self.path) if self.path else None)
 
-    def inspect(self) -> dict:
-        """Mass, CM, CP, CNa, static margin and CD per configuration and component (`rocketsim inspect`)."""
+    def inspect(self, at_mach: float | None = None) -> dict:
+        """Mass, CM, CP, CNa, static margin and CD per configuration and component (`rocketsim inspect`); with
+        ``at_mach`` also the CNa, CP and margin at that Mach number (the fins' lift changes with it)."""
         from rocketsim_cli.api.reports import inspection
 
-        return inspection(self.config, self.assembly())
+        return inspection(self.config, self.assembly(), at_mach)
 
     def drag(self, machs=None) -> dict:
         """The CD build-up by component and term against Mach, per configuration (`rocketsim inspect --drag`)."""

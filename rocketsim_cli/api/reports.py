@@ -10,7 +10,7 @@ import numpy as np
 RE_MACH03_PER_M = 1.225 * 0.3 * 340.294 / 1.7894e-5  # Reynolds number per metre at Mach 0.3, sea level (US 1976)
 
 
-def inspection(cfg, asm) -> dict:
+def inspection(cfg, asm, at_mach: float | None = None) -> dict:
     from rocketsim_cli.design import drag as dragmod
 
     out = {"name": cfg.rocket.name, "gross_mass_kg": asm.gross_mass, "length_m": asm.length, "configurations": [],
@@ -24,6 +24,10 @@ def inspection(cfg, asm) -> dict:
             comps.append({"name": p.name, "mass_kg": p.mass, "cm_m": p.cm, "cp_m": p.cp if p.cna_area else None,
                           "cna": p.cna_area / conf.reference_area, "inertia_kgm2": p.inertia,
                           "override": p.override_note or None})
+            if at_mach is not None:
+                c = p.cna_mach if (cfg.rocket.fin_lift == "compressible" and p.cna_mach is not None) else None
+                comps[-1]["cna_at_mach"] = (float(np.interp(at_mach, dragmod.MACH_GRID, c)) if c is not None
+                                            else p.cna_area) / conf.reference_area
         for m in conf.motors:
             mm, xc, ii, _, _ = m.state(np.array([seg.t0 + 1e-9]))
             comps.append({"name": f"motor {m.name}", "mass_kg": float(mm[0]), "cm_m": float(xc[0]), "cp_m": None,
@@ -36,6 +40,11 @@ def inspection(cfg, asm) -> dict:
             "reference_diameter_m": conf.reference_diameter, "length_m": conf.length, "cd_mach03": cd03,
             "lift_by_mach": _lift_by_mach(conf, float(seg.cm[0]), dragmod.MACH_GRID),
             "components": comps})
+        if at_mach is not None:
+            cna, cp = lift_at(conf, at_mach)
+            out["configurations"][-1]["at_mach"] = {
+                "mach": at_mach, "cna": cna, "cp_m": cp,
+                "static_margin_cal": (cp - float(seg.cm[0])) / conf.reference_diameter}
     margins = [(s.t0, float(np.min((s.cp - s.cm) / math.sqrt(4 * s.reference_area[0] / math.pi))))
                for s in asm.segments]
     out["min_static_margin_cal"] = min(m for _, m in margins)

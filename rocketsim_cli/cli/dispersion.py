@@ -113,7 +113,10 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
 
 def summary_reason(result) -> str:
     reasons = sorted({s for _, s in result.failures})
-    return reasons[0] + (f" and {len(reasons) - 1} other reasons" if len(reasons) > 1 else "")
+    kinds = sorted({r.split(":", 1)[0] for r in reasons})
+    more = f" (and {len(reasons) - 1} more, {len(kinds)} kind{'s' if len(kinds) != 1 else ''} of failure: " \
+        f"{', '.join(kinds)})" if len(reasons) > 1 else ""
+    return reasons[0] + more
 
 
 def print_table(console, result, summary, land, executor) -> None:

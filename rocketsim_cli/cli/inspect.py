@@ -42,7 +42,7 @@ def inspect_command(file: Path = opt.config_file(),
         _drag_report(case, as_json, plot, fmt, out, console, mach_max, at_mach)
         return
     asm = case.assembly()
-    info = case.inspect()
+    info = case.inspect(at_mach)
     print_warnings(asm.warnings)
     if plot:
         from rocketsim_cli.plots.properties import plot_properties
@@ -68,8 +68,8 @@ def inspect_command(file: Path = opt.config_file(),
     for col in ("from", "t s", f"mass {mu}", "CM cm", f"CP cm M0/{m}", f"CNa M0/{m}", f"margin cal M0/{m}", f"I {iu}",
                 "A ref cm^2", "length cm", "CD M0.3"):
         t.add_column(col, justify="right" if col != "from" else "left")
-    for c, conf in zip(info["configurations"], asm.configurations):
-        cna_m, cp_m = lift_at(conf, at_mach)
+    for c in info["configurations"]:
+        cna_m, cp_m = c["at_mach"]["cna"], c["at_mach"]["cp_m"]
         t.add_row(c["start_event"], f"{c['start_time_s']:.2f}", f"{c['mass_kg'] * mk:.{3 if big else 2}f}",
                   f"{c['cm_m'] * 100:.2f}",
                   f"{c['cp_m'] * 100:.2f} / {cp_m * 100:.2f}", f"{c['cna']:.3f} / {cna_m:.3f}",
@@ -79,12 +79,13 @@ def inspect_command(file: Path = opt.config_file(),
     console.print(t)
     for c in info["configurations"]:
         t = Table(title=f"components from {c['start_event']}", header_style="bold")
-        for col in ("component", f"mass {mu}", "CM cm", "CP cm", "CNa", f"I {iu}"):
+        for col in ("component", f"mass {mu}", "CM cm", "CP cm", f"CNa M0/{m}", f"I {iu}"):
             t.add_column(col, justify="right" if col != "component" else "left")
         for p in c["components"]:
             name = p["name"] + (f" [dim]({p['override']})[/dim]" if p.get("override") else "")
             t.add_row(name, f"{p['mass_kg'] * mk:.{3 if big else 2}f}", f"{p['cm_m'] * 100:.2f}",
-                      f"{p['cp_m'] * 100:.2f}" if p["cp_m"] is not None else "-", f"{p['cna']:.3f}",
+                      f"{p['cp_m'] * 100:.2f}" if p["cp_m"] is not None else "-",
+                      f"{p['cna']:.3f} / {p['cna_at_mach']:.3f}" if p["cna"] else "-",
                       f"{p['inertia_kgm2'] * ik:.4f}")
         console.print(t)
     t = Table(title="events", header_style="bold")

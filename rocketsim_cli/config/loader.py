@@ -296,7 +296,8 @@ def set_path(data: dict, key: PathKey, value) -> None:
         if not isinstance(node, list) or last >= len(node):
             raise PathError(f"no entry {format_path(key)}")
     elif not isinstance(node, dict):
-        raise PathError(f"{format_path(key[:-1])} is a value ({node!r}), not a mapping")
+        hint = f": write it as {{name: {node}}}" if key[-2:-1] == ("motor",) and isinstance(node, str) else ""
+        raise PathError(f"{format_path(key[:-1])} is a value ({node!r}), not a mapping{hint}")
     elif value is not None:
         for group in ALTERNATIVES:
             if last in group:

@@ -378,7 +378,7 @@ def assemble(rocket, resolve_motor, drag_options: dict | None = None) -> Assembl
     ref_diameter_nose = (stages[-1].nose.diameter or stages[-1].body.outer_diameter)
     pieces, body_tops, body_bottoms, length = _geometry(stages, names, ref_diameter_nose)
     pieces += _attached_parts(rocket, names, body_tops, ref_diameter_nose)
-    _apply_stage_overrides(stages, pieces, body_tops)
+    _apply_stage_overrides(stages, pieces, body_tops, warnings)
     motors, events, motor_ejection, last_burnout = _timeline(stages, names, body_tops, resolve_motor, warnings)
     if rocket.boosters is not None:
         piece, booster_motors, booster_events = _boosters(rocket.boosters, stages, body_tops, ref_diameter_nose,
@@ -480,11 +480,18 @@ def _attached_parts(rocket, names, body_tops, ref_diameter_nose) -> list[Piece]:
     return pieces
 
 
-def _apply_stage_overrides(stages, pieces, body_tops) -> None:
-    """A stage's measured mass, CM, inertia or CD replace those of its parts (eq. 4.14)."""
+def _apply_stage_overrides(stages, pieces, body_tops, warnings) -> None:
+    """A stage's measured mass, CM, inertia or CD replace those of its parts (eq. 4.14); a part's own mass given
+    under a stage mass is named (it has no effect: a dispersion that varies it varies nothing)."""
     for k, st in enumerate(stages):
         if st.override is None:
             continue
+        if st.override.mass is not None:
+            given = [f"rocket.stages[{k}].{part}.mass" for part in ("nose", "body", "boattail", "connector")
+                     if getattr(getattr(st, part, None), "mass", None) is not None]
+            if given:
+                warnings.append(f"{', '.join(given)}: replaced by rocket.stages[{k}].override.mass (the stage's "
+                                f"measured mass); vary that one to vary the stage's mass")
         # the whole stage without motors: its structure, and on the last stage the nose and recovery devices;
         # a connector drops on its own and keeps its mass
         group = [p for p in pieces if p.stage == k and p.group in ("structure", "nose")]

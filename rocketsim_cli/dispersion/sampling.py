@@ -175,8 +175,34 @@ def check_parameters(doc, candidates: dict, section: str) -> None:
                            for i in mine]
                 if mine:
                     break  # one problem per parameter
+    issues += _masked_masses(doc, candidates, section)
     if issues:
         raise ConfigError(issues)
+
+
+def _masked_masses(doc, candidates: dict, section: str) -> list:
+    """A part's mass varied under its stage's measured mass varies nothing (the override replaces it)."""
+    import re
+
+    from rocketsim_cli.config.issues import validate
+
+    masked = [(p, int(m.group(1))) for p in candidates
+              if (m := re.match(r"rocket\.stages\[(\d+)\]\.(nose|body|boattail|connector)\.mass$", p))]
+    if not masked:
+        return []
+    try:
+        stages = validate(doc).rocket.stages
+    except ConfigError:
+        return []  # the config's own problems are its validation's
+    out = []
+    for path, k in masked:
+        ov = stages[k].override if k < len(stages) else None
+        if ov is not None and ov.mass is not None:
+            file, line, col = doc.locate((section, "parameters", path))
+            out.append(ConfigIssue(file, line, col, f"{section}.parameters.{path}",
+                                   f"a mass the stage's override does not replace (vary rocket.stages[{k}]."
+                                   "override.mass)", f"rocket.stages[{k}].override.mass is set: this one has no effect"))
+    return out
 
 
 def central_values(params: list[Parameter]) -> dict:

@@ -41,12 +41,22 @@ def landing_density(east, north, n: int = 80):
 
     pts = np.vstack([east, north])
     kde = gaussian_kde(pts)
-    pad_e = 0.15 * (np.ptp(east) or 1.0)
-    pad_n = 0.15 * (np.ptp(north) or 1.0)
-    ge = np.linspace(min(east.min() - pad_e, -pad_e), max(east.max() + pad_e, pad_e), n)  # the pad included
-    gn = np.linspace(min(north.min() - pad_n, -pad_n), max(north.max() + pad_n, pad_n), n)
+    pad = 0.15 * max(np.ptp(east), np.ptp(north), 1.0)  # one pad: landings along a line still get a box
+    (e0, e1), (n0, n1) = ((min(v.min() - pad, -pad), max(v.max() + pad, pad)) for v in (east, north))
+    # no side shorter than a third of the other (a constant wind lays the landings on a line)
+    (e0, e1), (n0, n1) = _at_least(e0, e1, (n1 - n0) / 3), _at_least(n0, n1, (e1 - e0) / 3)
+    ge = np.linspace(e0, e1, n)  # the pad included
+    gn = np.linspace(n0, n1, n)
     ee, nn = np.meshgrid(ge, gn)
     return ge, gn, kde(np.vstack([ee.ravel(), nn.ravel()])).reshape(ee.shape)
+
+
+def _at_least(lo: float, hi: float, width: float) -> tuple[float, float]:
+    """[lo, hi] widened about its middle to at least ``width``."""
+    if hi - lo >= width:
+        return lo, hi
+    mid = 0.5 * (lo + hi)
+    return mid - 0.5 * width, mid + 0.5 * width
 
 
 def summary_stats(values, names) -> dict:

@@ -59,12 +59,14 @@ def figure_landing(east, north, statistics, name="", recovery_area=None):
     all_n = np.concatenate([north[ok], [0.0]] + [p[:, 1] for p in polys + extra])
     unit, k = pick_unit(np.r_[all_e, all_n], "length")
     fig, ax = new_figure(figsize=(7.5, 7.5))
-    ax.plot(east[ok] / k, north[ok] / k, ".", ms=2, alpha=0.5, color="C1", label=f"landing points ({ok.sum()})")
+    # the points over the ellipses: where the landings lie on a line, the ellipses collapse onto them
+    ax.plot(east[ok] / k, north[ok] / k, ".", ms=2, alpha=0.6, color="C1", label=f"landing points ({ok.sum()})",
+            zorder=4)
     conv = statistics.get("convergence", {}).get("intervals", {}).get("ellipse95_semi_major_m")
     for e, poly, color in zip(statistics["landing"].get("ellipses", []), polys, ("C0", "C2", "C3")):
         known = f" (±{conv['relative_half_width'] * 100:.1f} % at {conv['confidence'] * 100:g} %)" \
             if conv and abs(e["level"] - 0.95) < 1e-9 else ""
-        ax.plot(poly[:, 0] / k, poly[:, 1] / k, color=color, lw=1.5,
+        ax.plot(poly[:, 0] / k, poly[:, 1] / k, color=color, lw=1.2, alpha=0.8, zorder=3,
                 label=f"{e['level'] * 100:.0f} % ellipse, {_plain(2 * e['semi_major_m'] / k)} {unit} major axis{known}")
     _draw_recovery_area(ax, recovery_area, statistics, unit, k)
     ax.plot([0], [0], "k^", ms=8, label="launch site")

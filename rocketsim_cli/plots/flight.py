@@ -297,10 +297,10 @@ def figure_attitude(result):
     wraps = int(np.sum(np.abs(np.diff(s["roll"][flown])) > 180.0))
     for key, label in (("yaw", "yaw (heading)"), ("pitch", "pitch (elevation)"), ("roll", "roll")):
         if key == "roll" and wraps > 4:  # a spinning rocket: its roll is a saw that hides the other two
-            ax.plot([], [], lw=1.1, label=f"roll: {wraps} turns, see its rate in (b)")
+            ax.plot([], [], " ", label=f"roll: {wraps} turns, see its rate in (b)")
             continue
         ax.plot(t[flown], _broken_at_wraps(s[key][flown]), lw=1.1, label=label)
-    if np.nanmax(np.abs(s["pitch"][flown]), initial=0.0) > 80.0:
+    if np.nanmax(np.abs(s["pitch"][flown]), initial=0.0) > 88.0:
         ax.text(0.01, 0.01, "near vertical, yaw and roll turn into each other (their sum is what is defined)",
                 transform=ax.transAxes, fontsize=7, color="0.35")
     ax.set_ylabel("Euler angles from north/east/down [deg]")
