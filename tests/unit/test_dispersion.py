@@ -239,3 +239,24 @@ def test_variance_shares_sum_to_r_squared_and_never_pass_100_percent():
     a, b = (r["share_landing_east_m"] for r in rows)
     assert 0 <= a <= 1 and 0 <= b <= 1 and 0.9 < a + b <= 1.0
     assert a / (a + b) == pytest.approx(0.8, abs=0.08)
+
+
+def test_a_part_mass_under_its_stages_measured_mass_is_named(tmp_path):
+    """Calisto's stage carries a measured mass (override.mass): its nose's own mass has no effect, so a dispersion
+    that varies it is refused with the path to vary instead, and a flight that sets it is warned."""
+    from rocketsim_cli.api import load
+    from rocketsim_cli.errors import ConfigError
+
+    p = tmp_path / "mask.yaml"
+    p.write_text(f"extends: {ROOT / 'configs' / 'examples' / 'calisto.yaml'}\n"
+                 "dispersion:\n  runs: 10\n  parameters:\n"
+                 "    rocket.stages[0].nose.mass: {distribution: normal, mean: 1 kg, std: 0.1 kg}\n")
+    with pytest.raises(ConfigError) as exc:
+        load(p).check_sections()
+    issue = exc.value.issues[0]
+    assert issue.path == "dispersion.parameters.rocket.stages[0].nose.mass" and issue.line == 5
+    assert "rocket.stages[0].override.mass" in issue.expected
+    case = load(ROOT / "configs" / "examples" / "calisto.yaml", {"rocket.stages[0].nose.mass": "1.5 kg"})
+    assert any("replaced by rocket.stages[0].override.mass" in w for w in case.assembly().warnings)
+    info = case.inspect(at_mach=0.65)["configurations"][0]
+    assert info["at_mach"]["cna"] > info["cna"]  # the fins' compressible lift
