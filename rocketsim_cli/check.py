@@ -105,7 +105,9 @@ def _expectations(raw) -> dict:
             import difflib
 
             file, line, col = raw.locate((metric,))
-            close = difflib.get_close_matches(metric, SUMMARY_NUMBERS, n=1, cutoff=0.6)
+            aliases = _aliases(SUMMARY_NUMBERS)
+            close = [aliases[metric]] if metric in aliases else \
+                difflib.get_close_matches(metric, SUMMARY_NUMBERS, n=1, cutoff=0.6)
             issues.append(ConfigIssue(file, line, col, metric, "a number of the flight summary (apogee_m, "
                                       "max_mach, landing_distance_m, ... as `fly --json` prints them)",
                                       f"unknown metric {metric!r}",
@@ -307,3 +309,19 @@ def update(outcome: Outcome) -> list[str]:
 
         atomic_write_text(case.source, text)
     return changes
+
+
+def _aliases(names) -> dict:
+    """Short forms users write for the summary's numbers: without the unit (`apogee` for apogee_m) and with the
+    words after the first as initials (`max_aoa` for max_angle_of_attack_deg)."""
+    units = {"m", "s", "mps", "mps2", "pa", "deg", "dps", "cal", "kg"}
+    out = {}
+    for name in names:
+        words = name.split("_")
+        if len(words) > 1 and words[-1] in units:
+            words = words[:-1]
+        out.setdefault("_".join(words), name)
+        if len(words) > 2:
+            out.setdefault(words[0] + "_" + "".join(w[0] for w in words[1:]), name)
+    return {k: v for k, v in out.items() if k not in names}
+

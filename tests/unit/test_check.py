@@ -50,6 +50,9 @@ def test_an_unknown_metric_is_a_problem_of_the_file_not_of_the_flight(tmp_path):
     assert len(lines) == 2 and "unknown metric 'bogus_metric'" in lines[0] and "did you mean 'apogee_m'?" in lines[1]
     r = run("validate", str(tmp_path / "rocket.expect.yaml"))
     assert r.returncode == 2 and "bogus_metric" in r.stderr and "apogee_mm" in r.stderr
+    _suite(tmp_path, "max_aoa: {value: 5, rel: 0.1}\napogee: {value: 300, rel: 0.1}\n")  # the short forms people write
+    r = run("check", str(tmp_path))
+    assert "did you mean 'max_angle_of_attack_deg'?" in r.stderr and "did you mean 'apogee_m'?" in r.stderr
 
 
 def test_update_rewrites_values_and_keeps_comments_and_tolerances(tmp_path):
