@@ -122,9 +122,10 @@ COUNTED = sorted(p for p in FILES if p.stem != "pods-powered-recovery")  # the p
 
 
 def test_the_apogees_of_every_counted_simulation_against_openrocket():
-    """The claim of README and RESULTS.md, with the default drag build-up: over the 32 counted simulations of the
-    9 designs, median |difference| 1.2 % (issue 18 asks for at most 2 %) and largest 12.4 % (tube fins), 5 above
-    5 % (the tube fins and four Airstart flights). Bounds a little above what was measured."""
+    """The claim of README and RESULTS.md, with the default drag build-up and attitude model (6dof): over the 32
+    counted simulations of the 9 designs, median |difference| 1.0 % (issue 18 asks for at most 2 %; the pitch
+    model 1.2 %) and largest 12.6 % (tube fins), 5 above 5 % (the tube fins and four Airstart flights). Bounds a
+    little above what was measured."""
     import numpy as np
 
     from rocketsim_cli.flight.build import build_flight_model
