@@ -44,6 +44,8 @@ def print_summary(s: dict, events) -> None:
         ("landing lat / lon", f"{_fmt(s['landing_latitude_deg'], 'deg', digits=6)} / "
                               f"{_fmt(s['landing_longitude_deg'], 'deg', digits=6)}"),
     ]
+    if s.get("air_brake_max_deployment") is not None:
+        rows.insert(2, ("air brake, largest deployment", _fmt(100 * s["air_brake_max_deployment"], "%", digits=0)))
     for r in rows:
         t.add_row(*r)
     console().print(t)

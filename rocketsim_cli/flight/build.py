@@ -13,6 +13,7 @@ from rocketsim_cli.design.recovery import parachute_cd, streamer_cd
 from rocketsim_cli.environment.earth import geocentric_radius, rotation_vector_enu
 from rocketsim_cli.errors import DesignError
 from rocketsim_cli.flight.build_environment import EnvironmentTables, build_environment
+from rocketsim_cli.flight.build_air_brake import air_brake_arrays, initial_deployment
 from rocketsim_cli.flight.build_rocket import build_assembly
 from rocketsim_cli.flight.kernel import layout as L
 
@@ -290,13 +291,15 @@ def flight_model_of(cfg, asm, env) -> FlightModel:
 
     trig, value, delay, cda, dev_names = _device_arrays(cfg, asm)
     gt, ge, gn = gust_arrays(cfg, env)
+    brake, brake_sched = air_brake_arrays(cfg, asm, p)
+    y0[L.IBRK] = initial_deployment(cfg, t0)
     km = L.KernelModel(
         params=p, flags=flags, seg_t0=np.array(seg_t0), seg_t1=np.array(seg_t1), seg_off=np.array(seg_off, np.int64),
         seg_n=np.array(seg_n, np.int64), seg_cfg=np.array(seg_cfg, np.int64), seg_dt=np.array(seg_dt), prop_t=np.concatenate(rows_t),
         props=np.ascontiguousarray(np.concatenate(rows)), cd=np.ascontiguousarray(cd), lift=lift,
         atm=np.ascontiguousarray(atm), dev_trigger=trig, dev_value=value, dev_delay=delay, dev_cda=cda,
         dev_replaces=_replacements(cfg.rocket.recovery),
-        gust_t=gt, gust_e=ge, gust_n=gn, aero=np.zeros((1, L.NAERO)))
+        gust_t=gt, gust_e=ge, gust_n=gn, aero=np.zeros((1, L.NAERO)), brake=brake, brake_sched=brake_sched)
     return FlightModel(kernel=km, y0=y0, liftoff_s=t0, assembly=asm, environment=env, device_names=dev_names,
                        gust_count=len(gt), gust_index=gust_order(cfg), name=cfg.name or cfg.rocket.name,
                        site={"latitude_deg": site.latitude, "longitude_deg": site.longitude,

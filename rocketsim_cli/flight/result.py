@@ -16,6 +16,7 @@ SERIES_UNITS = {
     "cm": "m", "cp": "m", "static_margin": "cal", "reference_area": "m^2", "inertia": "kg m^2",
     "wind_east": "m/s", "wind_north": "m/s", "air_density": "kg/m^3", "air_speed": "m/s", "reynolds_per_m": "1/m",
     "phase": "1",
+    "air_brake_deployment": "1",  # 0 closed, 1 open; only with rocket.air_brakes
     # 6-DOF (attitude: 6dof)
     "yaw": "deg", "pitch": "deg", "roll": "deg", "roll_rate": "deg/s", "pitch_rate": "deg/s", "yaw_rate": "deg/s",
     "quaternion_w": "1", "quaternion_x": "1", "quaternion_y": "1", "quaternion_z": "1", "alpha": "deg",

@@ -26,6 +26,10 @@ def is_6dof(model) -> bool:
     return int(model.kernel.flags[L.FL_ATTITUDE]) == L.ATT_6DOF
 
 
+def has_air_brake(model) -> bool:
+    return int(model.kernel.params[L.PR_BRK_MODE]) != L.BRK_NONE
+
+
 def run_kernel(model):
     if is_6dof(model):
         from rocketsim_cli.flight.kernel.integrate_body import evaluate_body_outputs as evaluate_outputs
@@ -107,6 +111,8 @@ def solve(model, config_text: str = "") -> FlightResult:
     if six:
         s.update(body)
         s["angle_of_attack"] = np.degrees(diag[:, D_ALPHA])
+    if has_air_brake(model):
+        s["air_brake_deployment"] = y[:, L.IBRK]
     s, status, non_finite = _finite_part(s, status)
 
     events: list[FlightEvent] = []
@@ -329,6 +335,8 @@ def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
     }
     for key, name in END_SERIES.items():
         out[key] = float(s[name][-1]) if name in s and len(s[name]) else None
+    if "air_brake_deployment" in s:
+        out["air_brake_max_deployment"] = float(np.max(s["air_brake_deployment"])) if len(t) else 0.0
     if y_land is not None:
         lat, lon, _ = enu_to_geodetic(y_land[L.IX], y_land[L.IY], 0.0, site["latitude_deg"], site["longitude_deg"],
                                       site["altitude_m"])

@@ -60,6 +60,7 @@ def _on_site_axes(model, y: np.ndarray):
     y_enu = np.zeros((len(y), L.NSTATE))
     for j, i in enumerate((L.IX, L.IY, L.IZ, L.IVX, L.IVY, L.IVZ)):
         y_enu[:, i] = local[:, j]
+    y_enu[:, L.IBRK] = y[:, L.IBRK]  # the air brake's deployment is the same component in both layouts
     return y_enu, local
 
 

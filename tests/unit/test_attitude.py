@@ -27,7 +27,7 @@ def _rates(attitude, alpha0, speed=60.0, z=200.0, t=0.5):
     y[L.IBX], y[L.IBZ] = math.sin(alpha0), math.cos(alpha0)
     dy, diag = np.empty(L.NSTATE), np.empty(NDIAG)
     prop, atm = np.empty(L.NPROP), np.empty(L.NATM)
-    derivatives(p, m.flags, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, t, y, L.PH_FREE, 0,
+    derivatives(p, m.flags, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.brake, t, y, L.PH_FREE, 0,
                 int(m.seg_cfg[0]), 0.0, dy, diag, prop, atm)
     return dy, diag, prop, diag[5]
 
@@ -67,7 +67,7 @@ def test_the_axis_turns_with_its_angular_velocity():
     y[L.IZ], y[L.IVZ], y[L.IBZ] = 200.0, 60.0, 1.0
     y[L.IWY] = 0.3  # rad/s about north: the axis (up) turns towards east at 0.3 rad/s
     dy, diag = np.empty(L.NSTATE), np.empty(NDIAG)
-    derivatives(m.params, m.flags, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, 0.5, y, L.PH_FREE,
+    derivatives(m.params, m.flags, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.brake, 0.5, y, L.PH_FREE,
                 0, int(m.seg_cfg[0]), 0.0, dy, diag, np.empty(L.NPROP), np.empty(L.NATM))
     assert (dy[L.IBX], dy[L.IBY], dy[L.IBZ]) == pytest.approx((0.3, 0.0, 0.0), abs=1e-12)  # b' = w x b
 

@@ -10,7 +10,7 @@ from pydantic import Discriminator, Tag, WithJsonSchema, field_validator, model_
 
 from rocketsim_cli.units import UnitError, to_si
 from rocketsim_cli.config.models.base import (
-    Angle, Area, Density, Field, Force, Inertia, Length, Mass, Model, Time,
+    Angle, Area, Density, Field, Force, Frequency, Inertia, Length, Mass, Model, Time,
 )
 
 ROUGHNESS_DOC = ("surface roughness height [m] (sand-grain equivalent); default: rocket.drag's finish (the build-up: "
@@ -497,6 +497,50 @@ class Drag(Model):
         return self
 
 
+class AirBrakes(Model):
+    """An air brake: a CD added against its deployment and the Mach number, moved at a sampling rate by a schedule
+    or by the apogee controller (flight/kernel/air_brake.py)."""
+
+    name: str = Field("air brake", description="label in outputs")
+    cd: list[tuple[float, float, float]] | None = Field(
+        None, min_length=1, max_length=MAX_TABLE_POINTS,
+        description="inline [[deployment, mach, cd], ...]: the brake's CD on reference_area at deployments from 0 "
+                    "(closed) to 1 (open), a CD-vs-Mach curve per deployment (RocketPy's columns)")
+    file: str | None = Field(None, description="instead of cd: a CSV of deployment,mach,cd (header optional; "
+                                               "relative to the config file)")
+    reference_area: Area | None = Field(None, gt=0, description="the area the brake's CD refers to [m^2]; default: "
+                                                                "the rocket's reference area")
+    schedule: list[tuple[float, float]] | None = Field(
+        None, min_length=1, max_length=MAX_TABLE_POINTS,
+        description="[[time after lift-off s or altitude above ground m, deployment], ...], linear between rows and "
+                    "held beyond them (`by` says which)")
+    by: Literal["time", "altitude"] = Field("time", description="what the schedule's first column is")
+    target_apogee: Length | None = Field(None, gt=0, description="instead of a schedule: the apogee above the ground "
+                                                                 "[m] the controller steers to, from the last burnout "
+                                                                 "to apogee (closed afterwards)")
+    sampling_rate: Frequency = Field(20.0, gt=0, le=1000, description="how often the deployment is set [Hz]")
+    travel_time: Time = Field(0.5, ge=0, le=60, description="time the brake takes from closed to open [s] (0: it "
+                                                            "moves at once)")
+
+    @model_validator(mode="after")
+    def _inputs(self):
+        if (self.cd is None) == (self.file is None):
+            raise ValueError("expected cd or file for the air brake's CD (one of them)")
+        if (self.schedule is None) == (self.target_apogee is None):
+            raise ValueError("expected a schedule or a target_apogee for the air brake (one of them)")
+        for i, (d, m, c) in enumerate(self.cd or []):
+            if not (0.0 <= d <= 1.0) or m < 0 or c < 0:
+                raise ValueError(f"cd[{i}]: expected a deployment in [0, 1], a Mach number >= 0 and a CD >= 0, "
+                                 f"found [{d:g}, {m:g}, {c:g}]")
+        for i, (x, d) in enumerate(self.schedule or []):
+            if not (0.0 <= d <= 1.0):
+                raise ValueError(f"schedule[{i}]: expected a deployment in [0, 1], found {d:g}")
+            if i and x <= self.schedule[i - 1][0]:
+                raise ValueError(f"schedule[{i}]: expected increasing {self.by}s, found {x:g} after "
+                                 f"{self.schedule[i - 1][0]:g}")
+        return self
+
+
 def _device_kind(value) -> str:
     """The recovery device's `type` picks its schema (a parachute when none is given), so a mistake in one
     device is reported against that device's fields only."""
@@ -517,6 +561,8 @@ class Rocket(Model):
     recovery: list[RecoveryDevice] = Field(default_factory=list, description="recovery devices of the last "
                                                                                    "stage, in any order")
     drag: Drag = Field(default_factory=Drag, description="drag model: build-up, constant or table")
+    air_brakes: AirBrakes | None = Field(None, description="an air brake on the last stage: its CD against deployment "
+                                                           "and Mach, and a schedule or a target apogee")
     fin_lift: Literal["compressible", "barrowman"] = Field(
         "compressible", description="the fins' normal-force slope: compressible (Diederich subsonic, Ackeret "
                                     "supersonic: CNa and CP change with Mach, as in OpenRocket and RocketPy) or "

@@ -79,7 +79,7 @@ def error_and_dense(y, ynew, k, h, n, cont, rtol, atol, n_tight):
 
 
 @njit
-def step(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm,
+def step(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm,
          rtol, atol, n):
     """One step from (t, y) with k[0] = f(t, y) already known. Fills ynew, k[6] = f(t+h, ynew) and the dense
     coefficients ``cont`` (5, NSTATE). Returns the scaled error norm. Only the first ``n`` components move
@@ -89,7 +89,7 @@ def step(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, k
     for s in range(1, 7):
         dst = ytmp if s < 6 else ynew
         stage_state(y, k, s, h, n, dst)
-        derivatives(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s], diag,
+        derivatives(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s], diag,
                     prop, atm)
     return error_and_dense(y, ynew, k, h, n, cont, rtol, atol, IA)
 
@@ -149,7 +149,7 @@ def ros2_error_and_dense(k, y, ynew, h, cont, rtol, atol):
 
 
 @njit
-def step_ros2(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm,
+def step_ros2(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop, atm,
               rtol, atol, kdrag, ux, uy, uz):
     """One step of the L-stable two-stage Rosenbrock-W method ROS2 (Verwer et al. 1999) for the descent under
     canopies, where the drag relaxation (time constant Vt / 2g) holds an explicit step near 0.9 s.
@@ -159,9 +159,9 @@ def step_ros2(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, t, y, h, phase, seg, cfg, c
     k[6] = f(t + h, ynew) and the cubic Hermite dense coefficients. Returns the scaled error norm of the
     embedded first-order solution."""
     gh, c, d = ros2_first(k, y, h, ytmp, kdrag, ux, uy, uz)
-    derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, t + h, ytmp, phase, seg, cfg, cda, k[2], diag, prop, atm)
+    derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t + h, ytmp, phase, seg, cfg, cda, k[2], diag, prop, atm)
     ros2_second(k, y, h, ynew, gh, c, d, ux, uy, uz)
-    derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, t + h, ynew, phase, seg, cfg, cda, k[6], diag, prop, atm)
+    derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t + h, ynew, phase, seg, cfg, cda, k[6], diag, prop, atm)
     return ros2_error_and_dense(k, y, ynew, h, cont, rtol, atol)
 
 

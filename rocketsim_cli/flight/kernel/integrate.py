@@ -11,7 +11,8 @@ import math
 
 import numpy as np
 
-from rocketsim_cli.flight.kernel.devices import at_apogee, initial_schedule, open_device
+from rocketsim_cli.flight.kernel import air_brake
+from rocketsim_cli.flight.kernel.devices import INF, at_apogee, initial_schedule, open_device
 from rocketsim_cli.flight.kernel.dopri54 import dense, step, step_ros2
 from rocketsim_cli.flight.kernel.diagnostics import NDIAG
 from rocketsim_cli.flight.kernel.forces import derivatives, derivatives_once
@@ -25,7 +26,7 @@ from rocketsim_cli.flight.kernel.layout import (
     ATT_NONE, ATT_THESIS, A_RHO, A_WE, A_WN, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME,
     EV_RAIL_EXIT, EV_SEGMENT, FL_ATTITUDE, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, MAX_STEPS,
     NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_DU, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_H0,
-    PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, P_MASS, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
+    PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, P_AREF, P_MASS, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
     ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_DYNQ,
 )
 
@@ -147,11 +148,12 @@ def _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, kind, info, y):
 def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
     """Fly from the lift-off state y0 at params[PR_T0]. Returns (status, n_out, n_ev)."""
     p, FL = m.params, m.flags
-    SO, SN, SD, PT, PR, AT, CD, KI = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift
+    SO, SN, SD, PT, PR, AT, CD, KI, BR = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.brake
     DT, DV = m.dev_trigger, m.dev_value
     DD, DC, DR = m.dev_delay, m.dev_cda, m.dev_replaces
     ST0, ST1, SC = m.seg_t0, m.seg_t1, m.seg_cfg
     GT, GE, GN = m.gust_t, m.gust_e, m.gust_n
+    BS = m.brake_sched
     t = p[PR_T0]
     tmax = p[PR_TMAX]
     rtol, atol = p[PR_RTOL], p[PR_ATOL]
@@ -192,6 +194,8 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     gi = 0
     while gi < GT.shape[0] and GT[gi] <= t:
         gi += 1
+    kb = air_brake.first_sample(p, t)  # the air brake's next sampling instant
+    brk_next = air_brake.sample_time(p, kb)
 
     # first sample and the lift-off event
     # (constants pass through np.int64: a literal argument would make numba compile one more specialization)
@@ -199,7 +203,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
 
-    derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+    derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
     h = hfix if hfix > 0 else min(1e-3, hmax)
     err_old = 1e-4  # PI step control (Gustafsson; Hairer's DOPRI5 uses beta = 0.04)
     order = 5.0
@@ -219,12 +223,14 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         t_evt = next_time_event(tmax, ST1[seg], dev_done, dev_sched)
         if gi < GT.shape[0] and GT[gi] < t_evt:
             t_evt = GT[gi]
+        if brk_next < t_evt:
+            t_evt = brk_next
         hstep, hit_time_event = clip_step(t, h, hfix, hmax, t_evt)
         if hstep > 0.0 and phase == PH_DESCENT and hfix <= 0.0 and STIFF_DESCENT:
             atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
             segment_rows(SO, SN, SD, PT, PR, seg, t, prop)
             kdrag = 0.5 * atm[A_RHO] * cda / prop[P_MASS]
-            err = step_ros2(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont,
+            err = step_ros2(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont,
                             diag, prop, atm, rtol * DESCENT_TOL_FACTOR, atol * DESCENT_TOL_FACTOR, kdrag,
                             y[IVX] - atm[A_WE], y[IVY] - atm[A_WN], y[IVZ])
             order = 2.0
@@ -232,7 +238,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             n_act = IA  # positions and velocities; the attitude states of the model in use while it acts
             if phase == PH_FREE:
                 n_act = IBX if FL[FL_ATTITUDE] == ATT_THESIS else NSTATE
-            err = step(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont,
+            err = step(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont,
                        diag, prop, atm, rtol, atol, n_act)
             order = 5.0
         else:
@@ -351,6 +357,16 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                     phase = PH_FREE
                 n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_GUST), gi, y)
                 gi += 1
+            if t >= brk_next - 1e-12:
+                if phase == PH_DESCENT:  # under canopies the brake no longer matters
+                    brk_next = INF
+                else:
+                    segment_rows(SO, SN, SD, PT, PR, seg, t, prop)
+                    if air_brake.sample(p, FL, AT, CD, BR, BS, cfg, prop[P_MASS], prop[P_AREF], t, y[IZ], y[IVX],
+                                        y[IVY], y[IVZ], apogee_found, y, atm):
+                        restart = True
+                    kb += 1
+                    brk_next = air_brake.sample_time(p, kb)
         for d in range(ndev):
             if not dev_done[d] and dev_sched[d] <= t + 1e-12:
                 cda = open_device(d, DC, DR, dev_done, dev_cut, cda)
@@ -381,7 +397,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         if stop:
             break
         if restart:
-            derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+            derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
             g0_valid = False
         else:
             first_same_as_last(k, g0, g1)
@@ -400,11 +416,11 @@ def evaluate_outputs(m, out_t, out_y, out_phase, out_seg, out_cda, n, diag_out):
     prop = np.empty(NPROP)
     atm = np.empty(NATM)
     p, FL = m.params, m.flags
-    SO, SN, SD, PT, PR, AT, CD, KI = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift
+    SO, SN, SD, PT, PR, AT, CD, KI, BR = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.brake
     SC = m.seg_cfg
     for i in range(n):
         seg = out_seg[i]
-        derivatives(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, out_t[i], out_y[i], out_phase[i], seg, SC[seg], out_cda[i],
+        derivatives(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, out_t[i], out_y[i], out_phase[i], seg, SC[seg], out_cda[i],
                     dy, diag, prop, atm)
         for j in range(diag.shape[0]):
             diag_out[i, j] = diag[j]

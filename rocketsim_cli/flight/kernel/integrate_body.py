@@ -12,12 +12,15 @@ import math
 
 import numpy as np
 
-from rocketsim_cli.flight.kernel.devices import at_apogee, initial_schedule, open_device
+from rocketsim_cli.flight.kernel import air_brake
+from rocketsim_cli.flight.kernel.devices import INF, at_apogee, initial_schedule, open_device
 from rocketsim_cli.flight.kernel.dopri54 import (
     TABLEAU_C, carry, dense, error_and_dense, ros2_error_and_dense, ros2_first, ros2_second, stage_state,
 )
 from rocketsim_cli.flight.kernel.integrate import DESCENT_TOL_FACTOR, STIFF_DESCENT, _log, _record
+from rocketsim_cli.flight.kernel.interp import segment_rows
 from rocketsim_cli.flight.kernel.jit import njit
+from rocketsim_cli.flight.kernel.site_frame import site_states
 from rocketsim_cli.flight.kernel.stepping import (
     all_finite, clip_step, first_same_as_last, illinois_theta, illinois_update, next_step, next_time_event,
     output_theta, rejected_step,
@@ -25,7 +28,7 @@ from rocketsim_cli.flight.kernel.stepping import (
 from rocketsim_cli.flight.kernel.layout import (
     AERO_ROCKET, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, FL_AERO,
     JP, JQ, JQ0, JQ1, JQ2, JQ3, JR, MAX_STEPS, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_GROUND_H,
-    PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
+    PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, P_AREF, P_MASS, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
     ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_DYNQ,
 )
 from rocketsim_cli.flight.kernel.diagnostics import D_MASS, D_Q, D_RHO, D_UX, D_UY, D_UZ, NDIAG6
@@ -39,14 +42,14 @@ NSE_FIXED = 4
 
 
 @njit
-def step_body(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop,
+def step_body(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop,
               atm, rtol, atol):
     """One Dormand-Prince step of the 6-DOF equations (as dopri54.step); returns the scaled error norm."""
     carry(y, NMOVE, ytmp, ynew, cont)
     for s in range(1, 7):
         dst = ytmp if s < 6 else ynew
         stage_state(y, k, s, h, NMOVE, dst)
-        body_derivatives(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s],
+        body_derivatives(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s],
                          diag, prop, atm)
     # a rocket's attitude (quaternion, rates) with the 3-DOF attitude models' looser atol (dopri54.ALPHA_ATOL_FACTOR:
     # it acts through the angle of attack); a body's attitude, the result of NASA's check-cases, with atol itself
@@ -54,20 +57,20 @@ def step_body(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, h, phase, seg, cf
 
 
 @njit
-def step_body_ros2(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, h, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop,
+def step_body_ros2(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, h, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop,
                    atm, rtol, atol, kdrag, ux, uy, uz):
     """The descent's ROS2 step (as dopri54.step_ros2; the drag's Jacobian in the ECI air speed u)."""
     gh, c, d = ros2_first(k, y, h, ytmp, kdrag, ux, uy, uz)
-    body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + h, ytmp, PH_DESCENT, seg, cfg, cda, k[2], diag,
+    body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t + h, ytmp, PH_DESCENT, seg, cfg, cda, k[2], diag,
                           prop, atm)
     ros2_second(k, y, h, ynew, gh, c, d, ux, uy, uz)
-    body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t + h, ynew, PH_DESCENT, seg, cfg, cda, k[6], diag,
+    body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t + h, ynew, PH_DESCENT, seg, cfg, cda, k[6], diag,
                           prop, atm)
     return ros2_error_and_dense(k, y, ynew, h, cont, rtol, atol)
 
 
 @njit
-def _events(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g, dy, diag, prop, atm):
+def _events(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, t, y, phase, seg, cfg, cda, g, dy, diag, prop, atm):
     """Values of every state-event function at (t, y): a crossing of zero in the stated direction."""
     d, v = rail_travel(P, t, y)
     g[SE_RAIL_EXIT] = P[PR_RAIL_LEN] - d  # downward through zero: past the rail's end
@@ -84,7 +87,7 @@ def _events(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg,
         else:
             g[NSE_FIXED + j] = 1.0
     if need_q:
-        body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, dy, diag, prop, atm)
+        body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, phase, seg, cfg, cda, dy, diag, prop, atm)
         for j in range(DT.shape[0]):
             if DT[j] == TR_DYNQ:
                 g[NSE_FIXED + j] = DV[j] - diag[D_Q]
@@ -115,10 +118,11 @@ def _normalise(y):
 def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
     """Fly the 6-DOF state y0 from params[PR_T0]. Returns (status, n_out, n_ev), as integrate.integrate."""
     p, FL = m.params, m.flags
-    SO, SN, SD, PT, PR, AT, CD, KI, AE = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.aero
+    SO, SN, SD, PT, PR, AT, CD, KI, BR, AE = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.brake, m.aero
     DT, DV, DD, DC, DR = m.dev_trigger, m.dev_value, m.dev_delay, m.dev_cda, m.dev_replaces
     ST1, SC = m.seg_t1, m.seg_cfg
     GT, GE, GN = m.gust_t, m.gust_e, m.gust_n
+    BS = m.brake_sched
     t = p[PR_T0]
     tmax = p[PR_TMAX]
     rtol, atol = p[PR_RTOL], p[PR_ATOL]
@@ -151,6 +155,8 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
     phase = PH_RAIL if p[PR_RAIL_LEN] > 0.0 else PH_FREE
     cda = 0.0
     apogee_found = False
+    kb = air_brake.first_sample(p, t)  # the air brake's next sampling instant
+    brk_next = air_brake.sample_time(p, kb)
     dev_sched = initial_schedule(DT, DV, DD)
     dev_done = np.zeros(ndev, dtype=np.bool_)
     dev_cut = np.zeros(ndev, dtype=np.bool_)
@@ -158,8 +164,8 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
     n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, np.int64(0), t, y, phase, seg, 0.0)
     n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
-    body_derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
-    _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop, atm)
+    body_derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+    _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop, atm)
     h = hfix if hfix > 0 else min(1e-3, hmax)
     err_old = 1e-4
     rejected = False
@@ -177,17 +183,19 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         t_evt = next_time_event(tmax, ST1[seg], dev_done, dev_sched)
         if gi < GT.shape[0] and GT[gi] < t_evt:
             t_evt = GT[gi]
+        if brk_next < t_evt:
+            t_evt = brk_next
         hstep, hit_time_event = clip_step(t, h, hfix, hmax, t_evt)
         order = 5.0
         if hstep > 0.0 and phase == PH_DESCENT and hfix <= 0.0 and STIFF_DESCENT:
             # diag holds the last evaluation at y (k[0]'s): the air speed and drag factor to linearise in
             kdrag = 0.5 * diag[D_RHO] * cda / diag[D_MASS]
-            err = step_body_ros2(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, hstep, seg, cfg, cda, k, ytmp, ynew,
+            err = step_body_ros2(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, hstep, seg, cfg, cda, k, ytmp, ynew,
                                  cont, diag, prop, atm, rtol * DESCENT_TOL_FACTOR, atol * DESCENT_TOL_FACTOR, kdrag,
                                  diag[D_UX], diag[D_UY], diag[D_UZ])
             order = 2.0
         elif hstep > 0.0:
-            err = step_body(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew,
+            err = step_body(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew,
                             cont, diag, prop, atm, rtol, atol)
         else:
             err = 0.0
@@ -205,7 +213,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         if not finite:
             status = ST_NOT_FINITE
             break
-        _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t + hstep, ynew, phase, seg, cfg, cda, g1, dwork, diag_ev,
+        _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, t + hstep, ynew, phase, seg, cfg, cda, g1, dwork, diag_ev,
                 prop, atm)
         best = -1
         best_theta = 2.0
@@ -222,7 +230,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
                 if (b - a) * hstep < 1e-11:
                     break
                 dense(cont, theta, yev)
-                _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t + theta * hstep, yev, phase, seg, cfg, cda, gm,
+                _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, t + theta * hstep, yev, phase, seg, cfg, cda, gm,
                         dwork, diag_ev, prop, atm)
                 fm = gm[j]
                 a, b, fa, fb, side = illinois_update(theta, fm, a, b, fa, fb, side)
@@ -277,6 +285,17 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
             n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_GUST), gi, y)
             gi += 1
             restart = True
+        if hit_time_event and best < 0 and t >= brk_next - 1e-12:
+            if phase == PH_DESCENT:  # under canopies the brake no longer matters
+                brk_next = INF
+            else:
+                segment_rows(SO, SN, SD, PT, PR, seg, t, prop)
+                ys = site_states(p, FL, y.reshape((1, NSTATE)))  # height above the ground, east/north/up velocity
+                if air_brake.sample(p, FL, AT, CD, BR, BS, cfg, prop[P_MASS], prop[P_AREF], t, ys[0, 2], ys[0, 3],
+                                    ys[0, 4], ys[0, 5], apogee_found, y, atm):
+                    restart = True
+                kb += 1
+                brk_next = air_brake.sample_time(p, kb)
         if not stop:
             for d in range(ndev):
                 if not dev_done[d] and dev_sched[d] <= t + 1e-12:
@@ -291,9 +310,9 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         if stop:
             break
         if restart:
-            body_derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop,
+            body_derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop,
                                   atm)
-            _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop,
+            _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop,
                     atm)
         else:  # the quaternion's renormalisation moves the state by the integration error only
             first_same_as_last(k, g0, g1)
@@ -314,7 +333,7 @@ def evaluate_body_outputs(m, out_t, out_y, out_phase, out_seg, out_cda, n, diag_
     for i in range(n):
         seg = out_seg[i]
         # not inlined: one call per output sample, and one compiled body fewer (the first compile)
-        body_derivatives_once(p, m.flags, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.aero,
+        body_derivatives_once(p, m.flags, m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.brake, m.aero,
                               out_t[i], out_y[i], out_phase[i], seg, m.seg_cfg[seg], out_cda[i], dy, diag, prop, atm)
         for j in range(NDIAG6):
             diag_out[i, j] = diag[j]

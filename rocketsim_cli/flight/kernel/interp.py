@@ -86,3 +86,22 @@ def lift_rows(lift_t, mach0, dmach, cfg, mach, prop):
     prop[P_CNA] = s0
     prop[P_CP] = s1 / s0
     prop[P_DAMP] = s2 - 2.0 * xcm * s1 + xcm * xcm * s0
+
+
+@njit_inline
+def brake_cd(brake_t, mach0, dmach, dep, mach):
+    """The air brake's CD at deployment ``dep`` (uniform grid on [0, 1]) and Mach (the drag tables' grid),
+    bilinear; 0 for a closed brake whose table says so, and for a model without a brake (one row of zeros)."""
+    nd = brake_t.shape[0]
+    nm = brake_t.shape[1]
+    if nd < 2 or dmach <= 0.0:
+        return 0.0
+    x = min(max((mach - mach0) / dmach, 0.0), nm - 1.000001)
+    u = min(max(dep, 0.0), 1.0) * (nd - 1)
+    u = min(u, nd - 1.000001)
+    i = int(x)
+    j = int(u)
+    fx = x - i
+    fu = u - j
+    return ((brake_t[j, i] * (1 - fx) + brake_t[j, i + 1] * fx) * (1 - fu)
+            + (brake_t[j + 1, i] * (1 - fx) + brake_t[j + 1, i + 1] * fx) * fu)

@@ -8,11 +8,14 @@ import numpy as np
 # east, north, up [m]; velocities [m/s]; alpha [rad] and alpha-dot of the thesis's oscillator (eq. 3.47);
 # the body axis (a direction, ENU) and its angular velocity [rad/s] of the pitch model
 IX, IY, IZ, IVX, IVY, IVZ, IA, IAD, IBX, IBY, IBZ, IWX, IWY, IWZ = range(14)
-NSTATE = 14
+# both layouts end with the air brake's deployment (0 closed, 1 open; its derivative is 0: it changes only at the
+# brake's sampling instants, flight/kernel/air_brake.py)
+IBRK = 14
+NSTATE = 15
 # the same vector in 6-DOF (attitude: 6dof, flight/kernel/rigid_body.py): position relative to the start point and
 # velocity relative to the Earth, both in the Earth-fixed frame (ECEF); the attitude quaternion body -> ECEF
 # (scalar first); the body's angular rates relative to inertial space, in body axes (x forward along the rocket,
-# y right, z down); the last component is unused
+# y right, z down); component 13 is unused, 14 is IBRK
 JRX, JRY, JRZ, JVX, JVY, JVZ, JQ0, JQ1, JQ2, JQ3, JP, JQ, JR = range(13)
 
 # attitude models (flags[FL_ATTITUDE])
@@ -55,8 +58,14 @@ NATM = 7
  PR_OMEGA, PR_A_EARTH, PR_E2, PR_J2, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z, PR_GROUND_H, PR_SPAN, PR_CHORD, PR_CLP,
  PR_CMQ, PR_CNR, PR_ANG0, PR_DANG, PR_VMIN_DAMP,
  # 6-DOF: the launch site (Earth-fixed position, its north and east axes) the outputs' east/north/up refer to
- PR_SITE_X, PR_SITE_Y, PR_SITE_Z, PR_SITE_NX, PR_SITE_NY, PR_SITE_NZ, PR_SITE_EX, PR_SITE_EY, PR_SITE_EZ) = range(50)
-NPARAM = 50
+ PR_SITE_X, PR_SITE_Y, PR_SITE_Z, PR_SITE_NX, PR_SITE_NY, PR_SITE_NZ, PR_SITE_EX, PR_SITE_EY, PR_SITE_EZ,
+ # the air brake (flight/kernel/air_brake.py): its mode (BRK_*), sampling period [s], largest change of the
+ # deployment per sample, the target apogee above the ground [m] and the first sampling instant [s]
+ PR_BRK_MODE, PR_BRK_DT, PR_BRK_STEP, PR_BRK_TARGET, PR_BRK_T0) = range(55)
+NPARAM = 55
+
+# air-brake modes (params[PR_BRK_MODE]): none, a schedule against time or altitude, the apogee controller
+BRK_NONE, BRK_TIME, BRK_ALTITUDE, BRK_APOGEE = 0, 1, 2, 3
 
 # the model's switches (KernelModel.flags, int64): the attitude model (ATT_*), the Earth (EARTH_*; the 3-DOF models
 # fly on the tangent plane whatever it says), gravity (GRAV_*), the Earth's rotation (0 or 1), a 6-DOF body's
@@ -113,3 +122,6 @@ class KernelModel(NamedTuple):
     gust_e: np.ndarray
     gust_n: np.ndarray
     aero: np.ndarray  # (nangle, NAERO) a rigid body's coefficients in 6-DOF (one row of zeros otherwise)
+    brake: np.ndarray  # (ndep, nmach) the air brake's CD on the rocket's reference area against deployment (uniform
+    #                    in [0, 1]) and the drag tables' Mach grid (one row of zeros without a brake)
+    brake_sched: np.ndarray  # (n, 2) a schedule's (time or altitude, deployment) rows (one row otherwise)

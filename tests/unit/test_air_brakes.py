@@ -1,0 +1,99 @@
+"""Air brakes (issue #16): a CD added against deployment and Mach, moved at a sampling rate by a schedule in time or
+altitude or by the apogee controller, with a travel-time limit."""
+
+import numpy as np
+import pytest
+
+from rocketsim_cli.config.issues import load_config
+from rocketsim_cli.errors import ConfigError
+from rocketsim_cli.flight.build import build_flight_model
+from rocketsim_cli.flight.solve import solve
+from tests.conftest import CONFIGS
+
+CALISTO = CONFIGS / "examples" / "calisto.yaml"
+BRAKE_CD = "[[0, 0, 0], [0, 1, 0], [1, 0, 0.8], [1, 1, 0.9]]"  # on 0.01 m^2; Calisto's reference area 0.01267 m^2
+
+
+def _fly(*sets):
+    cfg, _ = load_config(CALISTO, list(sets))
+    return solve(build_flight_model(cfg))
+
+
+@pytest.mark.parametrize("attitude", ["pitch", "6dof"])
+@pytest.mark.parametrize("target", [2600.0, 3000.0])
+def test_the_controller_holds_the_target_apogee_within_one_per_cent(attitude, target):
+    free = _fly(f"simulation.attitude={attitude}").summary["apogee_m"]
+    r = _fly(f"simulation.attitude={attitude}",
+             f"rocket.air_brakes={{cd: {BRAKE_CD}, reference_area: 0.01 m^2, target_apogee: {target} m}}")
+    s = r.summary
+    assert free > 3250  # without the brake Calisto climbs 3290 m: the brake has 10-20 % to take off
+    assert s["apogee_m"] == pytest.approx(target, rel=0.01)
+    d = r.series["air_brake_deployment"]
+    t = r.series["time"]
+    assert np.all(d[t < s["burnout_time_s"] - 1e-9] == 0.0)  # the controller starts at the last burnout
+    assert 0.1 < s["air_brake_max_deployment"] <= 1.0
+    # at 20 Hz and 0.5 s from closed to open, one sample moves it by at most 0.1
+    assert np.max(np.abs(np.diff(d))) <= 0.1 + 1e-12
+
+
+def test_a_brake_open_from_the_start_adds_its_cd_to_the_rockets():
+    # hand calculation: a constant CD 0.5 and a brake of CD 0.3 on the same reference area, open from lift-off,
+    # fly as a constant CD 0.8. Tight tolerances: at the default rtol the brake's sampling instants, which cut the
+    # steps, alone move the apogee by 7e-6 (2512.3026 m converged; the plain flight at rtol 1e-7 is 0.018 m off)
+    tight = ["simulation.attitude=pitch", "simulation.rtol=1e-10", "simulation.atol=1e-9"]
+    braked = _fly(*tight, "rocket.drag={model: constant, value: 0.5}",
+                  "rocket.air_brakes={cd: [[0, 0, 0.3], [1, 0, 0.3]], schedule: [[0, 1]], travel_time: 0}")
+    plain = _fly(*tight, "rocket.drag={model: constant, value: 0.8}")
+    assert braked.summary["apogee_m"] == pytest.approx(plain.summary["apogee_m"], rel=1e-7)
+    assert braked.summary["apogee_time_s"] == pytest.approx(plain.summary["apogee_time_s"], rel=1e-7)
+    assert np.all(braked.series["air_brake_deployment"] == 1.0)
+
+
+def test_a_time_schedule_moves_at_the_travel_rate():
+    r = _fly("simulation.attitude=pitch", "simulation.output_rate=100 Hz",
+             "rocket.air_brakes={cd: [[0, 0, 0], [1, 0, 0.5]], schedule: [[6, 0], [6.001, 1]], sampling_rate: 10 Hz, "
+             "travel_time: 1 s}")
+    t, d = r.series["time"], r.series["air_brake_deployment"]
+    at = lambda x: float(d[np.searchsorted(t, x + 1e-6) - 1])  # noqa: E731 (the value held after instant x)
+    assert at(5.95) == 0.0
+    assert at(6.0) == 0.0  # the schedule is 0 at 6.0 s exactly
+    assert at(6.1) == pytest.approx(0.1)  # then 0.1 per sample of 0.1 s
+    assert at(6.5) == pytest.approx(0.5)
+    assert at(7.0) == pytest.approx(1.0)
+    assert at(9.0) == 1.0
+    # the brake's CD shows in the drag coefficient: 0.5 more on 0.01267 m^2 at full deployment (same area)
+    i, j = np.searchsorted(t, 5.9), np.searchsorted(t, 9.0)
+    assert r.series["cd"][j] - r.series["cd"][i] > 0.4
+
+
+def test_an_altitude_schedule_opens_above_its_altitude():
+    r = _fly("simulation.attitude=pitch",
+             "rocket.air_brakes={cd: [[0, 0, 0], [1, 0, 0.5]], schedule: [[1500, 0], [1501, 1]], by: altitude, "
+             "travel_time: 0}")
+    z, d, t = r.series["altitude"], r.series["air_brake_deployment"], r.series["time"]
+    up = t < r.summary["apogee_time_s"]
+    assert np.all(d[up & (z < 1490)] == 0.0)
+    assert np.all(d[up & (z > 1520)] == 1.0)  # one sampling period (0.05 s, about 10 m) after crossing
+
+
+@pytest.mark.parametrize("sets, words", [
+    (["rocket.air_brakes={cd: [[0, 0, 0.5]]}"], "expected a schedule or a target_apogee"),
+    (["rocket.air_brakes={target_apogee: 3 km}"], "expected cd or file"),
+    (["rocket.air_brakes={cd: [[1.5, 0, 0.5]], target_apogee: 3 km}"], "deployment in [0, 1]"),
+    (["rocket.air_brakes={cd: [[1, 0, 0.5]], schedule: [[5, 1], [4, 0]]}"], "increasing times"),
+])
+def test_a_wrong_air_brake_is_one_clear_message(sets, words):
+    with pytest.raises(ConfigError) as exc:
+        load_config(CALISTO, sets)
+    text = str(exc.value)
+    assert "rocket.air_brakes" in text and words in text
+
+
+def test_a_brake_table_from_a_csv_file(tmp_path):
+    csv = tmp_path / "brake.csv"
+    csv.write_text("deployment_level,mach,cd\n0,0,0\n0,1,0\n1,0,0.8\n1,1,0.9\n")
+    a = _fly("simulation.attitude=pitch",
+             f"rocket.air_brakes={{file: {csv}, reference_area: 0.01 m^2, target_apogee: 3000 m}}").summary
+    b = _fly("simulation.attitude=pitch",
+             f"rocket.air_brakes={{cd: {BRAKE_CD}, reference_area: 0.01 m^2, target_apogee: 3000 m}}").summary
+    assert a["apogee_m"] == b["apogee_m"]
