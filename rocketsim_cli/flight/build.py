@@ -14,6 +14,7 @@ from rocketsim_cli.environment.earth import geocentric_radius, rotation_vector_e
 from rocketsim_cli.errors import DesignError
 from rocketsim_cli.flight.build_environment import EnvironmentTables, build_environment
 from rocketsim_cli.flight.build_air_brake import air_brake_arrays, initial_deployment
+from rocketsim_cli.flight.build_conditions import condition_program, conditions_at_liftoff
 from rocketsim_cli.flight.build_rocket import build_assembly
 from rocketsim_cli.flight.kernel import layout as L
 
@@ -67,7 +68,8 @@ def _replacements(devices) -> np.ndarray:
 def _device_arrays(cfg, asm):
     trig, value, delay, cda, names = [], [], [], [], []
     codes = {"apogee": L.TR_APOGEE, "altitude": L.TR_ALTITUDE, "dynamic_pressure": L.TR_DYNQ, "time": L.TR_TIME,
-             "motor_delay": L.TR_MOTOR}
+             "motor_delay": L.TR_MOTOR, "condition": L.TR_CONDITION}
+    program, starts = condition_program([dev.deploy.condition() for dev in cfg.rocket.recovery])
     for dev in cfg.rocket.recovery:
         if dev.type == "parachute":
             if dev.cds is not None:
@@ -86,11 +88,14 @@ def _device_arrays(cfg, asm):
                 raise DesignError(f"{dev.name} deploys at the motor delay, but the last stage's motor has no delay "
                                   "(give it as 'C6-5' or motor.delay)")
             v = asm.motor_ejection_s
+        if code == L.TR_CONDITION:
+            v = float(starts[len(trig)])
         trig.append(code)
         value.append(v)
         delay.append(dev.deploy.delay)
         names.append(dev.name)
-    return (np.array(trig, np.int64), np.array(value, float), np.array(delay, float), np.array(cda, float), names)
+    return (np.array(trig, np.int64), np.array(value, float), np.array(delay, float), np.array(cda, float), names,
+            program)
 
 
 def gust_order(cfg) -> tuple:
@@ -289,7 +294,8 @@ def flight_model_of(cfg, asm, env) -> FlightModel:
         flags[L.FL_AERO] = L.AERO_ROCKET
     y0, t0 = launch_state(cfg, asm, p)
 
-    trig, value, delay, cda, dev_names = _device_arrays(cfg, asm)
+    trig, value, delay, cda, dev_names, program = _device_arrays(cfg, asm)
+    conditions_at_liftoff(cfg, t0, env)
     gt, ge, gn = gust_arrays(cfg, env)
     brake, brake_sched = air_brake_arrays(cfg, asm, p)
     y0[L.IBRK] = initial_deployment(cfg, t0)
@@ -299,7 +305,8 @@ def flight_model_of(cfg, asm, env) -> FlightModel:
         props=np.ascontiguousarray(np.concatenate(rows)), cd=np.ascontiguousarray(cd), lift=lift,
         atm=np.ascontiguousarray(atm), dev_trigger=trig, dev_value=value, dev_delay=delay, dev_cda=cda,
         dev_replaces=_replacements(cfg.rocket.recovery),
-        gust_t=gt, gust_e=ge, gust_n=gn, aero=np.zeros((1, L.NAERO)), brake=brake, brake_sched=brake_sched)
+        gust_t=gt, gust_e=ge, gust_n=gn, aero=np.zeros((1, L.NAERO)), brake=brake, brake_sched=brake_sched,
+        cond=program)
     return FlightModel(kernel=km, y0=y0, liftoff_s=t0, assembly=asm, environment=env, device_names=dev_names,
                        gust_count=len(gt), gust_index=gust_order(cfg), name=cfg.name or cfg.rocket.name,
                        site={"latitude_deg": site.latitude, "longitude_deg": site.longitude,

@@ -8,6 +8,7 @@ from typing import Annotated, Literal, Union
 
 from pydantic import Discriminator, Tag, WithJsonSchema, field_validator, model_validator
 
+from rocketsim_cli.config.conditions import parse_condition
 from rocketsim_cli.units import UnitError, to_si
 from rocketsim_cli.config.models.base import (
     Angle, Area, Density, Field, Force, Frequency, Inertia, Length, Mass, Model, Time,
@@ -359,17 +360,24 @@ class Boosters(Model):
 
 
 class Deployment(Model):
-    at: Literal["apogee", "altitude", "dynamic_pressure", "time", "motor_delay"] = Field(
+    at: Literal["apogee", "altitude", "dynamic_pressure", "time", "motor_delay", "condition"] = Field(
         "apogee", description="trigger: apogee, altitude on descent, dynamic pressure on descent, time after "
-                              "lift-off, or the last stage's motor delay after burnout")
+                              "lift-off, the last stage's motor delay after burnout, or a condition (`when`)")
     value: Annotated[float | None, WithJsonSchema(_DEPLOY_VALUE_SCHEMA)] = Field(
         None, ge=0, description="altitude above ground [m], dynamic pressure [Pa] or time after lift-off [s]; "
                                 "units accepted")
+    when: str | None = Field(None, description="a condition on the flight state that opens the device the first "
+                                               "time it holds, e.g. 'vertical_speed < 5 m/s and altitude > 1000 m' "
+                                               "(quantities: time, altitude, vertical_speed or vz, speed, air_speed, "
+                                               "mach, dynamic_pressure or q, east, north; and, or, not, "
+                                               "parentheses)")
     delay: Time = Field(0.0, ge=0, description="extra delay after the trigger [s]")
 
     @model_validator(mode="before")
     @classmethod
     def _convert_value(cls, data):
+        if isinstance(data, dict) and data.get("when") is not None and "at" not in data:
+            data = {**data, "at": "condition"}
         if isinstance(data, dict) and data.get("value") is not None:
             at = data.get("at")
             dim = {"altitude": "length", "dynamic_pressure": "pressure", "time": "time"}.get(at) \
@@ -386,7 +394,18 @@ class Deployment(Model):
     def _needs_value(self):
         if self.at in ("altitude", "dynamic_pressure", "time") and self.value is None:
             raise ValueError(f"expected a value for deployment at {self.at}")
+        if self.at == "condition":
+            if self.when is None:
+                raise ValueError("expected a condition in `when` for deployment at condition")
+            parse_condition(self.when)  # a ValueError names what it expected and found
+        elif self.when is not None:
+            raise ValueError(f"expected no `when` for deployment at {self.at} (a condition is `at: condition`, or "
+                             "`when` alone)")
         return self
+
+    def condition(self):
+        """The parsed condition (config/conditions.py), or None."""
+        return parse_condition(self.when) if self.when is not None else None
 
 
 class Parachute(Model):

@@ -4,7 +4,7 @@ and the opening, with a device cutting away the one it replaces."""
 import numpy as np
 
 from rocketsim_cli.flight.kernel.jit import njit
-from rocketsim_cli.flight.kernel.layout import TR_ALTITUDE, TR_APOGEE, TR_DYNQ, TR_MOTOR, TR_TIME
+from rocketsim_cli.flight.kernel.layout import TR_ALTITUDE, TR_APOGEE, TR_CONDITION, TR_DYNQ, TR_MOTOR, TR_TIME
 
 INF = 1e300
 
@@ -17,6 +17,15 @@ def initial_schedule(dev_trigger, dev_value, dev_delay):
         if dev_trigger[d] == TR_TIME or dev_trigger[d] == TR_MOTOR:
             sched[d] = dev_value[d] + dev_delay[d]
     return sched
+
+
+@njit
+def initial_armed(dev_trigger):
+    """The devices watched from lift-off: those with a condition (the others are armed at apogee or scheduled)."""
+    armed = np.zeros(dev_trigger.shape[0], dtype=np.bool_)
+    for d in range(dev_trigger.shape[0]):
+        armed[d] = dev_trigger[d] == TR_CONDITION
+    return armed
 
 
 @njit

@@ -12,7 +12,8 @@ import math
 import numpy as np
 
 from rocketsim_cli.flight.kernel import air_brake
-from rocketsim_cli.flight.kernel.devices import INF, at_apogee, initial_schedule, open_device
+from rocketsim_cli.flight.kernel.conditions import margin, quantities
+from rocketsim_cli.flight.kernel.devices import INF, at_apogee, initial_armed, initial_schedule, open_device
 from rocketsim_cli.flight.kernel.dopri54 import dense, step, step_ros2
 from rocketsim_cli.flight.kernel.diagnostics import NDIAG
 from rocketsim_cli.flight.kernel.forces import derivatives, derivatives_once
@@ -27,7 +28,7 @@ from rocketsim_cli.flight.kernel.layout import (
     EV_RAIL_EXIT, EV_SEGMENT, FL_ATTITUDE, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, MAX_STEPS,
     NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_DU, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_H0,
     PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, P_AREF, P_MASS, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
-    ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_DYNQ,
+    ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_CONDITION, TR_DYNQ,
 )
 
 # state events
@@ -48,8 +49,8 @@ def _dynamic_pressure(p, atm_t, y, atm):
 
 
 @njit
-def _event_values(p, atm_t, dev_trigger, dev_value, y, r0, g, atm):
-    """Values of every state-event function at state y (a crossing of zero, in the stated direction)."""
+def _event_values(p, atm_t, dev_trigger, dev_value, cond, t, y, r0, g, atm):
+    """Values of every state-event function at (t, y) (a crossing of zero, in the stated direction)."""
     ex, ey, ez = p[PR_EL_X], p[PR_EL_Y], p[PR_EL_Z]
     g[SE_RAIL_EXIT] = (y[IX] - r0[0]) * ex + (y[IY] - r0[1]) * ey + (y[IZ] - r0[2]) * ez - p[PR_RAIL_LEN]
     g[SE_RAIL_STALL] = y[IVX] * ex + y[IVY] * ey + y[IVZ] * ez
@@ -60,6 +61,9 @@ def _event_values(p, atm_t, dev_trigger, dev_value, y, r0, g, atm):
             g[NSE_FIXED + d] = y[IZ] - dev_value[d]
         elif dev_trigger[d] == TR_DYNQ:
             g[NSE_FIXED + d] = dev_value[d] - _dynamic_pressure(p, atm_t, y, atm)
+        elif dev_trigger[d] == TR_CONDITION:  # through zero downward where the condition starts to hold
+            q = quantities(p, atm_t, t, y[IX], y[IY], y[IZ], y[IVX], y[IVY], y[IVZ], atm)
+            g[NSE_FIXED + d] = -margin(cond, np.int64(dev_value[d]), q)
         else:
             g[NSE_FIXED + d] = 1.0
 
@@ -153,7 +157,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     DD, DC, DR = m.dev_delay, m.dev_cda, m.dev_replaces
     ST0, ST1, SC = m.seg_t0, m.seg_t1, m.seg_cfg
     GT, GE, GN = m.gust_t, m.gust_e, m.gust_n
-    BS = m.brake_sched
+    BS, CO = m.brake_sched, m.cond
     t = p[PR_T0]
     tmax = p[PR_TMAX]
     rtol, atol = p[PR_RTOL], p[PR_ATOL]
@@ -190,7 +194,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     dev_sched = initial_schedule(DT, DV, DD)
     dev_done = np.zeros(ndev, dtype=np.bool_)
     dev_cut = np.zeros(ndev, dtype=np.bool_)
-    dev_armed = np.zeros(ndev, dtype=np.bool_)
+    dev_armed = initial_armed(DT)
     gi = 0
     while gi < GT.shape[0] and GT[gi] <= t:
         gi += 1
@@ -265,8 +269,8 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         # state events inside the accepted step (the start values are the last step's end values unless an
         # event changed the state)
         if not g0_valid:
-            _event_values(p, AT, DT, DV, y, r0, g0, atm)
-        _event_values(p, AT, DT, DV, ynew, r0, g1, atm)
+            _event_values(p, AT, DT, DV, CO, t, y, r0, g0, atm)
+        _event_values(p, AT, DT, DV, CO, t + hstep, ynew, r0, g1, atm)
         best = -1
         best_theta = 2.0
         for j in range(nse):
@@ -284,7 +288,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                 if (b - a) * hstep < 1e-11:
                     break
                 dense(cont, theta, yev)
-                _event_values(p, AT, DT, DV, yev, r0, gm, atm)
+                _event_values(p, AT, DT, DV, CO, t + theta * hstep, yev, r0, gm, atm)
                 fm = gm[j]
                 a, b, fa, fb, side = illinois_update(theta, fm, a, b, fa, fb, side)
                 if fm == 0.0:

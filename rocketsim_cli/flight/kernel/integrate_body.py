@@ -13,7 +13,8 @@ import math
 import numpy as np
 
 from rocketsim_cli.flight.kernel import air_brake
-from rocketsim_cli.flight.kernel.devices import INF, at_apogee, initial_schedule, open_device
+from rocketsim_cli.flight.kernel.conditions import margin, quantities
+from rocketsim_cli.flight.kernel.devices import INF, at_apogee, initial_armed, initial_schedule, open_device
 from rocketsim_cli.flight.kernel.dopri54 import (
     TABLEAU_C, carry, dense, error_and_dense, ros2_error_and_dense, ros2_first, ros2_second, stage_state,
 )
@@ -29,7 +30,7 @@ from rocketsim_cli.flight.kernel.layout import (
     AERO_ROCKET, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, FL_AERO,
     JP, JQ, JQ0, JQ1, JQ2, JQ3, JR, MAX_STEPS, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_GROUND_H,
     PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, P_AREF, P_MASS, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
-    ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_DYNQ,
+    ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_CONDITION, TR_DYNQ,
 )
 from rocketsim_cli.flight.kernel.diagnostics import D_MASS, D_Q, D_RHO, D_UX, D_UY, D_UZ, NDIAG6
 from rocketsim_cli.flight.kernel.rigid_body import (
@@ -70,7 +71,7 @@ def step_body_ros2(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, h, seg, 
 
 
 @njit
-def _events(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, t, y, phase, seg, cfg, cda, g, dy, diag, prop, atm):
+def _events(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, CO, t, y, phase, seg, cfg, cda, g, dy, diag, prop, atm):
     """Values of every state-event function at (t, y): a crossing of zero in the stated direction."""
     d, v = rail_travel(P, t, y)
     g[SE_RAIL_EXIT] = P[PR_RAIL_LEN] - d  # downward through zero: past the rail's end
@@ -84,6 +85,10 @@ def _events(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, t, y, phase, 
             g[NSE_FIXED + j] = h - P[PR_GROUND_H] - DV[j]
         elif DT[j] == TR_DYNQ:
             need_q = True
+        elif DT[j] == TR_CONDITION:  # through zero downward where the condition starts to hold
+            ys = site_states(P, FL, y.reshape((1, NSTATE)))
+            q = quantities(P, AT, t, ys[0, 0], ys[0, 1], ys[0, 2], ys[0, 3], ys[0, 4], ys[0, 5], atm)
+            g[NSE_FIXED + j] = -margin(CO, np.int64(DV[j]), q)
         else:
             g[NSE_FIXED + j] = 1.0
     if need_q:
@@ -122,7 +127,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
     DT, DV, DD, DC, DR = m.dev_trigger, m.dev_value, m.dev_delay, m.dev_cda, m.dev_replaces
     ST1, SC = m.seg_t1, m.seg_cfg
     GT, GE, GN = m.gust_t, m.gust_e, m.gust_n
-    BS = m.brake_sched
+    BS, CO = m.brake_sched, m.cond
     t = p[PR_T0]
     tmax = p[PR_TMAX]
     rtol, atol = p[PR_RTOL], p[PR_ATOL]
@@ -160,12 +165,12 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
     dev_sched = initial_schedule(DT, DV, DD)
     dev_done = np.zeros(ndev, dtype=np.bool_)
     dev_cut = np.zeros(ndev, dtype=np.bool_)
-    dev_armed = np.zeros(ndev, dtype=np.bool_)
+    dev_armed = initial_armed(DT)
     n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, np.int64(0), t, y, phase, seg, 0.0)
     n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
     body_derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
-    _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop, atm)
+    _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, CO, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop, atm)
     h = hfix if hfix > 0 else min(1e-3, hmax)
     err_old = 1e-4
     rejected = False
@@ -213,7 +218,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         if not finite:
             status = ST_NOT_FINITE
             break
-        _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, t + hstep, ynew, phase, seg, cfg, cda, g1, dwork, diag_ev,
+        _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, CO, t + hstep, ynew, phase, seg, cfg, cda, g1, dwork, diag_ev,
                 prop, atm)
         best = -1
         best_theta = 2.0
@@ -230,7 +235,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
                 if (b - a) * hstep < 1e-11:
                     break
                 dense(cont, theta, yev)
-                _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, t + theta * hstep, yev, phase, seg, cfg, cda, gm,
+                _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, CO, t + theta * hstep, yev, phase, seg, cfg, cda, gm,
                         dwork, diag_ev, prop, atm)
                 fm = gm[j]
                 a, b, fa, fb, side = illinois_update(theta, fm, a, b, fa, fb, side)
@@ -312,7 +317,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         if restart:
             body_derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop,
                                   atm)
-            _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop,
+            _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, CO, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop,
                     atm)
         else:  # the quaternion's renormalisation moves the state by the integration error only
             first_same_as_last(k, g0, g1)

@@ -76,8 +76,14 @@ NFLAG = 6
 # phases
 PH_RAIL, PH_FREE, PH_DESCENT, PH_ALIGNED = 1, 2, 3, 5  # ALIGNED: free flight, axis on the air speed
 
-# device triggers
-TR_APOGEE, TR_ALTITUDE, TR_DYNQ, TR_TIME, TR_MOTOR = range(5)
+# device triggers (TR_CONDITION: dev_value is the start row of the device's program in KernelModel.cond)
+TR_APOGEE, TR_ALTITUDE, TR_DYNQ, TR_TIME, TR_MOTOR, TR_CONDITION = range(6)
+
+# a condition's program (flight/kernel/conditions.py): rows (operation, quantity, value) in postfix order
+OP_END, OP_ABOVE, OP_BELOW, OP_AND, OP_OR, OP_NOT = range(6)
+# the flight quantities a condition reads (config/conditions.QUANTITIES, in that order)
+Q_TIME, Q_ALTITUDE, Q_VZ, Q_SPEED, Q_AIR_SPEED, Q_MACH, Q_DYNQ, Q_EAST, Q_NORTH = range(9)
+NQ = 9
 
 # event kinds in the log
 EV_LIFTOFF, EV_RAIL_EXIT, EV_APOGEE, EV_DEPLOY, EV_LANDING, EV_SEGMENT, EV_GUST, EV_MAXTIME = range(8)
@@ -125,3 +131,4 @@ class KernelModel(NamedTuple):
     brake: np.ndarray  # (ndep, nmach) the air brake's CD on the rocket's reference area against deployment (uniform
     #                    in [0, 1]) and the drag tables' Mach grid (one row of zeros without a brake)
     brake_sched: np.ndarray  # (n, 2) a schedule's (time or altitude, deployment) rows (one row otherwise)
+    cond: np.ndarray  # (n, 3) the devices' condition programs (OP_*, Q_*, value) rows, each ending with OP_END
