@@ -24,10 +24,10 @@ def _points(brakes) -> np.ndarray:
     if len(rows) != len(data) or len(rows) == 0:
         raise DesignError(f"{brakes.file}: expected three numeric columns deployment, mach, cd on every row"
                           ).at(f"{WHERE}.file")
-    bad = (rows[:, 0] < 0) | (rows[:, 0] > 1) | (rows[:, 1] < 0) | (rows[:, 2] < 0)
+    bad = (rows[:, 0] < 0) | (rows[:, 1] < 0) | (rows[:, 2] < 0)
     if bad.any():
         r = rows[int(np.flatnonzero(bad)[0])]
-        raise DesignError(f"{brakes.file}: expected deployments in [0, 1], Mach numbers >= 0 and CD >= 0, found "
+        raise DesignError(f"{brakes.file}: expected deployments, Mach numbers and CDs >= 0, found "
                           f"{r[0]:g}, {r[1]:g}, {r[2]:g}").at(f"{WHERE}.file")
     return rows
 
@@ -35,7 +35,8 @@ def _points(brakes) -> np.ndarray:
 def brake_table(brakes, aref_m2: float) -> np.ndarray:
     """(DEPLOYMENT_LEVELS, len(MACH_GRID)): the brake's CD on the rocket's reference area: for each deployment
     given, its CD against Mach (linear, held beyond the ends), then linear between the deployments (held below
-    the lowest and above the highest)."""
+    the lowest and above the highest). Rows beyond deployment 1 are allowed (RocketPy's tables have them) and not
+    reached: the brake opens to 1."""
     rows = _points(brakes)
     scale = (brakes.reference_area / aref_m2) if brakes.reference_area is not None else 1.0
     levels = np.unique(rows[:, 0])
@@ -62,6 +63,7 @@ def air_brake_arrays(cfg, asm, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     table = brake_table(brakes, aref)
     dt = 1.0 / brakes.sampling_rate
     p[L.PR_BRK_DT] = dt
+    p[L.PR_BRK_OVERRIDE] = 1.0 if brakes.override_rocket_drag else 0.0
     p[L.PR_BRK_STEP] = dt / brakes.travel_time if brakes.travel_time > 0 else 0.0
     if brakes.target_apogee is not None:
         p[L.PR_BRK_MODE] = L.BRK_APOGEE

@@ -250,6 +250,8 @@ SUMMARY_NUMBERS = (
     "landing_latitude_deg", "landing_longitude_deg", "descent_speed_mps", "ground_hit_speed_mps",
     "min_static_margin_cal", "static_margin_rail_exit_cal", "burnout_time_s", "optimum_delay_s",
     "max_angle_of_attack_deg",
+    # the air brake (null without one; the target only with the controller)
+    "air_brake_max_deployment", "air_brake_target_apogee_m",
     # the state at the last sample (landing, or where max_time stopped the flight); attitude and rates in 6dof
     "end_time_s", "end_altitude_m", "end_altitude_msl_m", "end_latitude_deg", "end_longitude_deg",
     "end_velocity_east_mps", "end_velocity_north_mps", "end_velocity_up_mps", "end_yaw_deg", "end_pitch_deg",
@@ -335,8 +337,11 @@ def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
     }
     for key, name in END_SERIES.items():
         out[key] = float(s[name][-1]) if name in s and len(s[name]) else None
+    out["air_brake_max_deployment"] = out["air_brake_target_apogee_m"] = None
     if "air_brake_deployment" in s:
         out["air_brake_max_deployment"] = float(np.max(s["air_brake_deployment"])) if len(t) else 0.0
+        p = model.kernel.params
+        out["air_brake_target_apogee_m"] = float(p[L.PR_BRK_TARGET]) if p[L.PR_BRK_MODE] == L.BRK_APOGEE else None
     if y_land is not None:
         lat, lon, _ = enu_to_geodetic(y_land[L.IX], y_land[L.IY], 0.0, site["latitude_deg"], site["longitude_deg"],
                                       site["altitude_m"])

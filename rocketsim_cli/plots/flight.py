@@ -401,14 +401,60 @@ def figure_compare(results):
     return fig
 
 
+def figure_air_brake(result):
+    """The air brake from just before it first moves (the last burnout for the controller) to just past apogee:
+    (a) its deployment and the rocket's CD, (b) the altitude against the target apogee the controller steers to."""
+    s, summ = result.series, result.summary
+    t, d = s["time"], s["air_brake_deployment"]
+    t_apo = summ.get("apogee_time_s") or t[-1]
+    moved = np.flatnonzero(np.abs(np.diff(d)) > 0)
+    t_first = t[moved[0]] if len(moved) else t[0]
+    t0 = max(t[0], min(t_first, summ.get("burnout_time_s") or t_first) - 1.0)
+    t1 = min(t[-1], t_apo + 0.05 * (t_apo - t0) + 0.5)
+    w = (t >= t0) & (t <= t1)
+    fig, (ax_d, ax_z) = new_figure(1, 2, figsize=(11, 4.5))
+    ax_d.plot(t[w], 100 * d[w], lw=1.4, label="deployment")
+    ax_d.set_ylabel("deployment [% open]")
+    ax_d.set_ylim(-3, 103)
+    cd_ax = ax_d.twinx()
+    cd_ax.plot(t[w], s["cd"][w], lw=1.0, color="C1", label="rocket CD (right axis)")
+    q = s["dynamic_pressure"]
+    strong = w & (q >= CD_Q_SHARE * np.max(q[w], initial=0.0))  # near apogee the CD of a slow rocket means little
+    fit(cd_ax, None, s["cd"][strong if strong.any() else w])
+    cd_ax.set_ylabel("drag coefficient")
+    lines = ax_d.get_lines() + cd_ax.get_lines()
+    ax_d.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="upper left")
+    unit, k = pick_unit(s["altitude"][w], "length")
+    ax_z.plot(t[w], s["altitude"][w] / k, lw=1.4, label="altitude")
+    target = summ.get("air_brake_target_apogee_m")
+    if target is not None:
+        ax_z.axhline(target / k, color="C3", ls="--", lw=1.0, label=f"target apogee {target:.0f} m")
+    if summ.get("apogee_m") is not None:
+        ax_z.plot([t_apo], [summ["apogee_m"] / k], "v", color="k", label=f"apogee {summ['apogee_m']:.1f} m")
+    ax_z.set_ylabel(f"altitude [{unit}]")
+    ax_z.legend(fontsize=8, loc="lower right")
+    for n, ax in enumerate((ax_d, ax_z)):
+        ax.set_xlim(t0, t1)
+        _mark_events(ax, result, t1)
+        ax.set_xlabel("time [s]")
+        ax.set_title(f"({'ab'[n]})", loc="left", fontsize=10)
+        ax.grid(alpha=0.3)
+    ax_d.set_title("the controller, burnout to apogee" if target is not None else "the schedule", loc="right",
+                   fontsize=8, color="0.35")
+    fig.suptitle(titled("air brake", result.name))
+    return fig
+
+
 FLIGHT_FIGURES = {"trajectory": figure_trajectory_3d, "profile": figure_profile, "ground_track": figure_ground_track,
                   "flight_data": figure_flight_data, "properties": figure_properties,
-                  "environment": figure_environment, "attitude": figure_attitude}
+                  "environment": figure_environment, "attitude": figure_attitude, "air_brake": figure_air_brake}
 
 
 def flight_figures(result) -> dict:
-    """The figures this flight has: all of FLIGHT_FIGURES, the attitude one only for a 6dof flight."""
-    return {k: fn for k, fn in FLIGHT_FIGURES.items() if k != "attitude" or "yaw" in result.series}
+    """The figures this flight has: all of FLIGHT_FIGURES, the attitude one only for a 6dof flight, the air brake's
+    only with an air brake."""
+    return {k: fn for k, fn in FLIGHT_FIGURES.items()
+            if (k != "attitude" or "yaw" in result.series) and (k != "air_brake" or "air_brake_deployment" in result.series)}
 
 
 def plot_flight(result, out_dir, fmt="png", only=None, stem: str | None = None) -> list:

@@ -79,7 +79,8 @@ def test_an_altitude_schedule_opens_above_its_altitude():
 @pytest.mark.parametrize("sets, words", [
     (["rocket.air_brakes={cd: [[0, 0, 0.5]]}"], "expected a schedule or a target_apogee"),
     (["rocket.air_brakes={target_apogee: 3 km}"], "expected cd or file"),
-    (["rocket.air_brakes={cd: [[1.5, 0, 0.5]], target_apogee: 3 km}"], "deployment in [0, 1]"),
+    (["rocket.air_brakes={cd: [[-0.5, 0, 0.5]], target_apogee: 3 km}"], "a deployment, a Mach number and a CD >= 0"),
+    (["rocket.air_brakes={cd: [[1, 0, 0.5]], schedule: [[5, 1.5]]}"], "deployment in [0, 1]"),
     (["rocket.air_brakes={cd: [[1, 0, 0.5]], schedule: [[5, 1], [4, 0]]}"], "increasing times"),
 ])
 def test_a_wrong_air_brake_is_one_clear_message(sets, words):
@@ -97,3 +98,27 @@ def test_a_brake_table_from_a_csv_file(tmp_path):
     b = _fly("simulation.attitude=pitch",
              f"rocket.air_brakes={{cd: {BRAKE_CD}, reference_area: 0.01 m^2, target_apogee: 3000 m}}").summary
     assert a["apogee_m"] == b["apogee_m"]
+
+
+def test_a_table_of_the_whole_cd_replaces_the_rockets():
+    # override_rocket_drag (RocketPy's, Camoes's table): the table is the rocket's CD with the brake at that
+    # deployment; with CD 0.8 at every deployment the rocket flies as a constant CD 0.8, whatever its own
+    tight = ["simulation.attitude=pitch", "simulation.rtol=1e-10", "simulation.atol=1e-9"]
+    braked = _fly(*tight, "rocket.drag={model: constant, value: 0.5}",
+                  "rocket.air_brakes={cd: [[0, 0, 0.8], [1, 0, 0.8]], override_rocket_drag: true, "
+                  "target_apogee: 100 m}")
+    plain = _fly(*tight, "rocket.drag={model: constant, value: 0.8}")
+    assert braked.summary["apogee_m"] == pytest.approx(plain.summary["apogee_m"], rel=1e-7)
+
+
+def test_the_air_brake_figure_is_drawn_only_with_a_brake():
+    from rocketsim_cli.plots.flight import flight_figures
+
+    r = _fly("simulation.attitude=pitch",
+             f"rocket.air_brakes={{cd: {BRAKE_CD}, reference_area: 0.01 m^2, target_apogee: 3000 m}}")
+    figures = flight_figures(r)
+    assert "air_brake" in figures
+    fig = figures["air_brake"](r)
+    labels = [t.get_text() for ax in fig.axes if ax.get_legend() for t in ax.get_legend().get_texts()]
+    assert any("target apogee 3000 m" in s for s in labels)
+    assert "air_brake" not in flight_figures(_fly("simulation.attitude=pitch"))

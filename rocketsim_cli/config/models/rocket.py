@@ -537,6 +537,9 @@ class AirBrakes(Model):
     target_apogee: Length | None = Field(None, gt=0, description="instead of a schedule: the apogee above the ground "
                                                                  "[m] the controller steers to, from the last burnout "
                                                                  "to apogee (closed afterwards)")
+    override_rocket_drag: bool = Field(False, description="true: the table is the rocket's whole CD with the brake at "
+                                                          "that deployment (RocketPy's override_rocket_drag), used "
+                                                          "instead of the rocket's; false: the brake's CD is added")
     sampling_rate: Frequency = Field(20.0, gt=0, le=1000, description="how often the deployment is set [Hz]")
     travel_time: Time = Field(0.5, ge=0, le=60, description="time the brake takes from closed to open [s] (0: it "
                                                             "moves at once)")
@@ -548,8 +551,8 @@ class AirBrakes(Model):
         if (self.schedule is None) == (self.target_apogee is None):
             raise ValueError("expected a schedule or a target_apogee for the air brake (one of them)")
         for i, (d, m, c) in enumerate(self.cd or []):
-            if not (0.0 <= d <= 1.0) or m < 0 or c < 0:
-                raise ValueError(f"cd[{i}]: expected a deployment in [0, 1], a Mach number >= 0 and a CD >= 0, "
+            if d < 0 or m < 0 or c < 0:
+                raise ValueError(f"cd[{i}]: expected a deployment, a Mach number and a CD >= 0, "
                                  f"found [{d:g}, {m:g}, {c:g}]")
         for i, (x, d) in enumerate(self.schedule or []):
             if not (0.0 <= d <= 1.0):

@@ -89,6 +89,14 @@ def lift_rows(lift_t, mach0, dmach, cfg, mach, prop):
 
 
 @njit_inline
+def with_brake(cd, brake_t, mach0, dmach, dep, mach, override):
+    """The rocket's CD from its tables' value ``cd`` with the air brake at ``dep``: added, or (override) the brake
+    table's value instead, the rocket's whole CD with the brake at that deployment."""
+    b = brake_cd(brake_t, mach0, dmach, dep, mach)
+    return b if override > 0.0 else cd + b
+
+
+@njit_inline
 def brake_cd(brake_t, mach0, dmach, dep, mach):
     """The air brake's CD at deployment ``dep`` (uniform grid on [0, 1]) and Mach (the drag tables' grid),
     bilinear; 0 for a closed brake whose table says so, and for a model without a brake (one row of zeros)."""

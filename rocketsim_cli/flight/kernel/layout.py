@@ -60,9 +60,10 @@ NATM = 7
  # 6-DOF: the launch site (Earth-fixed position, its north and east axes) the outputs' east/north/up refer to
  PR_SITE_X, PR_SITE_Y, PR_SITE_Z, PR_SITE_NX, PR_SITE_NY, PR_SITE_NZ, PR_SITE_EX, PR_SITE_EY, PR_SITE_EZ,
  # the air brake (flight/kernel/air_brake.py): its mode (BRK_*), sampling period [s], largest change of the
- # deployment per sample, the target apogee above the ground [m] and the first sampling instant [s]
- PR_BRK_MODE, PR_BRK_DT, PR_BRK_STEP, PR_BRK_TARGET, PR_BRK_T0) = range(55)
-NPARAM = 55
+ # deployment per sample, the target apogee above the ground [m], the first sampling instant [s] and whether its
+ # table is the rocket's whole CD (1) or added to the rocket's (0)
+ PR_BRK_MODE, PR_BRK_DT, PR_BRK_STEP, PR_BRK_TARGET, PR_BRK_T0, PR_BRK_OVERRIDE) = range(56)
+NPARAM = 56
 
 # air-brake modes (params[PR_BRK_MODE]): none, a schedule against time or altitude, the apogee controller
 BRK_NONE, BRK_TIME, BRK_ALTITUDE, BRK_APOGEE = 0, 1, 2, 3

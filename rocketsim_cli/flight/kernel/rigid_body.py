@@ -41,12 +41,12 @@ from rocketsim_cli.flight.kernel.diagnostics import (
     write_common,
 )
 from rocketsim_cli.flight.kernel.geodesy import gravitation, height_and_axes
-from rocketsim_cli.flight.kernel.interp import atmosphere_rows, brake_cd, drag_table, lift_rows, segment_rows
+from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, lift_rows, segment_rows, with_brake
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
     AERO_ROCKET, A_MU, A_P, A_RHO, A_SOUND, A_T, A_WE, A_WN, C_CD, C_CL, C_CM, C_CN, C_CY, FL_AERO, FL_DAMP_AIR,
     FL_EARTH, FL_GRAVITY, IBRK as JBRK, JP, JQ, JQ0, JQ1, JQ2, JQ3, JR, JRX, JRY, JRZ, JVX, JVY, JVZ, LF_KIND, NSTATE, PH_DESCENT,
-    PH_RAIL, PR_ANG0, PR_A_EARTH, PR_CHORD, PR_CLP, PR_CMQ, PR_CNR, PR_DANG, PR_DMACH, PR_DRE, PR_DU, PR_E2, PR_EL_X,
+    PH_RAIL, PR_ANG0, PR_BRK_OVERRIDE, PR_A_EARTH, PR_CHORD, PR_CLP, PR_CMQ, PR_CNR, PR_DANG, PR_DMACH, PR_DRE, PR_DU, PR_E2, PR_EL_X,
     PR_EL_Y, PR_EL_Z, PR_GROUND_H, PR_H0, PR_J2, PR_MACH0, PR_MU, PR_OMEGA, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z,
     PR_RE0, PR_SPAN, PR_VMIN_DAMP, P_AREF, P_CM, P_CNA, P_CP, P_DAMP, P_IDOT, P_INERTIA, P_IXX, P_IZZ, P_MASS, P_MDOT,
     P_ROLL_D, P_ROLL_F, P_THRUST, P_TOY, P_TOZ, P_TY, P_TZ, P_XNOZ, P_XREF,
@@ -150,9 +150,9 @@ def body_derivatives(p, fl, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, 
             pd, qd, rd = pe, qe, re_
         ty = tz = 0.0  # the thrust across the axis (a misaligned motor)
         if fl[FL_AERO] == AERO_ROCKET:
-            cd = (drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit)
-                  + lift_t[cfg, 0, LF_KIND] * alpha_t * alpha_t  # eq. 4.55 as k alpha^2
-                  + brake_cd(brake_t, p[PR_MACH0], p[PR_DMACH], y[JBRK], mach))  # the air brake's
+            cd = (with_brake(drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit),
+                             brake_t, p[PR_MACH0], p[PR_DMACH], y[JBRK], mach, p[PR_BRK_OVERRIDE])  # the air brake's
+                  + lift_t[cfg, 0, LF_KIND] * alpha_t * alpha_t)  # eq. 4.55 as k alpha^2
             drag = qbar * sref * cd
             # the axial force against the air speed's axial part: cos(alpha_t) on the drag tables' CD, so that a
             # rocket falling tail first is braked, not pushed (CD along -x at every angle would drive it)
