@@ -94,5 +94,10 @@ class IntegrationError(RocketsimError):
         super().__init__(message)
 
 
+class ControllerError(RocketsimError):
+    """A user's air-brake controller could not be loaded, failed, or returned something that is not a
+    deployment."""
+
+
 class OutputError(RocketsimError):
     """A result file could not be written or read."""

@@ -12,7 +12,8 @@ from rocketsim_cli.cli.exit_codes import ExitStatus
 from rocketsim_cli.cli.render import err_console
 
 _KINDS = {errors.DesignError: "design", errors.MotorFileError: "motor file", errors.MotorNotFoundError: "motor",
-          errors.EnvironmentModelError: "environment", errors.OutputError: "output"}
+          errors.EnvironmentModelError: "environment", errors.OutputError: "output",
+          errors.ControllerError: "controller"}
 
 
 def escape(text: str) -> str:

@@ -184,6 +184,9 @@ def _absolutize(data, base: Path, key=()):
         for k, v in data.items():
             if k in FILE_KEYS and isinstance(v, str):
                 data[k] = _absolute(base, v)
+            elif k == "controller" and isinstance(v, str) and ".py:" in v:  # a controller in a file beside it
+                path, _, name = v.rpartition(":")
+                data[k] = f"{_absolute(base, path)}:{name}"
             elif k == "motors" and key == () and isinstance(v, list):
                 data[k] = [_absolute(base, p) if isinstance(p, str) else p for p in v]
             else:

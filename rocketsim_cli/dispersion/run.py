@@ -43,6 +43,7 @@ class _Buffers:
 
 def lean_flight(model, buffers: _Buffers | None = None):
     """(values per FIELDS, status) of one model with sparse outputs."""
+    from rocketsim_cli.flight.controller import fly_with_controller
     from rocketsim_cli.flight.solve import event_values, is_6dof
 
     if is_6dof(model):
@@ -56,8 +57,8 @@ def lean_flight(model, buffers: _Buffers | None = None):
     km = km._replace(params=p)
     cap = int(model.max_time_s / LEAN_OUTPUT_DT_S) + 64 + 4 * len(km.seg_t0) + 8 * (len(km.dev_trigger) + len(km.gust_t))
     b = buffers if buffers is not None and buffers.cap >= cap else _Buffers(cap)
-    status, n, ne = integrate(km, model.y0, b.out_t, b.out_y, b.out_phase, b.out_seg, b.out_cda, b.ev_t, b.ev_kind,
-                              b.ev_info, b.ev_y)
+    status, n, ne = fly_with_controller(integrate, model, (b.out_t, b.out_y, b.out_phase, b.out_seg, b.out_cda, b.ev_t,
+                                                            b.ev_kind, b.ev_info, b.ev_y), km)
     kinds = b.ev_kind[:ne]
     ev_y = b.ev_y
     if is_6dof(model):  # the events' Earth-fixed states as east/north/up about the site

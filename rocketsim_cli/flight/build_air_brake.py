@@ -65,7 +65,11 @@ def air_brake_arrays(cfg, asm, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     p[L.PR_BRK_DT] = dt
     p[L.PR_BRK_OVERRIDE] = 1.0 if brakes.override_rocket_drag else 0.0
     p[L.PR_BRK_STEP] = dt / brakes.travel_time if brakes.travel_time > 0 else 0.0
-    if brakes.target_apogee is not None:
+    if brakes.controller is not None:
+        p[L.PR_BRK_MODE] = L.BRK_PYTHON
+        p[L.PR_BRK_T0] = asm.last_burnout_s  # the user's function runs from the last burnout
+        sched = np.zeros((1, 2))
+    elif brakes.target_apogee is not None:
         p[L.PR_BRK_MODE] = L.BRK_APOGEE
         p[L.PR_BRK_TARGET] = brakes.target_apogee
         p[L.PR_BRK_T0] = asm.last_burnout_s  # the controller runs in the coast
@@ -86,3 +90,13 @@ def initial_deployment(cfg, t0: float) -> float:
     x = t0 if brakes.by == "time" else (cfg.site.nose_height or 0.0)
     rows = np.array(brakes.schedule, float)
     return float(np.interp(x, rows[:, 0], rows[:, 1]))
+
+
+def air_brake_controller(cfg):
+    """The user's controller function, or None."""
+    brakes = cfg.rocket.air_brakes if cfg.rocket is not None else None
+    if brakes is None or brakes.controller is None:
+        return None
+    from rocketsim_cli.flight.controller import load_controller
+
+    return load_controller(brakes.controller)

@@ -8,6 +8,7 @@ import math
 import numpy as np
 
 from rocketsim_cli.environment.earth import enu_to_geodetic
+from rocketsim_cli.flight.controller import fly_with_controller
 from rocketsim_cli.flight.kernel import layout as L
 from rocketsim_cli.flight.kernel.diagnostics import (
     D_ALPHA, D_AREF, D_AX, D_AY, D_AZ, D_ALONG, D_CD, D_CM, D_CP, D_DRAG, D_INERTIA, D_MACH, D_MASS, D_Q, D_REUNIT, D_RHO,
@@ -52,7 +53,8 @@ def run_kernel(model):
     ev_kind = np.empty(ncap, np.int64)
     ev_info = np.empty(ncap, np.int64)
     ev_y = np.empty((ncap, L.NSTATE))
-    status, n, ne = integrate(km, model.y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y)
+    status, n, ne = fly_with_controller(integrate, model, (out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind,
+                                                            ev_info, ev_y))
     diag = np.empty((n, ndiag))
     evaluate_outputs(km, out_t, out_y, out_phase, out_seg, out_cda, n, diag)
     return (int(status), out_t[:n], out_y[:n], out_phase[:n], diag,

@@ -77,7 +77,7 @@ def test_an_altitude_schedule_opens_above_its_altitude():
 
 
 @pytest.mark.parametrize("sets, words", [
-    (["rocket.air_brakes={cd: [[0, 0, 0.5]]}"], "expected a schedule or a target_apogee"),
+    (["rocket.air_brakes={cd: [[0, 0, 0.5]]}"], "expected one of schedule, target_apogee or controller"),
     (["rocket.air_brakes={target_apogee: 3 km}"], "expected cd or file"),
     (["rocket.air_brakes={cd: [[-0.5, 0, 0.5]], target_apogee: 3 km}"], "a deployment, a Mach number and a CD >= 0"),
     (["rocket.air_brakes={cd: [[1, 0, 0.5]], schedule: [[5, 1.5]]}"], "deployment in [0, 1]"),
@@ -122,3 +122,78 @@ def test_the_air_brake_figure_is_drawn_only_with_a_brake():
     labels = [t.get_text() for ax in fig.axes if ax.get_legend() for t in ax.get_legend().get_texts()]
     assert any("target apogee 3000 m" in s for s in labels)
     assert "air_brake" not in flight_figures(_fly("simulation.attitude=pitch"))
+
+
+CONTROLLER = '''
+calls = []
+
+
+def open_after(time, state):
+    calls.append((time, dict(state)))
+    return 1.0 if time > 5.95 else 0.0
+
+
+def broken(time, state):
+    return state["no such key"]
+
+
+def not_a_number(time, state):
+    return "half"
+'''
+
+
+def _controller_file(tmp_path):
+    path = tmp_path / "team_brake.py"
+    path.write_text(CONTROLLER)
+    return path
+
+
+def test_a_python_controller_flies_as_the_same_schedule(tmp_path):
+    # the user's function opens the brake after 5.95 s; the built-in schedule does the same: the same flight (the
+    # function is called from the last burnout, 3.9 s, at 10 Hz, so on the schedule's instants). The two step
+    # sequences differ (a pause restarts the step): 3.9e-6 apart at the default rtol, 3.4e-8 at 1e-10, 1e-9 at 1e-12
+    path = _controller_file(tmp_path)
+    brake = "cd: [[0, 0, 0], [1, 0, 0.5]], sampling_rate: 10 Hz, travel_time: 1 s"
+    tight = ["simulation.attitude=pitch", "simulation.rtol=1e-12", "simulation.atol=1e-11"]
+    mine = _fly(*tight, f"rocket.air_brakes={{{brake}, controller: '{path}:open_after'}}")
+    built_in = _fly(*tight, f"rocket.air_brakes={{{brake}, schedule: [[5.95, 0], [5.9500001, 1]]}}")
+    assert mine.summary["apogee_m"] == pytest.approx(built_in.summary["apogee_m"], rel=1e-8)
+    t, d = mine.series["time"], mine.series["air_brake_deployment"]
+    assert float(d[np.searchsorted(t, 6.0 + 1e-6) - 1]) == pytest.approx(0.1)  # travel-limited as the schedule's
+    import sys
+
+    calls = sys.modules["rocketsim_controller_team_brake"].calls
+    assert calls[0][0] == pytest.approx(3.9)  # from the last burnout
+    state = calls[0][1]
+    assert set(state) >= {"altitude", "vertical_speed", "mach", "dynamic_pressure", "deployment", "sampling_period",
+                          "apogee_reached", "velocity_east"}
+    assert state["sampling_period"] == pytest.approx(0.1)
+    i = np.searchsorted(t, 3.9)
+    assert state["altitude"] == pytest.approx(float(mine.series["altitude"][i]), rel=1e-6)
+
+
+@pytest.mark.parametrize("name, words", [
+    ("broken", "failed at t = 3.900 s: KeyError"),
+    ("not_a_number", "returned nan at t = 3.900 s: expected a deployment"),
+    ("missing", "has no function 'missing'"),
+])
+def test_a_failing_controller_is_named_with_the_time(tmp_path, name, words):
+    from rocketsim_cli.errors import ControllerError
+
+    path = _controller_file(tmp_path)
+    with pytest.raises(ControllerError) as exc:
+        _fly("simulation.attitude=pitch", f"rocket.air_brakes={{cd: {BRAKE_CD}, controller: '{path}:{name}'}}")
+    assert words in str(exc.value)
+
+
+def test_a_dispersion_flies_a_python_controller(tmp_path):
+    from rocketsim_cli.dispersion.batch import run_dispersion
+
+    path = _controller_file(tmp_path)
+    cfg, doc = load_config(CALISTO, ["simulation.attitude=pitch",
+                                     f"rocket.air_brakes={{cd: {BRAKE_CD}, controller: '{path}:open_after'}}",
+                                     "dispersion={runs: 3, seed: 1, parameters: {environment.wind.speed: "
+                                     "{distribution: uniform, low: 0 m/s, high: 4 m/s}}}"])
+    r = run_dispersion(doc, cfg, executor="serial")
+    assert not r.failures
+    assert np.all(r.column("apogee_m") < 3000)  # braked from 6 s on (3290 m without)

@@ -540,6 +540,11 @@ class AirBrakes(Model):
     override_rocket_drag: bool = Field(False, description="true: the table is the rocket's whole CD with the brake at "
                                                           "that deployment (RocketPy's override_rocket_drag), used "
                                                           "instead of the rocket's; false: the brake's CD is added")
+    controller: str | None = Field(None, description="instead of a schedule or target: a Python function "
+                                                     "'package.module:function' or 'file.py:function' (relative "
+                                                     "to the config file), called as function(time, state) at "
+                                                     "each sample from the last burnout on; it returns the "
+                                                     "deployment to move towards (README: Air brakes)")
     sampling_rate: Frequency = Field(20.0, gt=0, le=1000, description="how often the deployment is set [Hz]")
     travel_time: Time = Field(0.5, ge=0, le=60, description="time the brake takes from closed to open [s] (0: it "
                                                             "moves at once)")
@@ -548,8 +553,13 @@ class AirBrakes(Model):
     def _inputs(self):
         if (self.cd is None) == (self.file is None):
             raise ValueError("expected cd or file for the air brake's CD (one of them)")
-        if (self.schedule is None) == (self.target_apogee is None):
-            raise ValueError("expected a schedule or a target_apogee for the air brake (one of them)")
+        if sum(x is not None for x in (self.schedule, self.target_apogee, self.controller)) != 1:
+            raise ValueError("expected one of schedule, target_apogee or controller for the air brake")
+        if self.controller is not None:
+            module, _, name = self.controller.rpartition(":")
+            if not module or not name.isidentifier():
+                raise ValueError(f"controller: expected 'package.module:function' or 'file.py:function', found "
+                                 f"{self.controller!r}")
         for i, (d, m, c) in enumerate(self.cd or []):
             if d < 0 or m < 0 or c < 0:
                 raise ValueError(f"cd[{i}]: expected a deployment, a Mach number and a CD >= 0, "

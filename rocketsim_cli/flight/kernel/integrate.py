@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from rocketsim_cli.flight.kernel import air_brake
+from rocketsim_cli.flight.kernel import air_brake, pause
 from rocketsim_cli.flight.kernel.conditions import margin, quantities
 from rocketsim_cli.flight.kernel.devices import INF, at_apogee, initial_armed, initial_schedule, open_device
 from rocketsim_cli.flight.kernel.dopri54 import dense, step, step_ros2
@@ -24,10 +24,11 @@ from rocketsim_cli.flight.kernel.stepping import (
     output_theta, rejected_step,
 )
 from rocketsim_cli.flight.kernel.layout import (
-    ATT_NONE, ATT_THESIS, A_RHO, A_WE, A_WN, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME,
+    ATT_NONE, ATT_THESIS, A_RHO, BRK_PYTHON, A_WE, A_WN, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME,
     EV_RAIL_EXIT, EV_SEGMENT, FL_ATTITUDE, IA, IAD, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, MAX_STEPS,
     NATM, NPROP, NSTATE, PH_ALIGNED, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_DU, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_H0,
-    PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, P_AREF, P_MASS, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
+    PR_BRK_MODE, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, P_AREF, P_MASS, ST_BUFFER_FULL, ST_LANDED,
+    ST_MAX_TIME, ST_PAUSED,
     ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_CONDITION, TR_DYNQ,
 )
 
@@ -149,8 +150,9 @@ def _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, kind, info, y):
 
 
 @njit
-def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
-    """Fly from the lift-off state y0 at params[PR_T0]. Returns (status, n_out, n_ev)."""
+def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y, rs):
+    """Fly from the lift-off state y0 at params[PR_T0], or on from the paused flight in rs (kernel/pause.py). Returns
+    (status, n_out, n_ev); ST_PAUSED with the flight saved in rs at a sampling instant of a Python controller."""
     p, FL = m.params, m.flags
     SO, SN, SD, PT, PR, AT, CD, KI, BR = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.brake
     DT, DV = m.dev_trigger, m.dev_value
@@ -158,7 +160,8 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     ST0, ST1, SC = m.seg_t0, m.seg_t1, m.seg_cfg
     GT, GE, GN = m.gust_t, m.gust_e, m.gust_n
     BS, CO = m.brake_sched, m.cond
-    t = p[PR_T0]
+    resume = rs[pause.RS_ACTIVE] > 0.0
+    t = rs[pause.RS_T] if resume else p[PR_T0]
     tmax = p[PR_TMAX]
     rtol, atol = p[PR_RTOL], p[PR_ATOL]
     hmax = p[PR_HMAX]
@@ -201,15 +204,22 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     kb = air_brake.first_sample(p, t)  # the air brake's next sampling instant
     brk_next = air_brake.sample_time(p, kb)
 
-    # first sample and the lift-off event
-    # (constants pass through np.int64: a literal argument would make numba compile one more specialization)
-    n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, np.int64(0), t, y, phase, seg, 0.0)
-    n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
+    h = hfix if hfix > 0 else min(1e-3, hmax)
+    err_old = 1e-4  # PI step control (Gustafsson; Hairer's DOPRI5 uses beta = 0.04)
+    if resume:  # on from a pause: the state the controller changed is recorded again (the later sample wins)
+        phase, cda, apogee_found, rail_exited, n_out, n_ev, kb, h, err_old = pause.load(
+            rs, y, r0, dev_sched, dev_done, dev_cut, dev_armed)
+        brk_next = air_brake.sample_time(p, kb)
+        if n_out < cap:
+            n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
+    else:
+        # first sample and the lift-off event
+        # (constants pass through np.int64: a literal argument would make numba compile one more specialization)
+        n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, np.int64(0), t, y, phase, seg, 0.0)
+        n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
 
     derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
-    h = hfix if hfix > 0 else min(1e-3, hmax)
-    err_old = 1e-4  # PI step control (Gustafsson; Hairer's DOPRI5 uses beta = 0.04)
     order = 5.0
     rejected = False
     g0_valid = False
@@ -364,6 +374,12 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             if t >= brk_next - 1e-12:
                 if phase == PH_DESCENT:  # under canopies the brake no longer matters
                     brk_next = INF
+                elif p[PR_BRK_MODE] == BRK_PYTHON:  # the user's controller: pause, Python calls it and resumes
+                    if n_out < cap:
+                        n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
+                    pause.save(rs, t, y, r0, phase, cda, apogee_found, rail_exited, n_out, n_ev, kb + 1, h, err_old,
+                               dev_sched, dev_done, dev_cut, dev_armed)
+                    return ST_PAUSED, n_out, n_ev
                 else:
                     segment_rows(SO, SN, SD, PT, PR, seg, t, prop)
                     if air_brake.sample(p, FL, AT, CD, BR, BS, cfg, prop[P_MASS], prop[P_AREF], t, y[IZ], y[IVX],

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from rocketsim_cli.flight.kernel import air_brake
+from rocketsim_cli.flight.kernel import air_brake, pause
 from rocketsim_cli.flight.kernel.conditions import margin, quantities
 from rocketsim_cli.flight.kernel.devices import INF, at_apogee, initial_armed, initial_schedule, open_device
 from rocketsim_cli.flight.kernel.dopri54 import (
@@ -27,9 +27,9 @@ from rocketsim_cli.flight.kernel.stepping import (
     output_theta, rejected_step,
 )
 from rocketsim_cli.flight.kernel.layout import (
-    AERO_ROCKET, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, FL_AERO,
+    AERO_ROCKET, BRK_PYTHON, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, FL_AERO,
     JP, JQ, JQ0, JQ1, JQ2, JQ3, JR, MAX_STEPS, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_GROUND_H,
-    PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, P_AREF, P_MASS, ST_BUFFER_FULL, ST_LANDED, ST_MAX_TIME,
+    PR_BRK_MODE, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, P_AREF, P_MASS, ST_BUFFER_FULL, ST_PAUSED, ST_LANDED, ST_MAX_TIME,
     ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_CONDITION, TR_DYNQ,
 )
 from rocketsim_cli.flight.kernel.diagnostics import D_MASS, D_Q, D_RHO, D_UX, D_UY, D_UZ, NDIAG6
@@ -120,15 +120,17 @@ def _normalise(y):
 
 
 @njit
-def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
-    """Fly the 6-DOF state y0 from params[PR_T0]. Returns (status, n_out, n_ev), as integrate.integrate."""
+def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y, rs):
+    """Fly the 6-DOF state y0 from params[PR_T0], or on from the paused flight in rs. Returns (status, n_out,
+    n_ev), as integrate.integrate."""
     p, FL = m.params, m.flags
     SO, SN, SD, PT, PR, AT, CD, KI, BR, AE = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.brake, m.aero
     DT, DV, DD, DC, DR = m.dev_trigger, m.dev_value, m.dev_delay, m.dev_cda, m.dev_replaces
     ST1, SC = m.seg_t1, m.seg_cfg
     GT, GE, GN = m.gust_t, m.gust_e, m.gust_n
     BS, CO = m.brake_sched, m.cond
-    t = p[PR_T0]
+    resume = rs[pause.RS_ACTIVE] > 0.0
+    t = rs[pause.RS_T] if resume else p[PR_T0]
     tmax = p[PR_TMAX]
     rtol, atol = p[PR_RTOL], p[PR_ATOL]
     hmax, hfix, dt_out = p[PR_HMAX], p[PR_HFIX], p[PR_OUTDT]
@@ -155,7 +157,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         seg += 1
     cfg = SC[seg]
     gi = 0  # the next gust
-    while gi < GT.shape[0] and GT[gi] < t:
+    while gi < GT.shape[0] and (GT[gi] < t or (resume and GT[gi] <= t)):  # a paused flight has met those at t
         gi += 1
     phase = PH_RAIL if p[PR_RAIL_LEN] > 0.0 else PH_FREE
     cda = 0.0
@@ -166,13 +168,21 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
     dev_done = np.zeros(ndev, dtype=np.bool_)
     dev_cut = np.zeros(ndev, dtype=np.bool_)
     dev_armed = initial_armed(DT)
-    n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, np.int64(0), t, y, phase, seg, 0.0)
-    n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
+    h = hfix if hfix > 0 else min(1e-3, hmax)
+    err_old = 1e-4
+    r0 = np.zeros(3)  # (the 3-DOF loop's rail start; the rail here is the start point's)
+    if resume:
+        phase, cda, apogee_found, _, n_out, n_ev, kb, h, err_old = pause.load(rs, y, r0, dev_sched, dev_done,
+                                                                              dev_cut, dev_armed)
+        brk_next = air_brake.sample_time(p, kb)
+        if n_out < cap:
+            n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
+    else:
+        n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, np.int64(0), t, y, phase, seg, 0.0)
+        n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
     body_derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
     _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, CO, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop, atm)
-    h = hfix if hfix > 0 else min(1e-3, hmax)
-    err_old = 1e-4
     rejected = False
     status = ST_MAX_TIME
     n_steps = 0
@@ -293,6 +303,12 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         if hit_time_event and best < 0 and t >= brk_next - 1e-12:
             if phase == PH_DESCENT:  # under canopies the brake no longer matters
                 brk_next = INF
+            elif p[PR_BRK_MODE] == BRK_PYTHON:  # the user's controller: pause, Python calls it and resumes
+                if n_out < cap:
+                    n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
+                pause.save(rs, t, y, r0, phase, cda, apogee_found, phase != PH_RAIL, n_out, n_ev, kb + 1, h, err_old,
+                           dev_sched, dev_done, dev_cut, dev_armed)
+                return ST_PAUSED, n_out, n_ev
             else:
                 segment_rows(SO, SN, SD, PT, PR, seg, t, prop)
                 ys = site_states(p, FL, y.reshape((1, NSTATE)))  # height above the ground, east/north/up velocity

@@ -66,7 +66,7 @@ NATM = 7
 NPARAM = 56
 
 # air-brake modes (params[PR_BRK_MODE]): none, a schedule against time or altitude, the apogee controller
-BRK_NONE, BRK_TIME, BRK_ALTITUDE, BRK_APOGEE = 0, 1, 2, 3
+BRK_NONE, BRK_TIME, BRK_ALTITUDE, BRK_APOGEE, BRK_PYTHON = 0, 1, 2, 3, 4  # PYTHON: a user's function
 
 # the model's switches (KernelModel.flags, int64): the attitude model (ATT_*), the Earth (EARTH_*; the 3-DOF models
 # fly on the tangent plane whatever it says), gravity (GRAV_*), the Earth's rotation (0 or 1), a 6-DOF body's
@@ -91,7 +91,7 @@ EV_LIFTOFF, EV_RAIL_EXIT, EV_APOGEE, EV_DEPLOY, EV_LANDING, EV_SEGMENT, EV_GUST,
 
 # status
 (ST_LANDED, ST_MAX_TIME, ST_STEP_TOO_SMALL, ST_RAIL_STALL, ST_BUFFER_FULL, ST_NOT_FINITE,
- ST_TOO_MANY_STEPS) = range(7)
+ ST_TOO_MANY_STEPS, ST_PAUSED) = range(8)  # PAUSED: at a sampling instant of a Python controller (kernel/pause.py)
 MAX_STEPS = 2_000_000  # the kernel's guard against a flight that would not end (a few seconds of steps)
 STATUS_TEXT = {
     ST_LANDED: "landed",
@@ -101,6 +101,7 @@ STATUS_TEXT = {
     ST_BUFFER_FULL: "the output buffer was full",
     ST_NOT_FINITE: "the state became NaN or infinite",
     ST_TOO_MANY_STEPS: f"the solver took {MAX_STEPS:,} steps without finishing (equations too stiff or chattering)",
+    ST_PAUSED: "paused for the air brake's controller",
 }
 
 
