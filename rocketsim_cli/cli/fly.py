@@ -56,6 +56,18 @@ def print_summary(s: dict, events) -> None:
     for ev in events:
         e.add_row(f"{ev['time_s']:.3f}", ev["name"], f"{ev['altitude_m'] + 0.0:.1f}".replace("-0.0", "0.0"))
     console().print(e)
+    if s.get("bodies"):
+        b = Table(header_style="bold", title="dropped parts, flown on to the ground")
+        for col in ("part", "separated s", "mass kg", "CdA m^2", "landing east / north m", "distance m",
+                    "landing speed m/s"):
+            b.add_column(col, justify="left" if col == "part" else "right")
+        for body in s["bodies"]:
+            where = (f"{_fmt(body['landing_east_m'], '', digits=1)} / {_fmt(body['landing_north_m'], '', digits=1)}"
+                     if body["complete"] else f"not landed ({body['reason']})")
+            b.add_row(body["name"], f"{body['separation_time_s']:.2f}", f"{body['mass_kg']:.3g}",
+                      f"{body['drag_area_m2']:.3g}" + (" (tumbling)" if body["tumbling"] else ""), where,
+                      _fmt(body["landing_distance_m"], "", digits=1), _fmt(body["descent_speed_mps"], "", digits=1))
+        console().print(b)
 
 
 def fly_command(file: Path = opt.config_file(),

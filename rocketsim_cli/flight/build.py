@@ -16,6 +16,7 @@ from rocketsim_cli.flight.build_environment import EnvironmentTables, build_envi
 from rocketsim_cli.flight.build_air_brake import air_brake_arrays, air_brake_controller, initial_deployment
 from rocketsim_cli.flight.build_conditions import condition_program, conditions_at_liftoff
 from rocketsim_cli.flight.build_rocket import build_assembly
+from rocketsim_cli.flight.dropped import dropped_parts
 from rocketsim_cli.flight.kernel import layout as L
 
 
@@ -37,6 +38,7 @@ class FlightModel:
     warnings: list[str] = field(default_factory=list)
     gust_index: tuple = ()  # the environment.gusts entry of each gust the kernel has, in time order
     controller: object = None  # a user's air-brake function (flight/controller.py), called between kernel calls
+    drops: list = field(default_factory=list)  # the parts it drops (flight/dropped.py), flown on after the flight
 
 
 def liftoff_time(asm, sin_el: float) -> float:
@@ -67,11 +69,16 @@ def _replacements(devices) -> np.ndarray:
 
 
 def _device_arrays(cfg, asm):
+    return device_arrays(cfg.rocket.recovery, asm.motor_ejection_s)
+
+
+def device_arrays(devices, motor_ejection_s, where: str = "rocket.recovery"):
+    """The kernel's arrays of a list of recovery devices (the rocket's, or a separated part's)."""
     trig, value, delay, cda, names = [], [], [], [], []
     codes = {"apogee": L.TR_APOGEE, "altitude": L.TR_ALTITUDE, "dynamic_pressure": L.TR_DYNQ, "time": L.TR_TIME,
              "motor_delay": L.TR_MOTOR, "condition": L.TR_CONDITION}
-    program, starts = condition_program([dev.deploy.condition() for dev in cfg.rocket.recovery])
-    for dev in cfg.rocket.recovery:
+    program, starts = condition_program([dev.deploy.condition() for dev in devices])
+    for i, dev in enumerate(devices):
         if dev.type == "parachute":
             if dev.cds is not None:
                 cda.append(dev.cds)
@@ -85,10 +92,11 @@ def _device_arrays(cfg, asm):
         code = codes[dev.deploy.at]
         v = dev.deploy.value or 0.0
         if code == L.TR_MOTOR:
-            if asm.motor_ejection_s is None:
-                raise DesignError(f"{dev.name} deploys at the motor delay, but the last stage's motor has no delay "
-                                  "(give it as 'C6-5' or motor.delay)")
-            v = asm.motor_ejection_s
+            if motor_ejection_s is None:
+                msg = ("the last stage's motor has no delay (give it as 'C6-5' or motor.delay)"
+                       if where == "rocket.recovery" else "a separated part has no motor delay of its own")
+                raise DesignError(f"{dev.name} deploys at the motor delay, but {msg}").at(f"{where}[{i}].deploy")
+            v = motor_ejection_s
         if code == L.TR_CONDITION:
             v = float(starts[len(trig)])
         trig.append(code)
@@ -313,4 +321,5 @@ def flight_model_of(cfg, asm, env) -> FlightModel:
                        site={"latitude_deg": site.latitude, "longitude_deg": site.longitude,
                              "altitude_m": site.altitude, "earth": sim.earth},
                        output_rate_hz=sim.output_rate, max_time_s=sim.max_time,
-                       warnings=environment_warnings(cfg) + attitude_warnings(cfg), controller=air_brake_controller(cfg))
+                       warnings=environment_warnings(cfg) + attitude_warnings(cfg), controller=air_brake_controller(cfg),
+                       drops=dropped_parts(cfg, asm))

@@ -45,3 +45,4 @@ class FlightResult:
     reason: str
     config_text: str = ""
     warnings: list[str] = field(default_factory=list)
+    bodies: list = field(default_factory=list)  # FlightResults of the parts it dropped (flight/dropped.py)

@@ -9,6 +9,7 @@ import numpy as np
 
 from rocketsim_cli.environment.earth import enu_to_geodetic
 from rocketsim_cli.flight.controller import fly_with_controller
+from rocketsim_cli.flight.dropped import part_summary
 from rocketsim_cli.flight.kernel import layout as L
 from rocketsim_cli.flight.kernel.diagnostics import (
     D_ALPHA, D_AREF, D_AX, D_AY, D_AZ, D_ALONG, D_CD, D_CM, D_CP, D_DRAG, D_INERTIA, D_MACH, D_MASS, D_Q, D_REUNIT, D_RHO,
@@ -155,9 +156,26 @@ def solve(model, config_text: str = "") -> FlightResult:
         if status == L.ST_LANDED else []
     unopened = [f"the {d} never deployed (its trigger was not reached before landing: an altitude above the "
                 "apogee, a time after landing?)" for d in summary["not_deployed"]]
+    bodies = _fly_dropped(model, ev_t, ev_kind, ev_y)
+    summary["bodies"] = [part_summary(part, r) for part, r in bodies]
     return FlightResult(model.name, s, events, summary, status == L.ST_LANDED, STATUS_WORDS[status], reason,
                         config_text, list(model.warnings) + list(asm.warnings) + summary["table_range"] + unopened
-                        + _idle_gusts(model, s, ev_t, ev_kind, ev_info))
+                        + _idle_gusts(model, s, ev_t, ev_kind, ev_info), bodies=[r for _, r in bodies])
+
+
+def _fly_dropped(model, ev_t, ev_kind, ev_y) -> list:
+    """(part, FlightResult) of each part the rocket dropped before its flight ended, from its separation state."""
+    from rocketsim_cli.flight.dropped import part_model
+
+    out = []
+    for part in model.drops:
+        at = np.flatnonzero((ev_kind == L.EV_SEGMENT) & (np.abs(ev_t - part.time_s) < 1e-9))
+        if len(at):
+            r = solve(part_model(model, part, ev_y[at[0]]))
+            if r.events and r.events[0].kind == "liftoff":  # its flight starts where it leaves the rocket
+                r.events[0].name, r.events[0].kind = "separation", "separation"
+            out.append((part, r))
+    return out
 
 
 def _gust_number(model, info) -> int:

@@ -46,22 +46,49 @@ def write_hdf5(result, path, config_path: str | None = None) -> None:
         f.attrs["reason"] = result.reason
         f.attrs["config"] = result.config_text
         f.attrs["config_path"] = config_path or ""
-        grp = f.create_group("flight")
-        for n, unit in SERIES_UNITS.items():
-            if n in result.series:
-                ds = grp.create_dataset(n, data=np.asarray(result.series[n], float), compression="gzip",
-                                        compression_opts=1, shuffle=True)
-                ds.attrs["units"] = unit
-        ev = f.create_group("events")
-        ev.create_dataset("name", data=np.array([e.name for e in result.events], dtype=h5py.string_dtype()))
-        ev.create_dataset("time", data=np.array([e.time_s for e in result.events], float)).attrs["units"] = "s"
-        ev.create_dataset("altitude", data=np.array([e.altitude_m for e in result.events], float)).attrs[
-            "units"] = "m"
-        ev.create_dataset("kind", data=np.array([e.kind for e in result.events], dtype=h5py.string_dtype()))
+        _write_flight(f, result)
         summ = f.create_group("summary")
         for k, v in result.summary.items():
             summ.attrs[k] = _attr(v)
         f.attrs["summary_json"] = json.dumps(result.summary)
+        if result.bodies:  # the parts the rocket dropped: /bodies/<n>/flight, /bodies/<n>/events, their summary
+            grp = f.create_group("bodies")
+            for i, body in enumerate(result.bodies):
+                g = grp.create_group(str(i))
+                g.attrs["name"] = body.name
+                g.attrs["complete"] = bool(body.complete)
+                g.attrs["summary_json"] = json.dumps(result.summary["bodies"][i])
+                _write_flight(g, body)
+
+
+def _write_flight(f, result) -> None:
+    """The series (with units) and the events of a flight into group f."""
+    import h5py
+
+    grp = f.create_group("flight")
+    for n, unit in SERIES_UNITS.items():
+        if n in result.series:
+            ds = grp.create_dataset(n, data=np.asarray(result.series[n], float), compression="gzip",
+                                    compression_opts=1, shuffle=True)
+            ds.attrs["units"] = unit
+    ev = f.create_group("events")
+    ev.create_dataset("name", data=np.array([e.name for e in result.events], dtype=h5py.string_dtype()))
+    ev.create_dataset("time", data=np.array([e.time_s for e in result.events], float)).attrs["units"] = "s"
+    ev.create_dataset("altitude", data=np.array([e.altitude_m for e in result.events], float)).attrs[
+        "units"] = "m"
+    ev.create_dataset("kind", data=np.array([e.kind for e in result.events], dtype=h5py.string_dtype()))
+
+
+def _read_flight(f):
+    from rocketsim_cli.flight.result import FlightEvent
+
+    series = {k: f["flight"][k][()] for k in f["flight"]}
+    ev = f["events"]
+    names = [n.decode() if isinstance(n, bytes) else n for n in ev["name"][()]]
+    kinds = [n.decode() if isinstance(n, bytes) else n for n in ev["kind"][()]]
+    events = [FlightEvent(n, float(t), float(a), k) for n, t, a, k in
+              zip(names, ev["time"][()], ev["altitude"][()], kinds)]
+    return series, events
 
 
 def read_hdf5(path):
@@ -69,19 +96,23 @@ def read_hdf5(path):
     import h5py
 
     from rocketsim_cli.errors import OutputError
-    from rocketsim_cli.flight.result import FlightEvent, FlightResult
+    from rocketsim_cli.flight.result import FlightResult
 
     try:
         with h5py.File(path, "r") as f:
-            series = {k: f["flight"][k][()] for k in f["flight"]}
-            ev = f["events"]
-            names = [n.decode() if isinstance(n, bytes) else n for n in ev["name"][()]]
-            kinds = [n.decode() if isinstance(n, bytes) else n for n in ev["kind"][()]]
-            events = [FlightEvent(n, float(t), float(a), k) for n, t, a, k in
-                      zip(names, ev["time"][()], ev["altitude"][()], kinds)]
+            series, events = _read_flight(f)
             summary = json.loads(f.attrs["summary_json"])
+            bodies = []
+            for i in sorted(f.get("bodies", {}), key=int):
+                g = f["bodies"][i]
+                b_series, b_events = _read_flight(g)
+                b_summary = json.loads(g.attrs["summary_json"])
+                bodies.append(FlightResult(str(g.attrs["name"]), b_series, b_events, b_summary,
+                                           bool(g.attrs["complete"]), "landed" if g.attrs["complete"] else "",
+                                           b_summary.get("reason", ""), ""))
             return FlightResult(str(f.attrs["name"]), series, events, summary, bool(f.attrs["complete"]),
-                                str(f.attrs["status"]), str(f.attrs["reason"]), str(f.attrs["config"]))
+                                str(f.attrs["status"]), str(f.attrs["reason"]), str(f.attrs["config"]),
+                                bodies=bodies)
     except (OSError, KeyError) as exc:
         raise OutputError(f"{path} is not a rocketsim flight file: {exc}") from None
 

@@ -47,6 +47,20 @@ def flight_kml(result) -> str:
         _placemark(doc, f"{e.name} ({e.time_s:.2f} s)", s["longitude"][i], s["latitude"][i], s["altitude_msl"][i])
     _placemark(doc, "launch site", s["longitude"][0], s["latitude"][0])
     _placemark(doc, "landing", s["longitude"][-1], s["latitude"][-1])
+    for body in result.bodies:  # the parts it dropped: their paths and impact points
+        b = body.series
+        if not len(b["time"]):
+            continue
+        pm = ET.SubElement(doc, f"{{{NS}}}Placemark")
+        ET.SubElement(pm, f"{{{NS}}}name").text = f"{body.name} trajectory"
+        ls = ET.SubElement(pm, f"{{{NS}}}LineString")
+        ET.SubElement(ls, f"{{{NS}}}altitudeMode").text = "absolute"
+        step = max(1, len(b["time"]) // 2000)
+        ET.SubElement(ls, f"{{{NS}}}coordinates").text = " ".join(
+            f"{lo:.9f},{la:.9f},{al:.3f}" for lo, la, al in
+            zip(b["longitude"][::step], b["latitude"][::step], b["altitude_msl"][::step]))
+        _placemark(doc, f"{body.name} landing" if body.complete else f"{body.name} end", b["longitude"][-1],
+                   b["latitude"][-1])
     return ET.tostring(kml, encoding="unicode", xml_declaration=True)
 
 

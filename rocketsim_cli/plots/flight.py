@@ -102,13 +102,17 @@ def figure_trajectory_3d(result):
     from matplotlib.ticker import MaxNLocator
 
     s = result.series
-    unit, k = pick_unit(np.r_[s["east"], s["north"], s["altitude"]], "length")
-    pts = np.column_stack([s["east"], s["north"], s["altitude"]]) / k
+    bodies = [b for b in result.bodies if len(b.series["time"])]
+    rows = [np.column_stack([r.series["east"], r.series["north"], r.series["altitude"]]) for r in [result] + bodies]
+    unit, k = pick_unit(np.concatenate(rows).ravel(), "length")
+    pts = rows[0] / k
     fig = plt.figure(figsize=(10, 7))
     ax = fig.add_axes((0.0, 0.07, 0.58, 0.85), projection="3d")
     ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], lw=1.5, color="C0", label="trajectory")
+    for b, r in zip(bodies, rows[1:]):  # the parts it dropped, on to the ground
+        ax.plot(r[:, 0] / k, r[:, 1] / k, r[:, 2] / k, lw=1.0, ls="--", color="0.45", label=f"{b.name} (dropped)")
     ax.scatter([0], [0], [0], color="k", marker="^", s=40, label="launch site")
-    _cube(ax, np.vstack([pts, np.zeros(3)]))
+    _cube(ax, np.vstack([np.concatenate(rows) / k, np.zeros(3)]))
     box = np.ptp(np.vstack([pts, np.zeros(3)]), axis=0).max() * k
     for n, (names, p, t0, t1) in enumerate(_event_groups(result, MERGE_SHARE * box), start=1):
         ax.scatter(*(p[:, None] / k), s=22, color=f"C{n % 10}", depthshade=False, label=_event_label(n, names, t0, t1))
@@ -159,13 +163,22 @@ def figure_profile(result):
 
 
 def figure_ground_track(result):
+    """The ground track to scale, its landing point, and those of the parts the rocket dropped."""
     s = result.series
-    unit, k = pick_unit(np.r_[s["east"], s["north"]], "length")
+    bodies = [b for b in result.bodies if len(b.series["time"])]
+    east = np.concatenate([s["east"]] + [b.series["east"] for b in bodies])
+    north = np.concatenate([s["north"]] + [b.series["north"] for b in bodies])
+    unit, k = pick_unit(np.r_[east, north], "length")
     fig, ax = new_figure(figsize=(7, 7))
     ax.plot(s["east"] / k, s["north"] / k, lw=1.5, label="_ground track")
     ax.plot([0], [0], "k^", label="launch site")
     ax.plot([s["east"][-1] / k], [s["north"][-1] / k], "rx", ms=9, label=_end_word(result))
-    fit_equal(ax, np.r_[s["east"], 0.0] / k, np.r_[s["north"], 0.0] / k)
+    for n, b in enumerate(bodies):
+        color = f"C{(n + 1) % 10}"
+        ax.plot(b.series["east"] / k, b.series["north"] / k, lw=1.0, ls="--", color=color, label="_" + b.name)
+        ax.plot([b.series["east"][-1] / k], [b.series["north"][-1] / k], "x", ms=7, mew=1.5, color=color,
+                label=f"{b.name}: {'landing' if b.complete else 'end'}")
+    fit_equal(ax, np.r_[east, 0.0] / k, np.r_[north, 0.0] / k)
     ax.set_xlabel(f"east [{unit}]")
     ax.set_ylabel(f"north [{unit}]")
     ax.set_title(titled("ground track", result.name))

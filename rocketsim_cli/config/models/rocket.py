@@ -25,6 +25,9 @@ EDGE_DOC = ("edge profile for the pressure drag of the leading and trailing edge
 NoseShape = Literal["conical", "ogive", "parabolic", "elliptical", "haack", "von_karman"]
 
 
+DROPPED_DOC = ("drag area CdA of the separated part falling without its canopies [m^2]; default: tumbling, "
+               "1.42 x the fins' effective planform + 0.56 x the body's side planform (OpenRocket's drop-test "
+               "fit)")
 MAX_TABLE_POINTS = 20_000  # points of an inline curve (a measured 1 kHz curve of 20 s)
 _DEPLOY_VALUE_SCHEMA = {"anyOf": [{"type": "number", "minimum": 0}, {"type": "string"}, {"type": "null"}]}
 
@@ -313,6 +316,10 @@ class Stage(Model):
     point_masses: list[PointMass] = Field(default_factory=list, description="payload, avionics, ballast")
     override: MassOverride | None = Field(None, description="measured mass/CM (from the stage top)/inertia of the "
                                                             "whole stage structure without motors")
+    recovery: list[RecoveryDevice] = Field(default_factory=list, description="a lower stage's own recovery "
+                                                                             "devices, flown once it separates "
+                                                                             "(its body lands on them)")
+    dropped_drag_area: Area | None = Field(None, gt=0, le=1000, description=DROPPED_DOC)
 
     @field_validator("motor", mode="before")
     @classmethod
@@ -352,6 +359,9 @@ class Boosters(Model):
     fins: BoosterFins | None = Field(None, description="the fins of one booster, for their drag")
     separates: bool = Field(True, description="false: the boosters stay on for the whole flight (always so "
                                               "without a motor)")
+    recovery: list[RecoveryDevice] = Field(default_factory=list, description="the recovery devices of each "
+                                                                             "booster, flown once they separate")
+    dropped_drag_area: Area | None = Field(None, gt=0, le=1000, description=DROPPED_DOC + " (of one booster)")
 
     @field_validator("motor", mode="before")
     @classmethod
