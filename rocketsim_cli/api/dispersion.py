@@ -48,6 +48,12 @@ class Dispersion:
                "executor": r.executor, "seed": r.seed}
         for e in out["ellipses"]:
             out[f"ellipse{int(round(e['level'] * 100))}_semi_major_m"] = e["semi_major_m"]
+        out["bodies"] = [{"name": b["name"], "landings": b["landing"].get("count", 0),
+                          "landing_mean_east_m": b["landing"].get("mean_east_m"),
+                          "landing_mean_north_m": b["landing"].get("mean_north_m"),
+                          "ellipses": b["landing"].get("ellipses", []),
+                          "max_landing_distance_m": b["landing"].get("max_distance_m")}
+                         for b in st.get("bodies", [])]
         if "convergence" in st:
             out["convergence"] = st["convergence"]
         return {k: _none_if_nan(v) for k, v in out.items()}

@@ -138,6 +138,14 @@ def print_table(console, result, summary, land, executor) -> None:
                                    f"{summary['apogee_std_m'] or float('nan'):.1f} m")
     if summary["outside_recovery_area"] is not None:
         t.add_row("P(outside recovery area)", f"{summary['outside_recovery_area'] * 100:.2f} %")
+    for b in summary.get("bodies", []):  # the parts the rocket drops, flown on to the ground
+        e95 = next((e for e in b["ellipses"] if abs(e["level"] - 0.95) < 1e-9), None)
+        if e95 is None:
+            t.add_row(f"{b['name']} (dropped)", f"{b['landings']} landings: too few for an ellipse")
+            continue
+        t.add_row(f"{b['name']} (dropped): mean, 95 % ellipse",
+                  f"{b['landing_mean_east_m']:.0f} m E / {b['landing_mean_north_m']:.0f} m N, "
+                  f"{2 * e95['semi_major_m']:.0f} m x {2 * e95['semi_minor_m']:.0f} m, {e95['azimuth_deg']:.1f} deg")
     t.add_row("failed samples", str(summary["failures"]))
     conv = summary.get("convergence")
     if conv:

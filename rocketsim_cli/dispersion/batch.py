@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from rocketsim_cli.dispersion import stats
-from rocketsim_cli.dispersion.run import FIELDS, ChunkResult, run_chunk
+from rocketsim_cli.dispersion.run import FIELDS, ChunkResult, _factory, body_key, fields_of, run_chunk
 from rocketsim_cli.dispersion.sampling import factorial_values, parameters_of
 from rocketsim_cli.errors import ConfigError, ConfigIssue, OutputError
 
@@ -35,13 +35,15 @@ class DispersionResult:
     executor: str
     statistics: dict = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
+    fields: tuple = FIELDS  # the columns of values: FIELDS, then each dropped part's landing (run.fields_of)
+    bodies: tuple = ()  # the dropped parts' names, in the order of their columns
 
     @property
     def failures(self) -> list[tuple[int, str]]:
         return [(i, s) for i, s in enumerate(self.status) if s != "ok"]
 
     def column(self, name: str) -> np.ndarray:
-        return self.values[:, FIELDS.index(name)]
+        return self.values[:, self.fields.index(name)]
 
 
 def _tasks(doc, spec, params, runs, table, chunk, motors):
@@ -117,13 +119,15 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
         runs = len(table)
     runs = runs or spec.runs
     workers = workers or os.cpu_count() or 1
-    values = np.full((runs, len(FIELDS)), np.nan)
+    base = _factory(doc.data, str(doc.path) if doc.path else None, tuple(motors)).base
+    fields, bodies = fields_of(base), tuple(p.name for p in base.drops)
+    values = np.full((runs, len(fields)), np.nan)
     drawn = np.full((runs, len(params)), np.nan)
     status = [""] * runs
     done = np.zeros(runs, bool)
     fingerprint = _fingerprint(doc, runs, spec.seed)
     if resume and checkpoint is not None and checkpoint.exists():
-        values, drawn, status, done = _read_checkpoint(checkpoint, runs, len(params), fingerprint)
+        values, drawn, status, done = _read_checkpoint(checkpoint, runs, len(params), fingerprint, len(fields))
     if previous is not None and table is None:
         k = min(previous.runs, runs)
         values[:k], drawn[:k], done[:k] = previous.values[:k], previous.drawn[:k], True
@@ -159,7 +163,7 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
     if checkpoint is not None:
         save_checkpoint()
     result = DispersionResult(cfg.name or cfg.rocket.name, runs, spec.seed, params, values, drawn, status, elapsed,
-                              executor, warnings=warnings)
+                              executor, warnings=warnings, fields=fields, bodies=bodies)
     site = {"latitude_deg": cfg.site.latitude, "longitude_deg": cfg.site.longitude, "altitude_m": cfg.site.altitude}
     result.statistics = statistics_of(result, spec, site)
     return result
@@ -208,8 +212,11 @@ def _store(res: ChunkResult, values, drawn, status, done):
 
 def statistics_of(result: DispersionResult, spec, site: dict | None = None) -> dict:
     e, n = result.column("landing_east_m"), result.column("landing_north_m")
-    out = {"landing": stats.landing_statistics(e, n), "summary": stats.summary_stats(result.values, FIELDS),
-           "failures": len(result.failures)}
+    out = {"landing": stats.landing_statistics(e, n),
+           "summary": stats.summary_stats(result.values[:, :len(FIELDS)], FIELDS), "failures": len(result.failures),
+           "bodies": [{"name": name, "landing": stats.landing_statistics(
+               result.column(f"{body_key(name)}.landing_east_m"), result.column(f"{body_key(name)}.landing_north_m"))}
+               for name in result.bodies]}
     area = recovery_area_en(spec, site)
     if area is not None and np.isfinite(e).any():
         ok = np.isfinite(e)
@@ -260,7 +267,7 @@ def _write_checkpoint(path: Path, values, drawn, status, done, fingerprint: str)
         f["done"] = done
 
 
-def _read_checkpoint(path: Path, runs, nparams, fingerprint: str):
+def _read_checkpoint(path: Path, runs, nparams, fingerprint: str, nfields: int = len(FIELDS)):
     import h5py
 
     def refuse(found):
@@ -275,7 +282,7 @@ def _read_checkpoint(path: Path, runs, nparams, fingerprint: str):
             status = [s.decode() if isinstance(s, bytes) else s for s in f["status"][()]]
     except (OSError, KeyError, ValueError) as exc:
         raise refuse(f"a checkpoint that cannot be read ({type(exc).__name__}: {str(exc)[:80]})") from None
-    if values.shape != (runs, values.shape[1]) or drawn.shape != (runs, nparams) or len(status) != runs:
+    if values.shape != (runs, nfields) or drawn.shape != (runs, nparams) or len(status) != runs:
         raise refuse("a checkpoint of another shape")
     return values, drawn, status, done
 

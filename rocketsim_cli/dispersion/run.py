@@ -15,8 +15,21 @@ from rocketsim_cli.flight.kernel import layout as L
 
 FIELDS = ("apogee_m", "apogee_time_s", "landing_east_m", "landing_north_m", "landing_time_s", "landing_distance_m",
           "descent_speed_mps", "rail_exit_speed_mps", "max_speed_mps")
+BODY_FIELDS = ("landing_east_m", "landing_north_m")  # of each part the rocket drops (flight/dropped.py)
 LEAN_OUTPUT_DT_S = 1.0
 STATUS_OK = "ok"
+
+
+def body_key(name: str) -> str:
+    """A dropped part's name as a column prefix: 'Nike body' -> 'nike_body'."""
+    import re
+
+    return re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")
+
+
+def fields_of(model) -> tuple:
+    """The per-sample results of a model: FIELDS, then the landing point of each part it drops."""
+    return FIELDS + tuple(f"{body_key(p.name)}.{f}" for p in model.drops for f in BODY_FIELDS)
 
 
 @dataclass
@@ -42,7 +55,7 @@ class _Buffers:
 
 
 def lean_flight(model, buffers: _Buffers | None = None):
-    """(values per FIELDS, status) of one model with sparse outputs."""
+    """(values per fields_of(model), status) of one model with sparse outputs."""
     from rocketsim_cli.flight.controller import fly_with_controller
     from rocketsim_cli.flight.solve import event_values, is_6dof
 
@@ -69,7 +82,35 @@ def lean_flight(model, buffers: _Buffers | None = None):
     vals = np.array([np.nan if ev.get(f) is None else ev[f] for f in FIELDS], float)
     v = b.out_y[:n, L.IVX:L.IVZ + 1]  # the velocity relative to the Earth (6dof: its ECEF components)
     vals[FIELDS.index("max_speed_mps")] = float(np.sqrt((v * v).sum(axis=1)).max()) if n else np.nan
+    if model.drops:
+        vals = np.concatenate([vals, _dropped_landings(model, b.ev_t[:ne], kinds, ev_y[:ne], b)])
     return vals, (STATUS_OK if status == L.ST_LANDED else L.STATUS_TEXT[int(status)])
+
+
+def _dropped_landings(model, ev_t, kinds, ev_y, b: _Buffers) -> np.ndarray:
+    """The landing point (BODY_FIELDS) of each part the model drops, flown from its separation state (nan for a
+    part the flight did not drop, or that did not land)."""
+    from rocketsim_cli.flight.dropped import part_model
+    from rocketsim_cli.flight.kernel import pause
+    from rocketsim_cli.flight.kernel.integrate import integrate
+    from rocketsim_cli.flight.solve import event_values
+
+    out = np.full(len(model.drops) * len(BODY_FIELDS), np.nan)
+    for j, part in enumerate(model.drops):
+        at = np.flatnonzero((kinds == L.EV_SEGMENT) & (np.abs(ev_t - part.time_s) < 1e-9))
+        if not len(at):
+            continue
+        pm = part_model(model, part, ev_y[at[0]])
+        km = pm.kernel
+        p = km.params.copy()
+        p[L.PR_OUTDT] = LEAN_OUTPUT_DT_S
+        rs = np.zeros(pause.size(len(km.dev_trigger)))
+        st, n, ne = integrate(km._replace(params=p), pm.y0, b.out_t, b.out_y, b.out_phase, b.out_seg, b.out_cda,
+                              b.ev_t, b.ev_kind, b.ev_info, b.ev_y, rs)
+        if st == L.ST_LANDED:
+            evp = event_values(b.ev_t[:ne], b.ev_kind[:ne], b.ev_y[:ne])
+            out[j * len(BODY_FIELDS):(j + 1) * len(BODY_FIELDS)] = [evp[f] for f in BODY_FIELDS]
+    return out
 
 
 # ------------------------------------------------------------------ workers
@@ -102,7 +143,8 @@ def run_chunk(task: dict) -> ChunkResult:
     params = task["params"]
     paths = [p.path for p in params]
     idx = np.asarray(task["indices"], np.int64)
-    values = np.full((len(idx), len(FIELDS)), np.nan)
+    nf = len(fields_of(fac.base))
+    values = np.full((len(idx), nf), np.nan)
     drawn = np.empty((len(idx), len(params)))
     status = []
     buffers = _Buffers(20000)
@@ -113,7 +155,7 @@ def run_chunk(task: dict) -> ChunkResult:
             model = fac.model_for(*fac.with_turbulence(overrides_for(params, x), paths, int(i)))
             vals, st = lean_flight(model, buffers)
         except RocketsimError as exc:
-            vals, st = np.full(len(FIELDS), np.nan), f"{type(exc).__name__}: {str(exc).splitlines()[0]}"
+            vals, st = np.full(nf, np.nan), f"{type(exc).__name__}: {str(exc).splitlines()[0]}"
         values[j] = vals
         status.append(st)
     return ChunkResult(idx, values, drawn, status)

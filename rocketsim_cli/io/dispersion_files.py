@@ -21,10 +21,9 @@ def field_unit(name: str) -> str:
 
 def column_units(result) -> tuple[list[str], list[str]]:
     """Column names and units of the per-sample table: the drawn parameters, then the results."""
-    from rocketsim_cli.dispersion.run import FIELDS
-
-    names = [p.path for p in result.parameters] + list(FIELDS)
-    units = [p.unit or "as in the config" for p in result.parameters] + [field_unit(f) for f in FIELDS]
+    fields = result.fields
+    names = [p.path for p in result.parameters] + list(fields)
+    units = [p.unit or "as in the config" for p in result.parameters] + [field_unit(f) for f in fields]
     return names, units
 
 
@@ -32,7 +31,7 @@ def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None
                           config_path: str | None = None, recovery_area: dict | None = None) -> None:
     import h5py
 
-    from rocketsim_cli.dispersion.run import FIELDS
+    from rocketsim_cli.dispersion.run import FIELDS, body_key
 
     with new_hdf5(path) as f:
         f.attrs.update({"program": "rocketsim", "version": __version__, "name": result.name,
@@ -52,6 +51,13 @@ def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None
         g.create_dataset("landing", data=np.column_stack([result.column("landing_east_m"),
                                                          result.column("landing_north_m")])).attrs["units"] = "m"
         g.create_dataset("apogee", data=result.column("apogee_m")).attrs["units"] = "m"
+        if result.bodies:  # the landing points of the parts the rocket drops, one dataset each
+            bg = g.create_group("bodies")
+            for i, name in enumerate(result.bodies):
+                ds = bg.create_dataset(str(i), data=np.column_stack([result.column(f"{body_key(name)}.landing_east_m"),
+                                                                  result.column(f"{body_key(name)}.landing_north_m")]))
+                ds.attrs["units"] = "m"
+                ds.attrs["name"] = name
         g.create_dataset("status", data=np.array(result.status, dtype=h5py.string_dtype()))
         if trajectories:
             from rocketsim_cli.flight.result import SERIES_UNITS
@@ -89,7 +95,9 @@ def read_dispersion_hdf5(path) -> dict:
         with h5py.File(path, "r") as f:
             g = f["dispersion"]
             land = g["landing"][()]
-            return {"name": str(f.attrs["name"]), "east": land[:, 0], "north": land[:, 1],
+            bodies = [{"name": str(g["bodies"][i].attrs["name"]), "east": g["bodies"][i][()][:, 0],
+                       "north": g["bodies"][i][()][:, 1]} for i in sorted(g.get("bodies", {}), key=int)]
+            return {"name": str(f.attrs["name"]), "east": land[:, 0], "north": land[:, 1], "bodies": bodies,
                     "apogee": g["apogee"][()], "distance": g["per_sample/landing_distance_m"][()],
                     "statistics": json.loads(f.attrs["statistics_json"]), "site": json.loads(f.attrs["site_json"]),
                     "recovery_area": json.loads(f.attrs.get("recovery_area_json", "null"))}

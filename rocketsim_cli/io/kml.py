@@ -69,12 +69,16 @@ def dispersion_kml(name, statistics, site) -> str:
     from rocketsim_cli.environment.earth import enu_to_geodetic
 
     kml, doc = _doc(name)
-    for e in statistics["landing"].get("ellipses", []):
+    ellipses = [("", e) for e in statistics["landing"].get("ellipses", [])]
+    for body in statistics.get("bodies", []):  # the parts the rocket drops: their 95 % ellipses
+        ellipses += [(f"{body['name']}: ", e) for e in body["landing"].get("ellipses", [])
+                     if abs(e["level"] - 0.95) < 1e-9]
+    for label, e in ellipses:
         poly = ellipse_polygon(e)
         lat, lon, _ = enu_to_geodetic(poly[:, 0], poly[:, 1], np.zeros(len(poly)), site["latitude_deg"],
                                       site["longitude_deg"], site["altitude_m"])
         pm = ET.SubElement(doc, f"{{{NS}}}Placemark")
-        ET.SubElement(pm, f"{{{NS}}}name").text = f"{e['level'] * 100:.0f} % landing ellipse"
+        ET.SubElement(pm, f"{{{NS}}}name").text = f"{label}{e['level'] * 100:.0f} % landing ellipse"
         pg = ET.SubElement(pm, f"{{{NS}}}Polygon")
         ET.SubElement(pg, f"{{{NS}}}altitudeMode").text = "clampToGround"
         ring = ET.SubElement(ET.SubElement(pg, f"{{{NS}}}outerBoundaryIs"), f"{{{NS}}}LinearRing")

@@ -55,6 +55,10 @@ def figure_landing(east, north, statistics, name="", recovery_area=None):
     polys = [ellipse_polygon(e) for e in statistics["landing"].get("ellipses", [])]
     outline = recovery_outline(recovery_area)
     extra = [] if outline is None else [outline]
+    # the parts the rocket drops: their 95 % ellipses and means (range safety's impact areas)
+    body_polys = [(b["name"], b["landing"], ellipse_polygon(e)) for b in statistics.get("bodies", [])
+                  for e in b["landing"].get("ellipses", []) if abs(e["level"] - 0.95) < 1e-9]
+    extra += [p for _, _, p in body_polys]
     all_e = np.concatenate([east[ok], [0.0]] + [p[:, 0] for p in polys + extra])
     all_n = np.concatenate([north[ok], [0.0]] + [p[:, 1] for p in polys + extra])
     unit, k = pick_unit(np.r_[all_e, all_n], "length")
@@ -68,6 +72,12 @@ def figure_landing(east, north, statistics, name="", recovery_area=None):
             if conv and abs(e["level"] - 0.95) < 1e-9 else ""
         ax.plot(poly[:, 0] / k, poly[:, 1] / k, color=color, lw=1.2, alpha=0.8, zorder=3,
                 label=f"{e['level'] * 100:.0f} % ellipse, {_plain(2 * e['semi_major_m'] / k)} {unit} major axis{known}")
+    for n, (bname, land, poly) in enumerate(body_polys):
+        color = f"C{(n + 4) % 10}"
+        ax.plot(poly[:, 0] / k, poly[:, 1] / k, color=color, lw=1.1, ls="--", zorder=3,
+                label=f"{bname}: 95 % ellipse, {_plain(2 * land['ellipses'][1]['semi_major_m'] / k)} {unit} major axis")
+        ax.plot([land["mean_east_m"] / k], [land["mean_north_m"] / k], "+", color=color, ms=9, mew=1.5, zorder=4,
+                label="_mean")
     _draw_recovery_area(ax, recovery_area, statistics, unit, k)
     ax.plot([0], [0], "k^", ms=8, label="launch site")
     fit_equal(ax, all_e / k, all_n / k, margin=0.06)

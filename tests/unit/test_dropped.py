@@ -98,3 +98,30 @@ def test_dropped_parts_are_in_the_hdf5_and_kml(tmp_path):
     assert back.summary["bodies"][1]["landing_east_m"] == pytest.approx(r.summary["bodies"][1]["landing_east_m"])
     text = flight_kml(r)
     assert "Nike body landing" in text and "Nike connector trajectory" in text
+
+
+def test_a_dispersion_gives_each_dropped_part_its_ellipse_and_the_samples_their_landings(tmp_path):
+    from rocketsim_cli.dispersion.batch import run_dispersion, sample_trajectories
+
+    cfg, doc = load_config(NIKE_ORION, ["dispersion={runs: 12, seed: 5, parameters: {environment.wind.speed: "
+                                        "{distribution: uniform, low: 1 m/s, high: 9 m/s}}}"])
+    r = run_dispersion(doc, cfg, executor="serial")
+    assert r.bodies == ("Nike body", "Nike connector")
+    names = [b["name"] for b in r.statistics["bodies"]]
+    assert names == ["Nike body", "Nike connector"]
+    e95 = r.statistics["bodies"][0]["landing"]["ellipses"][1]
+    assert e95["level"] == 0.95 and e95["semi_major_m"] > 10.0  # the wind spreads the booster's impacts
+    # a sample's part lands where the full flight of the same draw drops it
+    (i, full), = sample_trajectories(doc, cfg, r, 1)
+    body = full.summary["bodies"][0]
+    assert r.column("nike_body.landing_east_m")[i] == pytest.approx(body["landing_east_m"], rel=1e-9, abs=1e-6)
+    assert r.column("nike_body.landing_north_m")[i] == pytest.approx(body["landing_north_m"], rel=1e-9, abs=1e-6)
+    from rocketsim_cli.io.dispersion_files import read_dispersion_hdf5, write_dispersion_csv, write_dispersion_hdf5
+
+    write_dispersion_hdf5(r, tmp_path / "d.h5")
+    back = read_dispersion_hdf5(tmp_path / "d.h5")
+    assert back["bodies"][1]["name"] == "Nike connector"
+    assert back["bodies"][0]["east"][i] == r.column("nike_body.landing_east_m")[i]
+    write_dispersion_csv(r, tmp_path / "d.csv")
+    header = (tmp_path / "d.csv").read_text().splitlines()[0]
+    assert "nike_body.landing_east_m [m]" in header and "nike_connector.landing_north_m [m]" in header
