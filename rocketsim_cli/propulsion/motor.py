@@ -108,16 +108,58 @@ class Grains:
         return self.count * own + m_g * float(np.sum(offsets**2))
 
 
+@dataclass(frozen=True)
+class Tank:
+    """A hybrid's or liquid's tank: its fluid's mass against time (a table), its centre from the motor's top and,
+    for a cylinder, its inner radius, height and the liquid's density (the liquid settles aft under thrust)."""
+
+    name: str
+    time_s: np.ndarray
+    mass_kg: np.ndarray
+    center_from_top_m: float
+    radius_m: float | None = None
+    height_m: float | None = None
+    density_kgm3: float | None = None
+
+    def mass(self, t):
+        return np.interp(t, self.time_s, self.mass_kg)
+
+    def cm_and_inertia(self, m):
+        """The fluid's CM from the motor's top and its transverse inertia about that CM: a liquid column of level
+        m / (rho pi r^2) on the tank's aft end (eq. 4.34 for a solid cylinder), or a point at the tank's centre."""
+        m = np.asarray(m, float)
+        if self.radius_m is None:
+            return np.full_like(m, self.center_from_top_m), np.zeros_like(m)
+        level = np.minimum(m / (self.density_kgm3 * math.pi * self.radius_m**2), self.height_m)
+        bottom = self.center_from_top_m + self.height_m / 2  # the aft end: towards the nozzle
+        return bottom - level / 2, m * (3 * self.radius_m**2 + level**2) / 12
+
+
+def tank_curve(time_s, values, initial_mass: float | None) -> tuple[np.ndarray, np.ndarray]:
+    """A tank's (time, mass) from a mass curve, or from a mass flow and the initial mass (the trapezoidal
+    integral, never below empty)."""
+    t = np.asarray(time_s, float)
+    v = np.asarray(values, float)
+    if initial_mass is None:
+        return t, v
+    if t[0] > 0:
+        t, v = np.r_[0.0, t], np.r_[v[0], v]
+    return t, np.clip(initial_mass - cumulative_impulse(t, v), 0.0, None)
+
+
 def motor_tables(data: MotorData, delay_s: float | None = None, grain: str = "end",
                  thrust_scale: float = 1.0, samples: int = 400, grains: Grains | None = None,
-                 dry_cm_from_top_m: float | None = None, dry_inertia_kgm2: float | None = None) -> MotorTables:
+                 dry_cm_from_top_m: float | None = None, dry_inertia_kgm2: float | None = None,
+                 tanks: tuple = ()) -> MotorTables:
     """Tabulate a motor. ``delay_s`` None or 0: no delay or ejection charge (booster or plugged). ``grains``:
     the propellant's CM and inertia from the grains' regression instead of eq. 4.22-4.29; ``dry_*``: the dry
-    motor's measured CM (from its top) and transverse inertia about it instead of a uniform casing."""
+    motor's measured CM (from its top) and transverse inertia about it instead of a uniform casing; ``tanks``:
+    a hybrid's or liquid's fluids (their masses on top of the grains', data.propellant_mass_kg holding both)."""
     tb = data.burn_time_s
     td = float(delay_s) if delay_s else 0.0
     grid = np.unique(np.concatenate([data.time_s, np.linspace(0.0, tb, samples),
-                                     np.linspace(tb, tb + td, 25) if td > 0 else []]))
+                                     np.linspace(tb, tb + td, 25) if td > 0 else []]
+                                    + [tk.time_s for tk in tanks]))
     f_curve = np.interp(grid, data.time_s, data.thrust_n, right=0.0)
     thrust = thrust_scale * f_curve
     itot = data.total_impulse_ns
@@ -173,6 +215,19 @@ def motor_tables(data: MotorData, delay_s: float | None = None, grain: str = "en
     if grains is not None:  # the team's grains: their centre stays, their bore widens and ends recede
         x_p = np.full_like(grid, grains.center_from_top_m)
         i_p = grains.inertia(mp)
+    if tanks:  # the fluids: each tank's mass from its curve; the grains (a hybrid's fuel) burn with the impulse
+        mg0 = grains.mass_kg if grains is not None else 0.0
+        m_g = mg0 * (1.0 - frac)
+        parts = [(m_g, x_p, grains.inertia(m_g) if grains is not None else np.zeros_like(grid))]
+        for tk in tanks:
+            m_t = tk.mass(grid)
+            x_t, i_t = tk.cm_and_inertia(m_t)
+            parts.append((m_t, x_t, i_t))
+        mp = sum(m for m, _, _ in parts)
+        safe = np.where(mp > 0, mp, 1.0)
+        x_p = np.where(mp > 0, sum(m * x for m, x, _ in parts) / safe, parts[-1][1])
+        i_p = sum(i + m * (x - x_p) ** 2 for m, x, i in parts)  # about the propellant's CM
+        mdot_p = np.clip(-np.gradient(mp, grid), 0.0, None)  # the flows the tanks give (jet damping, eq. 3.43)
     ld = md / (rho_d * area)  # eq. 4.27
     x_d = lg + le0 + ld / 2  # eq. 4.23 (burns from its aft face)
     x_e = lg + le / 2  # eq. 4.24

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from rocketsim_cli.errors import DesignError
+from rocketsim_cli.errors import DesignError, MotorFileError
 from rocketsim_cli.propulsion.library import MotorLibrary, read_motor_file
 from rocketsim_cli.propulsion.motor import custom_motor, motor_tables
 
@@ -48,6 +48,43 @@ def read_thrust_csv(path: Path) -> list[tuple[float, float]]:
     if len(pts) < 2 or any(b[0] <= a[0] for a, b in zip(pts, pts[1:])):
         raise MotorFileError(str(path), None, "expected at least two points with increasing times")
     return pts
+
+
+def _tanks(ref, length_m: float) -> list:
+    """The motor's tanks (propulsion/motor.Tank) from their config: curves read, positions checked."""
+    from rocketsim_cli.propulsion.motor import Tank, tank_curve
+
+    out = []
+    for i, tk in enumerate(getattr(ref, "tanks", None) or []):
+        where = f"tanks[{i}]"
+        if tk.file is not None:
+            try:
+                rows = read_thrust_csv(Path(tk.file))
+            except MotorFileError as exc:
+                raise DesignError(f"{where}: {exc}".replace("thrust", "value")) from None
+        else:
+            rows = sorted(tk.mass if tk.mass is not None else tk.mass_flow)
+        t, v = (np.array(c, float) for c in zip(*rows))
+        if np.any(np.diff(t) <= 0):
+            raise DesignError(f"{where} {tk.name}: expected increasing times in its curve")
+        flow = tk.mass_flow is not None or (tk.file is not None and tk.curve == "mass_flow")
+        t, m = tank_curve(t, v, tk.initial_mass if flow else None)
+        if m[0] <= 0:
+            raise DesignError(f"{where} {tk.name}: expected a full tank at ignition, found {m[0]:g} kg")
+        if tk.radius is not None:
+            cap = tk.density * math.pi * tk.radius ** 2 * tk.height
+            if m.max() > cap * 1.001:
+                raise DesignError(f"{where} {tk.name}: {m.max():.4g} kg of a {tk.density:g} kg/m^3 liquid do not fit "
+                                  f"its {tk.radius * 1000:.0f} mm x {tk.height * 1000:.0f} mm cylinder ({cap:.4g} kg)"
+                                  )
+            if tk.center_from_nozzle + tk.height / 2 > length_m + 1e-9 or tk.center_from_nozzle - tk.height / 2 < -1e-9:
+                raise DesignError(f"{where} {tk.name}: expected the tank inside the {length_m * 1000:.0f} mm motor, "
+                                  f"found its centre {tk.center_from_nozzle * 1000:.0f} mm from the nozzle")
+        elif tk.center_from_nozzle > length_m + 1e-9:
+            raise DesignError(f"{where} {tk.name}: expected its centre within the {length_m * 1000:.0f} mm motor, "
+                              f"found {tk.center_from_nozzle * 1000:.0f} mm from the nozzle")
+        out.append(Tank(tk.name, t, m, length_m - tk.center_from_nozzle, tk.radius, tk.height, tk.density))
+    return out
 
 
 def resolve_motor(ref, library: MotorLibrary):
@@ -146,13 +183,20 @@ def resolve_motor(ref, library: MotorLibrary):
                               "kg by more than 2 %: give one of them")
         data = dataclasses.replace(data, propellant_mass_kg=mp, total_mass_kg=dry + mp, propellant_mass_curve_kg=None,
                                    cg_curve_m=None)
+    tanks = _tanks(ref, L)
+    if tanks:
+        m_tanks = sum(float(tk.mass(0.0)) for tk in tanks)
+        m_grains = grains.mass_kg if grains is not None else 0.0
+        data = dataclasses.replace(data, propellant_mass_kg=m_tanks + m_grains,
+                                   total_mass_kg=ref.dry_mass + m_tanks + m_grains, propellant_mass_curve_kg=None,
+                                   cg_curve_m=None)
     dry_cm = None if getattr(ref, "dry_cm_from_nozzle", None) is None else L - ref.dry_cm_from_nozzle
     if dry_cm is not None and not 0 <= dry_cm <= L:
         raise DesignError(f"dry_cm_from_nozzle: expected within the {L * 1000:.0f} mm motor, found "
                           f"{ref.dry_cm_from_nozzle * 1000:.0f} mm")
     # thrust_scale is the motor placement's (design/assembly.MotorPlacement): the tables hold the motor's own curve
     tables = motor_tables(data, delay, ref.grain, 1.0, grains=grains, dry_cm_from_top_m=dry_cm,
-                          dry_inertia_kgm2=getattr(ref, "dry_inertia", None))
+                          dry_inertia_kgm2=getattr(ref, "dry_inertia", None), tanks=tuple(tanks))
     nozzle = getattr(ref, "nozzle_diameter", None)
     if nozzle is not None:
         if nozzle > tables.diameter_m:

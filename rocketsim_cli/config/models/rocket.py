@@ -187,6 +187,45 @@ class GrainSet(Model):
         return self
 
 
+class Tank(Model):
+    """A propellant tank of a hybrid or liquid motor: its fluid's mass over time, and where it sits."""
+
+    name: str = Field("tank", description="label (oxidizer, fuel)")
+    center_from_nozzle: Length = Field(ge=0, description="the tank's centre, from the nozzle exit [m]")
+    mass: list[tuple[float, float]] | None = Field(None, min_length=1, max_length=MAX_TABLE_POINTS,
+                                                   description="the fluid's mass against time [[t s, kg], ...]")
+    mass_flow: list[tuple[float, float]] | None = Field(
+        None, min_length=1, max_length=MAX_TABLE_POINTS,
+        description="instead of mass: the flow out of the tank [[t s, kg/s], ...] (with initial_mass)")
+    file: str | None = Field(None, description="instead of inline points: a CSV of time and mass (or mass flow, "
+                                               "`curve: mass_flow`), header optional, relative to the config")
+    curve: Literal["mass", "mass_flow"] = Field("mass", description="what the file's second column is")
+    initial_mass: Mass | None = Field(None, gt=0, description="the fluid's mass at ignition [kg] (with mass_flow)")
+    radius: Length | None = Field(None, gt=0, description="inner radius of a cylindrical tank [m]: with height and "
+                                                          "density the liquid settles aft (its CM and inertia follow "
+                                                          "its level); without, the fluid sits at the tank's centre")
+    height: Length | None = Field(None, gt=0, description="inner height of the cylinder [m]")
+    density: Density | None = Field(None, gt=0, description="the liquid's density [kg/m^3] (N2O about 790, LOX "
+                                                            "1141, ethanol 789)")
+
+    @model_validator(mode="after")
+    def _curve(self):
+        given = [self.mass is not None, self.mass_flow is not None, self.file is not None]
+        if sum(given) != 1:
+            raise ValueError("expected one of mass, mass_flow or file for the tank")
+        flow = self.mass_flow is not None or (self.file is not None and self.curve == "mass_flow")
+        if flow and self.initial_mass is None:
+            raise ValueError("expected initial_mass with a mass flow")
+        if not flow and self.initial_mass is not None:
+            raise ValueError("expected initial_mass only with a mass flow (a mass curve starts at its own)")
+        if sum(x is not None for x in (self.radius, self.height, self.density)) not in (0, 3):
+            raise ValueError("expected radius, height and density together (or none: the fluid at the centre)")
+        for i, (t, v) in enumerate(self.mass or self.mass_flow or []):
+            if t < 0 or v < 0:
+                raise ValueError(f"expected times and values >= 0, found [{t:g}, {v:g}] at row {i}")
+        return self
+
+
 class MotorRef(Model):
     """A motor from the library, or a custom one given inline."""
 
@@ -228,7 +267,11 @@ class MotorRef(Model):
     thrust_offset: Length = Field(0.0, ge=0, le=0.5, description="6dof: lateral distance of the thrust line from "
                                                                 "the axis at the nozzle [m]")
     grains: GrainSet | None = Field(None, description="the propellant grains: their mass (instead of propellant_mass "
-                                                      "or a header's), CM and inertia over the burn")
+                                                      "or a header's), CM and inertia over the burn (a hybrid's "
+                                                      "fuel grain beside its tanks)")
+    tanks: list[Tank] = Field(default_factory=list, max_length=8, description="a hybrid's or liquid's tanks: "
+                                                                               "their fluids' mass over time, CM and "
+                                                                               "inertia (with dry_mass)")
     dry_cm_from_nozzle: Length | None = Field(None, ge=0, description="the dry motor's CM from the nozzle exit [m] "
                                                                       "(default: the middle of the motor)")
     dry_inertia: Inertia | None = Field(None, ge=0, description="the dry motor's transverse inertia about its CM "
@@ -248,11 +291,15 @@ class MotorRef(Model):
             raise ValueError("expected burn_time with a constant thrust")
         if self.dry_mass is not None and self.total_mass is not None:
             raise ValueError("expected dry_mass or total_mass, not both")
-        if self.dry_mass is not None and self.propellant_mass is None and self.grains is None \
+        if self.tanks and self.dry_mass is None:
+            raise ValueError("expected dry_mass with tanks (the motor without its fluids and grains)")
+        if self.tanks and (self.mass_table is not None or self.cm_table is not None or self.propellant_mass is not None):
+            raise ValueError("expected tanks without propellant_mass, mass_table or cm_table (the tanks give them)")
+        if self.dry_mass is not None and self.propellant_mass is None and self.grains is None and not self.tanks \
                 and not (self.file is not None and not self.file.lower().endswith(".csv")):
             raise ValueError("expected propellant_mass (or grains) with dry_mass")
         csv_file = self.file is not None and self.file.lower().endswith(".csv")
-        if (kinds[1] or csv_file) and ((self.propellant_mass is None and self.grains is None)
+        if (kinds[1] or csv_file) and ((self.propellant_mass is None and self.grains is None and not self.tanks)
                                        or (self.total_mass is None and self.dry_mass is None)):
             raise ValueError("expected propellant_mass (or grains) and total_mass (or dry_mass) for a custom or "
                              "CSV motor")

@@ -1,0 +1,85 @@
+"""Hybrid and liquid motors as their teams give them (issue #16): tanks whose fluids' mass over time gives the
+motor's mass, CM and inertia (the liquid settled aft in a cylinder), beside a hybrid's fuel grain."""
+
+import math
+
+import numpy as np
+import pytest
+
+from rocketsim_cli.config.issues import load_config
+from rocketsim_cli.errors import ConfigError, DesignError
+from rocketsim_cli.flight.build import build_flight_model
+from rocketsim_cli.flight.build_rocket import motor_library
+from rocketsim_cli.flight.solve import solve
+from rocketsim_cli.propulsion.resolve import resolve_motor
+from tests.conftest import CONFIGS
+
+CALISTO = CONFIGS / "examples" / "calisto.yaml"
+ENG = CONFIGS / "examples" / "data" / "Cesaroni_M1670_rocketpy.eng"
+N2O = ("{name: N2O, center_from_nozzle: 0.45 m, radius: 50 mm, height: 0.5 m, density: 790 kg/m^3, "
+       "mass_flow: [[0, 0.7], [3.9, 0.7]], initial_mass: 2.73 kg}")
+
+
+def _motor(tanks: str, extra: str = ""):
+    cfg, _ = load_config(CALISTO, [f"rocket.stages[0].motor={{file: {ENG}, dry_mass: 1.815 kg, dry_cm_from_nozzle: "
+                                   f"0.317 m, dry_inertia: 0.125 kg m^2, tanks: [{tanks}]{extra}}}"])
+    return cfg, resolve_motor(cfg.rocket.stages[0].motor, motor_library(cfg))[2]
+
+
+def test_a_draining_tank_moves_the_motors_cm_and_inertia_as_a_settled_liquid_column():
+    _, tab = _motor(N2O)
+    length = tab.length_m
+    for t in (0.0, 1.0, 2.5, 3.5, 3.9, 5.0):
+        m = max(2.73 - 0.7 * t, 0.0)  # constant flow: the tank's mass by hand
+        level = m / (790 * math.pi * 0.05**2)
+        x_f = (length - 0.45 + 0.25) - level / 2  # from the motor's top: the tank's aft end less half the column
+        x_d = length - 0.317
+        mass = 1.815 + m
+        cm = (1.815 * x_d + m * x_f) / mass
+        inertia = 0.125 + 1.815 * (x_d - cm) ** 2 + m * (3 * 0.05**2 + level**2) / 12 + m * (x_f - cm) ** 2
+        assert float(np.interp(t, tab.time_s, tab.mass_kg)) == pytest.approx(mass, rel=1e-9)
+        assert float(np.interp(t, tab.time_s, tab.cm_m)) == pytest.approx(cm, rel=1e-6)
+        assert float(np.interp(t, tab.time_s, tab.inertia_kgm2)) == pytest.approx(inertia, rel=1e-5)
+    assert float(np.interp(2.0, tab.time_s, tab.mass_flow_kgps)) == pytest.approx(0.7, rel=1e-6)
+
+
+def test_a_hybrid_adds_its_fuel_grain_burning_with_the_impulse():
+    grain = ", grains: {count: 1, outer_radius: 33 mm, inner_radius: 20 mm, height: 100 mm, density: 900 kg/m^3, " \
+            "center_from_nozzle: 0.12 m}"
+    _, tab = _motor(N2O, grain)
+    m_grain = 900 * math.pi * (0.033**2 - 0.020**2) * 0.1
+    assert tab.mass_kg[0] == pytest.approx(1.815 + 2.73 + m_grain, rel=1e-9)
+    assert tab.propellant_mass_kg == pytest.approx(2.73 + m_grain, rel=1e-9)
+    assert tab.mass_kg[-1] == pytest.approx(1.815, abs=1e-9)
+
+
+def test_a_mass_curve_and_a_centred_tank_without_geometry():
+    _, tab = _motor("{name: LOX, center_from_nozzle: 0.4 m, mass: [[0, 3], [2, 1], [3.9, 0]]}")
+    length = tab.length_m
+    m = 2.0  # at 1 s
+    cm = (1.815 * (length - 0.317) + m * (length - 0.4)) / (1.815 + m)
+    assert float(np.interp(1.0, tab.time_s, tab.cm_m)) == pytest.approx(cm, rel=1e-6)
+
+
+@pytest.mark.parametrize("tank, words", [
+    ("{center_from_nozzle: 0.4 m, mass_flow: [[0, 1]]}", "expected initial_mass with a mass flow"),
+    ("{center_from_nozzle: 0.4 m, mass: [[0, 3]], radius: 5 cm}", "expected radius, height and density together"),
+    ("{center_from_nozzle: 0.4 m}", "expected one of mass, mass_flow or file"),
+])
+def test_a_wrong_tank_is_one_clear_message(tank, words):
+    with pytest.raises(ConfigError) as exc:
+        _motor(tank)
+    assert words in str(exc.value)
+
+
+def test_an_overfull_tank_is_refused():
+    with pytest.raises(DesignError) as exc:
+        _motor("{name: N2O, center_from_nozzle: 0.45 m, radius: 50 mm, height: 0.1 m, density: 790 kg/m^3, "
+               "mass: [[0, 2.73], [3.9, 0]]}")
+    assert "do not fit" in str(exc.value)
+
+
+def test_a_tank_motor_flies():
+    cfg, _ = _motor(N2O)
+    r = solve(build_flight_model(cfg))
+    assert r.complete and r.summary["apogee_m"] > 1000
