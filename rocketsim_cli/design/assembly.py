@@ -375,7 +375,7 @@ def assemble(rocket, resolve_motor, drag_options: dict | None = None) -> Assembl
     stages = rocket.stages
     warnings: list[str] = []
     names = _stage_names(stages)
-    ref_diameter_nose = (stages[-1].nose.diameter or stages[-1].body.outer_diameter)
+    ref_diameter_nose = (stages[-1].nose.diameter or top_diameter(stages[-1]))
     pieces, body_tops, body_bottoms, length = _geometry(stages, names, ref_diameter_nose)
     pieces += _attached_parts(rocket, names, body_tops, ref_diameter_nose)
     _apply_stage_overrides(stages, pieces, body_tops, warnings)
@@ -406,6 +406,38 @@ def _stage_names(stages) -> list[str]:
     return names
 
 
+def top_diameter(st) -> float:
+    """The diameter at a stage's top: its first upper section's, or its body's."""
+    if st.upper_sections:
+        s = st.upper_sections[0]
+        return s.fore_diameter if hasattr(s, "fore_diameter") else s.outer_diameter
+    return st.body.outer_diameter
+
+
+def _upper_sections(st, x: float, k: int, name: str) -> tuple[list, float]:
+    """The tubes and transitions above a stage's body, from x down; each meets the one above and the last meets
+    the body (within DIAMETER_TOLERANCE)."""
+    pieces, d_above = [], top_diameter(st)
+    for j, sec in enumerate(st.upper_sections):
+        if hasattr(sec, "fore_diameter"):
+            top, bottom = sec.fore_diameter, sec.aft_diameter
+            piece = transition_piece(sec, x, k, f"{name} transition {j + 1}", "structure")
+        else:
+            top = bottom = sec.outer_diameter
+            piece = body_piece(sec, x, k, f"{name} tube {j + 1}")
+        if abs(top - d_above) > DIAMETER_TOLERANCE * d_above:
+            raise DesignError(f"{name}: upper section {j + 1} ({top * 1000:.1f} mm at its top) does not meet the part "
+                              f"above it ({d_above * 1000:.1f} mm): detached components").at(
+                f"rocket.stages[{k}].upper_sections[{j}]")
+        pieces.append(piece)
+        x, d_above = piece.x_bottom, bottom
+    if st.upper_sections and abs(d_above - st.body.outer_diameter) > DIAMETER_TOLERANCE * st.body.outer_diameter:
+        raise DesignError(f"{name}: the last upper section ({d_above * 1000:.1f} mm at its bottom) does not meet the "
+                          f"body ({st.body.outer_diameter * 1000:.1f} mm): add a transition").at(
+            f"rocket.stages[{k}].upper_sections")
+    return pieces, x
+
+
 def _geometry(stages, names, ref_diameter_nose):
     """The external parts from the tip downward: nose, last body, then (connector, body) of each lower stage;
     returns the pieces, each body's top and bottom from the tip, and the rocket's length."""
@@ -417,19 +449,21 @@ def _geometry(stages, names, ref_diameter_nose):
     for k in range(n - 1, -1, -1):
         st = stages[k]
         if k == n - 1:
-            nose = nose_piece(st.nose, st.body.outer_diameter, k, ref_diameter_nose)
+            nose = nose_piece(st.nose, top_diameter(st), k, ref_diameter_nose)
             pieces.append(nose)
             x = nose.x_bottom
         elif st.connector is not None:
             above = stages[k + 1].body.outer_diameter
             c = st.connector
-            for label, got, want in (("fore", c.fore_diameter, above), ("aft", c.aft_diameter, st.body.outer_diameter)):
+            for label, got, want in (("fore", c.fore_diameter, above), ("aft", c.aft_diameter, top_diameter(st))):
                 if abs(got - want) > DIAMETER_TOLERANCE * want:
                     raise DesignError(f"{names[k]}: the connector's {label} diameter {got * 1000:.1f} mm does not meet "
                                       f"the body it joins ({want * 1000:.1f} mm): detached components")
             piece = transition_piece(c, x, k, f"{names[k]} connector", "connector")
             pieces.append(piece)
             x = piece.x_bottom
+        upper, x = _upper_sections(st, x, k, names[k])
+        pieces += upper
         body_tops[k] = x
         pieces.append(body_piece(st.body, x, k, f"{names[k]} body"))
         body_bottoms[k] = x + st.body.length

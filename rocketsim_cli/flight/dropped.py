@@ -72,7 +72,9 @@ def dropped_parts(cfg, asm) -> list[DroppedPart]:
         if e.kind == "drop_body":
             st = rocket.stages[e.stage]
             d = st.body.outer_diameter
-            planform = st.body.length * d + _transition_planform(st.boattail)
+            planform = st.body.length * d + _transition_planform(st.boattail) + sum(
+                _transition_planform(s) if hasattr(s, "fore_diameter") else s.length * s.outer_diameter
+                for s in st.upper_sections)
             if st.tube_fins is not None:
                 planform += st.tube_fins.count * st.tube_fins.length * st.tube_fins.outer_diameter
             given = st.dropped_drag_area

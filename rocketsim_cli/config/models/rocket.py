@@ -342,11 +342,28 @@ class Delays(Model):
     next_ignition: Time = Field(0.0, ge=0, description="connector drop -> ignition of the next stage [s]")
 
 
+def _section_kind(value) -> str:
+    """A section with fore and aft diameters is a transition, one with an outer diameter a tube."""
+    if isinstance(value, dict):
+        return "transition" if ("fore_diameter" in value or "aft_diameter" in value) else "tube"
+    return "transition" if hasattr(value, "fore_diameter") else "tube"
+
+
+Section = Annotated[Union[Annotated[BodyTube, Tag("tube")], Annotated[Transition, Tag("transition")]],
+                    Discriminator(_section_kind)]
+
+
 class Stage(Model):
     name: str | None = Field(None, description="label used in tables and events")
     nose: NoseCone | None = Field(None, description="the nose (last stage only)")
     connector: Transition | None = Field(None, description="connector to the stage above (not on the last stage)")
-    body: BodyTube = Field(description="the stage's body tube")
+    upper_sections: list[Section] = Field(
+        default_factory=list, max_length=20,
+        description="tubes ({length, outer_diameter, ...}) and transitions ({length, fore_diameter, aft_diameter, "
+                    "...}) between the stage's top (its nose or connector) and its body, top first: a 6-inch payload "
+                    "tube and a reducer above a 4-inch motor tube")
+    body: BodyTube = Field(description="the stage's body tube (the motor's and the fins' tube; positions on the "
+                                       "stage are from its top)")
     fins: FinSet | list[FinSet] | None = Field(None, description="the stage's fin set, or a list of them "
                                                                   "(canards, strakes), each on the body")
     tube_fins: TubeFinSet | None = Field(None, description="tube fins, alone or beside the fin set")
