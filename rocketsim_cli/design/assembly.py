@@ -367,7 +367,26 @@ def button_piece(rb, body, x_body_top: float, stage: int, name: str) -> Piece:
 
 # ---------------------------------------------------------------- assembly
 
-def assemble(rocket, resolve_motor, drag_options: dict | None = None) -> Assembly:
+def apply_normal_force(table, configurations, segments) -> None:
+    """A measured normal force (mach, cna, cp arrays) replaces Barrowman's sums: CNa and the CP at each Mach of the
+    drag grid (linear, held beyond the ends); the damping sum keeps the computed parts' spread about their CP,
+    CNa ((x_cp - x_cm)^2 + sigma^2) with sigma^2 = S2/S0 - (S1/S0)^2 (eq. 3.40)."""
+    mach, cna, cp = table
+    conf = configurations[0]
+    s0, s1, s2 = conf.lift_table[:, 0], conf.lift_table[:, 1], conf.lift_table[:, 2]
+    spread = np.where(s0 != 0, s2 / np.where(s0 != 0, s0, 1.0) - (s1 / np.where(s0 != 0, s0, 1.0)) ** 2, 0.0)
+    spread = np.clip(spread, 0.0, None)
+    c = np.interp(dragmod.MACH_GRID, mach, cna)
+    x = np.interp(dragmod.MACH_GRID, mach, cp)
+    conf.lift_table = np.column_stack([c, c * x, c * (x * x + spread)])
+    conf.cna, conf.cp = float(c[0]), float(x[0])
+    for seg in segments:
+        seg.cna = np.full_like(seg.cna, conf.cna)
+        seg.cp = np.full_like(seg.cp, conf.cp)
+        seg.damping = conf.cna * ((conf.cp - seg.cm) ** 2 + spread[0])
+
+
+def assemble(rocket, resolve_motor, drag_options: dict | None = None, normal_force=None) -> Assembly:
     """Build the timeline of a rocket. ``resolve_motor(motor_ref) -> (label, MotorTables)``: the geometry from
     the tip down, the parts attached to each stage, the stage overrides, the timeline of motors and drops, and
     one configuration per set of parts flying. ``drag_options``: the DragModel fields of the method and its
@@ -391,6 +410,12 @@ def assemble(rocket, resolve_motor, drag_options: dict | None = None) -> Assembl
     events.sort(key=lambda e: (e.time_s, e.kind != "burnout"))
     configurations, segments = _configurations_and_segments(pieces, motors, events, drag_options,
                                                             rocket.fin_lift == "compressible")
+    if normal_force is not None:
+        if len(configurations) > 1:
+            raise DesignError("a normal-force table is the whole rocket's, and this one changes as it drops parts "
+                              f"({len(configurations)} configurations): give it for a rocket that drops nothing"
+                              ).at("rocket.normal_force")
+        apply_normal_force(normal_force, configurations, segments)
     _check_proportions_and_stability(rocket, length, configurations, segments, warnings)
     guides = [p.x_bottom for p in pieces if p.guide]
     return Assembly(configurations, segments, events, names, float(segments[0].mass[0]), motor_ejection,

@@ -58,6 +58,26 @@ def _drag_points(drag, where: str = "rocket.drag"):
 REYNOLDS_COLUMNS = ("reynolds", "reynolds_per_m")
 
 
+def normal_force_table(nf):
+    """(mach, cna, cp) arrays of rocket.normal_force, sorted by Mach, or None."""
+    if nf is None:
+        return None
+    where = "rocket.normal_force"
+    if nf.points is not None:
+        rows = sorted(nf.points)
+    else:
+        _, data = _drag_rows(nf, where)
+        if not data or any(len(r) < 3 for r in data):
+            raise DesignError(f"{nf.file}: expected three numeric columns mach, cna, cp").at(f"{where}.file")
+        rows = sorted((r[0], r[1], r[2]) for r in data)
+        bad = [r for r in rows if r[0] < 0 or r[1] <= 0 or r[2] <= 0]
+        if bad:
+            raise DesignError(f"{nf.file}: expected a Mach number >= 0, a CNa > 0 and a CP > 0 m, found "
+                              f"{bad[0][0]:g}, {bad[0][1]:g}, {bad[0][2]:g}").at(f"{where}.file")
+    mach, cna, cp = (np.array(c, float) for c in zip(*rows))
+    return mach, cna, cp
+
+
 def drag_table(drag, shape, length_m: float, where: str = "rocket.drag"):
     """A table model on the kernel's (Mach, log10 Re per metre) grid, and its last Mach number: CD against Mach
     (two columns, or points), or against Mach and Reynolds number (a header mach, reynolds or reynolds_per_m,
@@ -149,7 +169,7 @@ def build_assembly(cfg, library: MotorLibrary | None = None, drag_from: Assembly
         return label, tables
 
     drag = rocket.drag
-    asm = assemble(rocket, resolve, drag_options(drag))
+    asm = assemble(rocket, resolve, drag_options(drag), normal_force_table(rocket.normal_force))
     if drag_from is not None and _same_timeline(asm, drag_from):
         for conf, old in zip(asm.configurations, drag_from.configurations):
             conf.cd_table, conf.induced_factor = old.cd_table, old.induced_factor

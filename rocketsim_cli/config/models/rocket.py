@@ -647,6 +647,28 @@ class AirBrakes(Model):
         return self
 
 
+class NormalForce(Model):
+    """The rocket's normal-force slope and CP against Mach from CFD, a wind tunnel or RASAero, instead of
+    Barrowman's sums."""
+
+    points: list[tuple[float, float, float]] | None = Field(
+        None, min_length=1, max_length=MAX_TABLE_POINTS,
+        description="inline [[mach, cna, cp], ...]: CNa per radian on the rocket's reference area, the CP from the "
+                    "nose tip [m]")
+    file: str | None = Field(None, description="instead of points: a CSV of mach, cna, cp (header optional), "
+                                               "relative to the config file")
+
+    @model_validator(mode="after")
+    def _one(self):
+        if (self.points is None) == (self.file is None):
+            raise ValueError("expected points or file for the normal force (one of them)")
+        for i, (m, cna, cp) in enumerate(self.points or []):
+            if m < 0 or cna <= 0 or cp <= 0:
+                raise ValueError(f"points[{i}]: expected a Mach number >= 0, a CNa > 0 and a CP > 0 m, found "
+                                 f"[{m:g}, {cna:g}, {cp:g}]")
+        return self
+
+
 def _device_kind(value) -> str:
     """The recovery device's `type` picks its schema (a parachute when none is given), so a mistake in one
     device is reported against that device's fields only."""
@@ -667,6 +689,9 @@ class Rocket(Model):
     recovery: list[RecoveryDevice] = Field(default_factory=list, description="recovery devices of the last "
                                                                                    "stage, in any order")
     drag: Drag = Field(default_factory=Drag, description="drag model: build-up, constant or table")
+    normal_force: NormalForce | None = Field(None, description="CNa and CP against Mach for the whole rocket (CFD, "
+                                                               "RASAero) instead of Barrowman's; a single-"
+                                                               "configuration rocket (nothing dropped)")
     air_brakes: AirBrakes | None = Field(None, description="an air brake on the last stage: its CD against deployment "
                                                            "and Mach, and a schedule or a target apogee")
     fin_lift: Literal["compressible", "barrowman"] = Field(
