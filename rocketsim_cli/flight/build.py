@@ -289,6 +289,11 @@ def flight_model_of(cfg, asm, env) -> FlightModel:
     p[L.PR_DMACH] = dragmod.MACH_GRID[1] - dragmod.MACH_GRID[0]
     p[L.PR_RE0] = dragmod.LOG10_RE_GRID[0]
     p[L.PR_DRE] = dragmod.LOG10_RE_GRID[1] - dragmod.LOG10_RE_GRID[0]
+    alpha_max = getattr(asm, "drag_alpha_max", None)
+    if alpha_max is not None:  # a CD(Mach, alpha) table: the second axis is the angle of attack
+        flags[L.FL_CD_AOA] = 1
+        p[L.PR_RE0] = 0.0
+        p[L.PR_DRE] = alpha_max / (len(dragmod.LOG10_RE_GRID) - 1)
     p[L.PR_RTOL] = sim.rtol
     p[L.PR_ATOL] = sim.atol
     p[L.PR_HMAX] = sim.max_step

@@ -56,6 +56,12 @@ def _drag_points(drag, where: str = "rocket.drag"):
 
 
 REYNOLDS_COLUMNS = ("reynolds", "reynolds_per_m")
+ALPHA_COLUMNS = ("alpha", "angle_of_attack")  # degrees
+
+
+def alpha_grid(alpha_max_rad: float, n: int) -> np.ndarray:
+    """The drag tables' second axis for a CD(Mach, alpha) table: n angles from 0 to the table's largest."""
+    return np.linspace(0.0, alpha_max_rad, n)
 
 
 def normal_force_table(nf):
@@ -78,14 +84,44 @@ def normal_force_table(nf):
     return mach, cna, cp
 
 
-def drag_table(drag, shape, length_m: float, where: str = "rocket.drag"):
+def _alpha_table(drag, header, data, shape, where, alpha_max):
+    """CD(Mach, alpha) from a header mach, alpha (or angle_of_attack) [deg], cd: every Mach with every angle;
+    returns (table, its last Mach, its largest angle [rad]) on the grid alpha_grid(largest angle) (or the given
+    alpha_max's, for a power-on table beside a power-off one)."""
+    if "mach" not in header or "cd" not in header:
+        raise DesignError(f"{drag.file}: expected columns mach, alpha (deg), cd, found {', '.join(header)}"
+                          ).at(f"{where}.file")
+    an = next(h for h in header if h in ALPHA_COLUMNS)
+    cols = {h: np.array([r[i] for r in data]) for i, h in enumerate(header)}
+    mach, alpha, cd = cols["mach"], np.radians(np.abs(cols[an])), cols["cd"]
+    mu, au = np.unique(mach), np.unique(alpha)
+    if len(mu) * len(au) != len(mach) or np.any(cd <= 0) or len(au) < 2:
+        raise DesignError(f"{drag.file}: expected positive CD for every Mach number with every angle of attack (at "
+                          f"least two angles; {len(mu)} x {len(au)} rows), found {len(mach)} rows").at(f"{where}.file")
+    grid = np.full((len(mu), len(au)), np.nan)
+    grid[np.searchsorted(mu, mach), np.searchsorted(au, alpha)] = cd
+    a_max = float(au[-1]) if alpha_max is None else alpha_max
+    angles = alpha_grid(a_max, shape[1])
+    by_alpha = np.array([np.interp(angles, au, row) for row in grid])  # (len(mu), nre)
+    table = np.empty(shape)
+    for j in range(shape[1]):
+        table[:, j] = np.interp(dragmod.MACH_GRID, mu, by_alpha[:, j])
+    return table, float(mu[-1]), a_max
+
+
+def drag_table(drag, shape, length_m: float, where: str = "rocket.drag", alpha_max: float | None = None):
     """A table model on the kernel's (Mach, log10 Re per metre) grid, and its last Mach number: CD against Mach
     (two columns, or points), or against Mach and Reynolds number (a header mach, reynolds or reynolds_per_m,
     cd; `reynolds` on the rocket's length, as OpenRocket and RocketPy state it; every Mach with every
     Reynolds number), linear in Mach and in log10 Re, held beyond the table's ends."""
     if drag.file is not None:
         header, data = _drag_rows(drag, where)
+        if header is not None and len(header) >= 3 and any(h in ALPHA_COLUMNS for h in header):
+            return _alpha_table(drag, header, data, shape, where, alpha_max)
         if header is not None and len(header) >= 3 and any(h in REYNOLDS_COLUMNS for h in header):
+            if alpha_max is not None:
+                raise DesignError(f"{drag.file}: a CD against the Reynolds number beside a CD against the angle of "
+                                  "attack: give both tables on the same axis").at(f"{where}.file")
             if "mach" not in header or "cd" not in header:
                 raise DesignError(f"{drag.file}: expected columns mach, reynolds (or reynolds_per_m), cd, found "
                                   f"{', '.join(header)}").at(f"{where}.file")
@@ -105,9 +141,9 @@ def drag_table(drag, shape, length_m: float, where: str = "rocket.drag"):
             by_re = np.array([np.interp(dragmod.LOG10_RE_GRID, lre, row) for row in grid])  # (len(mu), nre)
             for j in range(shape[1]):
                 table[:, j] = np.interp(dragmod.MACH_GRID, mu, by_re[:, j])
-            return table, float(mu[-1])
+            return table, float(mu[-1]), None
     m, cd = _drag_points(drag, where)
-    return np.repeat(np.interp(dragmod.MACH_GRID, m, cd)[:, None], shape[1], axis=1), float(m[-1])
+    return np.repeat(np.interp(dragmod.MACH_GRID, m, cd)[:, None], shape[1], axis=1), float(m[-1]), alpha_max
 
 
 def drag_options(drag) -> dict:
@@ -137,11 +173,15 @@ def nozzle_area_at_base(conf, t: float) -> float:
     return float(area)
 
 
-def _power_on_table(drag, shape, length_m):
+def _power_on_table(drag, shape, length_m, alpha_max=None):
     on = drag.power_on
     if on.value is not None:
         return np.full(shape, on.value)
-    return drag_table(on, shape, length_m, where="rocket.drag.power_on")[0]
+    table, _, a = drag_table(on, shape, length_m, where="rocket.drag.power_on", alpha_max=alpha_max)
+    if a is not None and alpha_max is None:
+        raise DesignError("rocket.drag.power_on: a CD against the angle of attack beside a power-off CD that has "
+                          "none: give the power-off table against it too").at("rocket.drag.power_on.file")
+    return table
 
 
 def _is_num(text):
@@ -178,6 +218,8 @@ def build_assembly(cfg, library: MotorLibrary | None = None, drag_from: Assembly
         asm.drag_tables, asm.drag_induced = drag_from.drag_tables, drag_from.drag_induced
         if hasattr(drag_from, "drag_mach_max"):
             asm.drag_mach_max = drag_from.drag_mach_max
+        if getattr(drag_from, "drag_alpha_max", None) is not None:
+            asm.drag_alpha_max = drag_from.drag_alpha_max
         asm.motor_data = motor_labels
         return asm
     shape = (len(dragmod.MACH_GRID), len(dragmod.LOG10_RE_GRID))
@@ -188,7 +230,7 @@ def build_assembly(cfg, library: MotorLibrary | None = None, drag_from: Assembly
         elif drag.model == "constant":
             table = np.full(shape, drag.value)
         else:
-            table, asm.drag_mach_max = drag_table(drag, shape, asm.length)
+            table, asm.drag_mach_max, asm.drag_alpha_max = drag_table(drag, shape, asm.length)
         conf.cd_table = table * drag.scale
         if not build_up:
             conf.induced_factor = 0.0
@@ -201,7 +243,8 @@ def build_assembly(cfg, library: MotorLibrary | None = None, drag_from: Assembly
     asm.drag_tables = [c.cd_table for c in asm.configurations]
     asm.drag_induced = [c.induced_factor for c in asm.configurations]
     power_on = {}
-    on_table = _power_on_table(drag, shape, asm.length) if drag.power_on is not None else None
+    on_table = _power_on_table(drag, shape, asm.length, getattr(asm, "drag_alpha_max", None)) \
+        if drag.power_on is not None else None
     for seg in asm.segments:
         seg.drag_index = seg.configuration
         conf = asm.configurations[seg.configuration]

@@ -14,7 +14,7 @@ from rocketsim_cli.constants import G0_MPS2
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, with_brake
 from rocketsim_cli.flight.kernel.jit import njit
 from rocketsim_cli.flight.kernel.layout import (
-    A_MU, A_RHO, A_SOUND, A_WE, A_WN, BRK_ALTITUDE, BRK_APOGEE, BRK_NONE, BRK_TIME, FL_GRAVITY, GRAV_CONSTANT, IBRK, PR_BRK_MODE,
+    A_MU, A_RHO, A_SOUND, A_WE, A_WN, BRK_ALTITUDE, BRK_APOGEE, BRK_NONE, BRK_TIME, FL_CD_AOA, FL_GRAVITY, GRAV_CONSTANT, IBRK, PR_BRK_MODE,
     PR_BRK_DT, PR_BRK_OVERRIDE, PR_BRK_STEP, PR_BRK_T0, PR_BRK_TARGET, PR_DMACH, PR_DRE, PR_DU, PR_H0, PR_MACH0, PR_MU, PR_R0, PR_RE0,
 )
 
@@ -42,7 +42,8 @@ def _coast_rate(p, fl, atm_t, cd_t, brake_t, cfg, k_area, z, ve, vn, vz, dep, at
     vair = math.sqrt(ux * ux + uy * uy + uz * uz)
     mach = vair / atm[A_SOUND] if atm[A_SOUND] > 0.0 else 0.0
     re_unit = atm[A_RHO] * vair / atm[A_MU] if atm[A_MU] > 0.0 else 0.0
-    cd = with_brake(drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit), brake_t,
+    cd = with_brake(drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit, 0.0,
+                               fl[FL_CD_AOA]), brake_t,
                     p[PR_MACH0], p[PR_DMACH], dep, mach, p[PR_BRK_OVERRIDE])
     kd = 0.5 * atm[A_RHO] * vair * k_area * cd
     out[0] = -kd * ux

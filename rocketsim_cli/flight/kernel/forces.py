@@ -14,7 +14,7 @@ from rocketsim_cli.flight.kernel.diagnostics import write_common
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, lift_rows, segment_rows, with_brake
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
-    ATT_NONE, ATT_PITCH, ATT_THESIS, A_MU, A_RHO, A_SOUND, A_WE, A_WN, FL_ATTITUDE, FL_GRAVITY, FL_ROTATION,
+    ATT_NONE, ATT_PITCH, ATT_THESIS, A_MU, A_RHO, A_SOUND, A_WE, A_WN, FL_ATTITUDE, FL_CD_AOA, FL_GRAVITY, FL_ROTATION,
     GRAV_CONSTANT, IA, IAD, IBRK, IBX, IBY, IBZ, IVX, IVY, IVZ, IWX, IWY, IWZ, IX, IY, IZ, LF_KIND, PH_DESCENT, PH_FREE,
     PH_RAIL, PR_BRK_OVERRIDE, PR_DMACH, PR_DRE, PR_DU, PR_EL_X, PR_EL_Y, PR_EL_Z, PR_FRAME_Z, PR_H0, PR_MACH0, PR_MU, PR_OMX, PR_OMY,
     PR_OMZ, PR_R0, PR_RE0, PR_Z0, P_AREF, P_CM, P_CNA, P_CP, P_DAMP, P_IDOT, P_INERTIA, P_MASS, P_MDOT, P_THRUST,
@@ -96,7 +96,8 @@ def derivatives(p, fl, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, lift_
     elif model == ATT_THESIS:
         alpha = y[IA]
         cos_a = math.cos(alpha)
-    cd = (with_brake(drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit),
+    cd = (with_brake(drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit, alpha,
+                                fl[FL_CD_AOA]),
                      brake_t, p[PR_MACH0], p[PR_DMACH], y[IBRK], mach, p[PR_BRK_OVERRIDE])  # the air brake's
           + lift_t[cfg, 0, LF_KIND] * alpha * alpha)  # eq. 4.55 as k alpha^2
     q = 0.5 * rho * vair * vair

@@ -47,12 +47,17 @@ def atmosphere_rows(atm, h0, du, h, out):
 
 
 @njit
-def drag_table(table, mach0, dmach, re0, dre, cfg, mach, re_unit):
+def drag_table(table, mach0, dmach, re0, dre, cfg, mach, re_unit, alpha, by_alpha):
+    """CD of configuration cfg at (Mach, log10 Re per metre), or with ``by_alpha`` at (Mach, |alpha|): a table
+    against the angle of attack (flags[FL_CD_AOA]; its second axis from 0 in steps of dre radians)."""
     nm = table.shape[1]
     nr = table.shape[2]
     x = (mach - mach0) / dmach
-    lr = math.log10(re_unit) if re_unit > 1.0 else 0.0
-    y = (lr - re0) / dre
+    if by_alpha != 0:
+        y = abs(alpha) / dre
+    else:
+        lr = math.log10(re_unit) if re_unit > 1.0 else 0.0
+        y = (lr - re0) / dre
     x = min(max(x, 0.0), nm - 1.000001)
     y = min(max(y, 0.0), nr - 1.000001)
     i = int(x)

@@ -71,8 +71,9 @@ BRK_NONE, BRK_TIME, BRK_ALTITUDE, BRK_APOGEE, BRK_PYTHON = 0, 1, 2, 3, 4  # PYTH
 # the model's switches (KernelModel.flags, int64): the attitude model (ATT_*), the Earth (EARTH_*; the 3-DOF models
 # fly on the tangent plane whatever it says), gravity (GRAV_*), the Earth's rotation (0 or 1), a 6-DOF body's
 # aerodynamics (AERO_*) and whether its damping acts on the rates relative to the air (1) or to inertial space (0)
-FL_ATTITUDE, FL_EARTH, FL_GRAVITY, FL_ROTATION, FL_AERO, FL_DAMP_AIR = range(6)
-NFLAG = 6
+FL_ATTITUDE, FL_EARTH, FL_GRAVITY, FL_ROTATION, FL_AERO, FL_DAMP_AIR, FL_CD_AOA = range(7)
+NFLAG = 7
+# FL_CD_AOA = 1: the drag tables' second axis is the angle of attack (0 to PR_DRE x (nre - 1) rad), not log10 Re
 
 # phases
 PH_RAIL, PH_FREE, PH_DESCENT, PH_ALIGNED = 1, 2, 3, 5  # ALIGNED: free flight, axis on the air speed

@@ -44,7 +44,7 @@ from rocketsim_cli.flight.kernel.geodesy import gravitation, height_and_axes
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, drag_table, lift_rows, segment_rows, with_brake
 from rocketsim_cli.flight.kernel.jit import njit, njit_inline
 from rocketsim_cli.flight.kernel.layout import (
-    AERO_ROCKET, A_MU, A_P, A_RHO, A_SOUND, A_T, A_WE, A_WN, C_CD, C_CL, C_CM, C_CN, C_CY, FL_AERO, FL_DAMP_AIR,
+    AERO_ROCKET, A_MU, A_P, A_RHO, A_SOUND, A_T, A_WE, A_WN, C_CD, C_CL, C_CM, C_CN, C_CY, FL_AERO, FL_CD_AOA, FL_DAMP_AIR,
     FL_EARTH, FL_GRAVITY, IBRK as JBRK, JP, JQ, JQ0, JQ1, JQ2, JQ3, JR, JRX, JRY, JRZ, JVX, JVY, JVZ, LF_KIND, NSTATE, PH_DESCENT,
     PH_RAIL, PR_ANG0, PR_BRK_OVERRIDE, PR_A_EARTH, PR_CHORD, PR_CLP, PR_CMQ, PR_CNR, PR_DANG, PR_DMACH, PR_DRE, PR_DU, PR_E2, PR_EL_X,
     PR_EL_Y, PR_EL_Z, PR_GROUND_H, PR_H0, PR_J2, PR_MACH0, PR_MU, PR_OMEGA, PR_ORIGIN_X, PR_ORIGIN_Y, PR_ORIGIN_Z,
@@ -150,7 +150,8 @@ def body_derivatives(p, fl, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, 
             pd, qd, rd = pe, qe, re_
         ty = tz = 0.0  # the thrust across the axis (a misaligned motor)
         if fl[FL_AERO] == AERO_ROCKET:
-            cd = (with_brake(drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit),
+            cd = (with_brake(drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit,
+                                        alpha_t, fl[FL_CD_AOA]),
                              brake_t, p[PR_MACH0], p[PR_DMACH], y[JBRK], mach, p[PR_BRK_OVERRIDE])  # the air brake's
                   + lift_t[cfg, 0, LF_KIND] * alpha_t * alpha_t)  # eq. 4.55 as k alpha^2
             drag = qbar * sref * cd
