@@ -1,12 +1,10 @@
 # Imported from base-drag-hack-boattail.ork (OpenRocket) by rocketsim import, simulation 1: Simulation 2
 # Approximations (check them before trusting the results):
 #   - Sustainer: an expanding tail (0.0 -> 78.7 mm) flies as a flared boat tail: the rocket's reference area and base are its aft end's
-#   - Sustainer: free-form fins are flown as trapezoids of the same span, root and area
 #   - Sustainer: the fins reach past the tube's end and are moved up to it
 # Drag: the default build-up (`rocketsim inspect FILE --drag` shows its terms), with each part's
 # finish and each fin set's section as the design gives them.
-# The expect: block holds OpenRocket's stored results, for `rocketsim check`; each tolerance is today's
-# measured error plus 2 points (tools/tighten_openrocket_tolerances.py), so a regression shows.
+# The expect: block holds OpenRocket's stored results, for `rocketsim check`.
 name: 'Base drag hack (short-wide): Simulation 2'
 rocket:
   name: Base drag hack (short-wide)
@@ -36,10 +34,6 @@ rocket:
         cd: 0.0
     fins:
       count: 4
-      root_chord: 0.066675
-      tip_chord: 0.0366845587
-      span: 0.05476748
-      sweep_length: 0.0571940663
       thickness: 0.003048
       edges: rounded
       density: 500.0
@@ -47,6 +41,61 @@ rocket:
       roughness: 2.0e-05
       override:
         cm: 0.046307
+      outline:
+      - - 0.0
+        - 0.0
+      - - 0.0
+        - 0.003175
+      - - 0.00015875
+        - 0.005132914
+      - - 0.000635
+        - 0.006720413
+      - - 0.001428749
+        - 0.007884579
+      - - 0.0022225
+        - 0.008863537
+      - - 0.049256571
+        - 0.051814208
+      - - 0.050314903
+        - 0.052519763
+      - - 0.051681917
+        - 0.05335761
+      - - 0.052872541
+        - 0.053842679
+      - - 0.054063165
+        - 0.054239554
+      - - 0.055165595
+        - 0.05446004
+      - - 0.056135734
+        - 0.054592332
+      - - 0.057194066
+        - 0.054724623
+      - - 0.058340593
+        - 0.0547624
+      - - 0.0762
+        - 0.05476748
+      - - 0.0762
+        - 0.009525
+      - - 0.074149439
+        - 0.009525
+      - - 0.07271628
+        - 0.0094368
+      - - 0.07130517
+        - 0.009172217
+      - - 0.070026351
+        - 0.008598954
+      - - 0.068879824
+        - 0.00771701
+      - - 0.067909686
+        - 0.006438191
+      - - 0.06720413
+        - 0.004894789
+      - - 0.066851353
+        - 0.003439581
+      - - 0.066675
+        - 0.001653645
+      - - 0.066675
+        - 0.0
     launch_lugs:
     - length: 0.03175
       outer_diameter: 0.0043942

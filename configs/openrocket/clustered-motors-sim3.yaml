@@ -1,12 +1,10 @@
 # Imported from clustered-motors.ork (OpenRocket) by rocketsim import, simulation 3: Simulation 4
 # Approximations (check them before trusting the results):
 #   - Sustainer: the 4-motor cluster is flown as a core motor and 3 around it at 14.8 mm, the ring of its tubes
-#   - Sustainer: elliptical fins are flown as trapezoids of the same span and area
 #   - Sustainer: the fins reach past the tube's end and are moved up to it
 # Drag: the default build-up (`rocketsim inspect FILE --drag` shows its terms), with each part's
 # finish and each fin set's section as the design gives them.
-# The expect: block holds OpenRocket's stored results, for `rocketsim check`; each tolerance is today's
-# measured error plus 2 points (tools/tighten_openrocket_tolerances.py), so a regression shows.
+# The expect: block holds OpenRocket's stored results, for `rocketsim check`.
 name: 'Clustered motors: Simulation 4'
 rocket:
   name: Clustered motors
@@ -31,15 +29,96 @@ rocket:
       radial_distance: 0.014779
     fins:
       count: 3
-      root_chord: 0.06
-      tip_chord: 0.0342477796
-      span: 0.06
-      sweep_length: 0.0128761102
       thickness: 0.003
       edges: square
       density: 680.0
       position: 0.54
       roughness: 6.0e-05
+      override:
+        cm: 0.03
+      outline:
+      - - 0.0
+        - 0.0
+      - - 9.248e-05
+        - 0.004707546
+      - - 0.00036935
+        - 0.009386068
+      - - 0.000828902
+        - 0.014006722
+      - - 0.001468305
+        - 0.01854102
+      - - 0.002283614
+        - 0.022961006
+      - - 0.003269804
+        - 0.02723943
+      - - 0.004420795
+        - 0.031349914
+      - - 0.00572949
+        - 0.035267115
+      - - 0.007187821
+        - 0.038966883
+      - - 0.008786797
+        - 0.042426407
+      - - 0.010516559
+        - 0.045624358
+      - - 0.012366442
+        - 0.04854102
+      - - 0.014325043
+        - 0.05115841
+      - - 0.016380285
+        - 0.053460391
+      - - 0.018519497
+        - 0.055432772
+      - - 0.02072949
+        - 0.057063391
+      - - 0.022996639
+        - 0.058342195
+      - - 0.025306966
+        - 0.0592613
+      - - 0.027646227
+        - 0.05981504
+      - - 0.03
+        - 0.06
+      - - 0.032353773
+        - 0.05981504
+      - - 0.034693034
+        - 0.0592613
+      - - 0.037003361
+        - 0.058342195
+      - - 0.03927051
+        - 0.057063391
+      - - 0.041480503
+        - 0.055432772
+      - - 0.043619715
+        - 0.053460391
+      - - 0.045674957
+        - 0.05115841
+      - - 0.047633558
+        - 0.04854102
+      - - 0.049483441
+        - 0.045624358
+      - - 0.051213203
+        - 0.042426407
+      - - 0.052812179
+        - 0.038966883
+      - - 0.05427051
+        - 0.035267115
+      - - 0.055579205
+        - 0.031349914
+      - - 0.056730196
+        - 0.02723943
+      - - 0.057716386
+        - 0.022961006
+      - - 0.058531695
+        - 0.01854102
+      - - 0.059171098
+        - 0.014006722
+      - - 0.05963065
+        - 0.009386068
+      - - 0.05990752
+        - 0.004707546
+      - - 0.06
+        - 0.0
     launch_lugs:
     - length: 0.035
       outer_diameter: 0.007

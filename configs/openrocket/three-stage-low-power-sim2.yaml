@@ -1,11 +1,9 @@
 # Imported from three-stage-low-power.ork (OpenRocket) by rocketsim import, simulation 2: Simulation 3
 # Approximations (check them before trusting the results):
-#   - Booster stage: free-form fins are flown as trapezoids of the same span, root and area
 #   - Booster stage: the fins reach past the tube's end and are moved up to it
 # Drag: the default build-up (`rocketsim inspect FILE --drag` shows its terms), with each part's
 # finish and each fin set's section as the design gives them.
-# The expect: block holds OpenRocket's stored results, for `rocketsim check`; each tolerance is today's
-# measured error plus 2 points (tools/tighten_openrocket_tolerances.py), so a regression shows.
+# The expect: block holds OpenRocket's stored results, for `rocketsim check`.
 name: 'Three stage low power rocket: Simulation 3'
 rocket:
   name: Three stage low power rocket
@@ -60,10 +58,6 @@ rocket:
       roughness: 6.0e-05
     fins:
       count: 3
-      root_chord: 0.08
-      tip_chord: 0.0537571232
-      span: 0.04
-      sweep_length: 0.105009498
       thickness: 0.002
       edges: rounded
       density: 680.0
@@ -71,6 +65,15 @@ rocket:
       roughness: 6.0e-05
       override:
         cm: 0.054302
+      outline:
+      - - 0.0
+        - 0.0
+      - - 0.025
+        - 0.03
+      - - 0.105009498
+        - 0.04
+      - - 0.08
+        - 0.0
     point_masses:
     - name: Inner Tube
       mass: 0.001383243

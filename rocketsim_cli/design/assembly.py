@@ -275,15 +275,18 @@ def fin_piece(fins, body, x_body_top: float, stage: int, name: str, ref_diameter
     body radius of Barrowman's interference factor (eq. 4.49) and of the drag is the radius under the middle of
     the root chord."""
     g = fin_geometry(fins)
-    pos = fins.position if fins.position is not None else body.length - fins.root_chord
+    # an outline's own root (its trapezoid's, which keeps its area and MAC, may be longer)
+    outline = getattr(fins, "outline", None)
+    root = max(x for x, y in outline if abs(y) < 1e-12) if outline else fins.root_chord
+    pos = fins.position if fins.position is not None else body.length - root
     if pos < -1e-9:
-        raise DesignError(f"{name}: the fin root chord {fins.root_chord * 100:.1f} cm is longer than its body "
+        raise DesignError(f"{name}: the fin root chord {root * 100:.1f} cm is longer than its body "
                           f"({body.length * 100:.1f} cm): the fins would be detached")
     end = body.length + (tail.length if tail is not None else 0.0)
-    if pos + fins.root_chord > end + 1e-9:
+    if pos + root > end + 1e-9:
         on = f"its body and boat tail ({end * 100:.1f} cm)" if tail is not None else \
             f"its body ({body.length * 100:.1f} cm)"
-        raise DesignError(f"{name}: the fin root ({pos * 100:.1f} + {fins.root_chord * 100:.1f} cm) extends past "
+        raise DesignError(f"{name}: the fin root ({pos * 100:.1f} + {root * 100:.1f} cm) extends past "
                           f"the aft end of {on}")
     r_body = body.outer_diameter / 2
     mid = pos + fins.root_chord / 2

@@ -115,3 +115,4 @@ def roll_damping(g: FinGeometry, body_radius: float) -> float:
     xi by p xi / V, whose lift (2 pi per radian) opposes it; the moment is -rho V p / 2 times this (incompressible
     strip theory, OpenRocket's roll damping without its Mach factor)."""
     return g.count * 2 * math.pi * area_inertia_span(g, body_radius)
+

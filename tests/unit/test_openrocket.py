@@ -350,11 +350,10 @@ def test_free_form_fins_keep_their_outline_centroid_and_tip():
         m_sum += a * (x0 + x1 + x2) / 3
     fins = import_ork(path, 0).config["rocket"]["stages"][0]["fins"]
     assert fins["override"]["cm"] == pytest.approx(m_sum / a_sum, abs=1e-6)
-    # the tip's leading edge where the rounded outline reaches the span (5.7 cm), not the 7.62 cm of the one
-    # point exactly at it
-    span = max(y for _, y in pts)
-    assert fins["sweep_length"] == pytest.approx(min(x for x, y in pts if y >= 0.999 * span), abs=1e-9)
-    assert fins["sweep_length"] < 0.06
+    # the outline itself, from the root's leading edge (flown as its area, span, MAC and CP), no trapezoid
+    x_le = min(x for x, y in pts if abs(y) < 1e-9)
+    assert fins["outline"] == [[pytest.approx(x - x_le, abs=1e-9), pytest.approx(y, abs=1e-9)] for x, y in pts]
+    assert "root_chord" not in fins and "sweep_length" not in fins
 
 
 def test_engine_blocks_are_rings_and_rail_buttons_weigh_their_shape():

@@ -53,3 +53,43 @@ def test_sections_that_do_not_meet_are_refused(change, words):
     with pytest.raises(DesignError) as exc:
         _assembly(STAGE.replace(*change))
     assert words in str(exc.value)
+
+
+FINS = "rocket.stages[0].fins={count: 4, %s, position: 1.76927 m}"
+
+
+def test_fins_given_as_their_outline_fly_as_the_same_trapezoid():
+    trapezoid = _assembly_of(FINS % "root_chord: 0.12 m, tip_chord: 0.06 m, span: 0.11 m, sweep_length: 0.09 m")
+    outline = _assembly_of(FINS % "outline: [[0, 0], [0.12, 0], [0.15, 0.11], [0.09, 0.11]]")
+    a, b = (next(p for p in asm.configurations[0].pieces if p.name == "rocket fins") for asm in (trapezoid, outline))
+    assert b.cna_area == pytest.approx(a.cna_area, rel=1e-12)
+    assert b.cp == pytest.approx(a.cp, rel=1e-12)
+
+
+def test_an_elliptical_outline_has_its_cp_at_the_quarter_of_its_mean_chord():
+    # a semi-elliptical fin of root 12 cm and span 10 cm: area pi c s / 4, MAC 8 c / (3 pi) with its leading edge at
+    # (c / 2)(1 - 8 / (3 pi)) ... for the symmetric ellipse the MAC's leading edge is at c/2 - MAC/2
+    pts = [(0.06 - 0.06 * math.cos(th), 0.1 * math.sin(th)) for th in (math.pi * i / 400 for i in range(401))]
+    text = "outline: [" + ", ".join(f"[{x:.9f}, {y:.9f}]" for x, y in pts) + "]"
+    asm = _assembly_of(FINS % text)
+    fins = next(p for p in asm.configurations[0].pieces if p.name == "rocket fins")
+    mac = 8 * 0.12 / (3 * math.pi)
+    x_le = 0.55829 + 1.76927  # the root's leading edge from the nose tip
+    assert fins.cp == pytest.approx(x_le + (0.06 - mac / 2) + mac / 4, abs=2e-5)
+
+
+@pytest.mark.parametrize("outline, words", [
+    ("[[0, 0], [0.1, 0], [0.05, -0.1]]", "expected y >= 0"),
+    ("[[0.02, 0], [0.1, 0], [0.05, 0.1]]", "expected the root's leading edge at x = 0"),
+])
+def test_a_wrong_outline_is_one_clear_message(outline, words):
+    from rocketsim_cli.errors import ConfigError
+
+    with pytest.raises(ConfigError) as exc:
+        load_config(CALISTO, [FINS % f"outline: {outline}"])
+    assert words in str(exc.value)
+
+
+def _assembly_of(setting):
+    cfg, _ = load_config(CALISTO, [setting])
+    return build_assembly(cfg)

@@ -88,9 +88,10 @@ class FinSet(Model):
     """Trapezoidal fins (Barrowman's generalised fin, thesis Fig. 4.2/4.3)."""
 
     count: Literal[3, 4, 6] = Field(description="number of fins; Barrowman's method admits 3, 4 or 6 (thesis 4.4)")
-    root_chord: Length = Field(gt=0, description="root chord [m]")
-    tip_chord: Length = Field(ge=0, description="tip chord [m]")
-    span: Length = Field(gt=0, description="semi-span from the body surface to the tip [m]")
+    root_chord: Length | None = Field(None, gt=0, description="root chord [m] (required unless an outline)")
+    tip_chord: Length | None = Field(None, ge=0, description="tip chord [m] (required unless an outline)")
+    span: Length | None = Field(None, gt=0, description="semi-span from the body surface to the tip [m] (required "
+                                                        "unless an outline)")
     sweep_length: Length | None = Field(None, description="leading-edge sweep length s [m]")
     sweep_angle: Angle | None = Field(None, gt=-math.radians(86.0), lt=math.radians(86.0), description="leading-edge sweep angle [deg]")
     thickness: Length = Field(2e-3, gt=0, description="fin thickness [m]")
@@ -107,9 +108,36 @@ class FinSet(Model):
     override: MassOverride | None = Field(None, description="measured CM (from the root leading edge) and "
                                                             "inertia of the fin set")
     roughness: Length | None = Field(None, ge=0, le=MAX_ROUGHNESS_M, description=ROUGHNESS_DOC)
+    outline: list[tuple[float, float]] | None = Field(
+        None, min_length=3, max_length=1000,
+        description="free-form fins: the outline [[x, y], ...] in metres, x aft along the body from the root's "
+                    "leading edge, y out from the root (the root on y = 0); flown as the trapezoid with its area, "
+                    "span, mean aerodynamic chord and that chord's position (so its CNa and CP), its mass at the "
+                    "outline's centroid; instead of root_chord, tip_chord, span and sweep")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_outline(cls, data):
+        if isinstance(data, dict) and data.get("outline") is not None:
+            given = [k for k in ("root_chord", "tip_chord", "span", "sweep_length", "sweep_angle") if k in data]
+            if given:
+                raise ValueError(f"expected an outline or {', '.join(given)}, not both")
+            try:
+                pts = [(float(x), float(y)) for x, y in data["outline"]]
+            except (TypeError, ValueError):
+                raise ValueError("expected outline as [[x, y], ...] numbers in metres") from None
+            from rocketsim_cli.design.fin_outline import equivalent_trapezoid
+
+            eq = equivalent_trapezoid(pts)  # ValueError with what is wrong
+            data = {**data, "root_chord": eq["root_chord"], "tip_chord": eq["tip_chord"], "span": eq["span"],
+                    "sweep_length": eq["sweep_length"]}
+        return data
 
     @model_validator(mode="after")
     def _one_sweep(self):
+        missing = [k for k in ("root_chord", "tip_chord", "span") if getattr(self, k) is None]
+        if missing:
+            raise ValueError(f"expected {', '.join(missing)} (or the fins' outline)")
         if self.sweep_length is not None and self.sweep_angle is not None:
             raise ValueError("expected sweep_length or sweep_angle, not both")
         return self

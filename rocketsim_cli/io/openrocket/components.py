@@ -6,12 +6,16 @@ from __future__ import annotations
 
 import math
 
+from rocketsim_cli.design.fin_outline import equivalent_trapezoid
 from rocketsim_cli.errors import ConfigError, ConfigIssue
 from rocketsim_cli.io.openrocket.motors import _motor, _pod_motors, _second_mount
 from rocketsim_cli.io.openrocket.reader import (
     EDGES, EXTERNAL, FINISH, INTERNAL_MASS, SHAPES, _Quiet, _bare, _cluster_count, _density, _ext_length, _f,
     _own_length, _place, _radius_of,
 )
+
+
+ELLIPSE_POINTS = 40  # an elliptical fin's outline: the half ellipse in 40 chords
 
 
 def _stage(st, k, n, configid, w, recovery, upper_diameter):
@@ -179,9 +183,11 @@ def _stage(st, k, n, configid, w, recovery, upper_diameter):
             motor = _motor(c, mm, configid, x0 - body_top, length, w, out, stage_name)
     fin_sets = _merged_fin_sets(fin_sets, w, stage_name)
     for fins in fin_sets:
-        if fins["position"] + fins["root_chord"] > body_len:
-            fins["position"] = max(body_len - fins["root_chord"], 0.0)
+        root = fins.get("_root", fins["root_chord"])  # an outline's real root, not its trapezoid's
+        if fins["position"] + root > body_len:
+            fins["position"] = max(body_len - root, 0.0)
             w.warn(f"{stage_name}: the fins reach past the tube's end and are moved up to it")
+    fin_sets = [_outlined(f) for f in fin_sets]
     if fin_sets:
         out["fins"] = fin_sets[0] if len(fin_sets) == 1 else fin_sets
     if lugs:
@@ -336,9 +342,12 @@ def _fins(s, rel, w, stage_name):
                                _f(s, "sweeplength", 0.0))
     elif s.tag == "ellipticalfinset":
         cr, span = _f(s, "rootchord", 0.05), _f(s, "height", 0.03)
-        ct = (math.pi / 2 - 1) * cr  # same area and span: (cr + ct)/2 b = pi/4 cr b
-        sweep = (cr - ct) / 2
-        w.warn(f"{stage_name}: elliptical fins are flown as trapezoids of the same span and area")
+        # the half ellipse over the root as an outline (rocketsim flies an outline's area, MAC and CP)
+        outline = [(round(cr / 2 - cr / 2 * math.cos(th), 9), round(span * math.sin(th), 9))
+                   for th in (math.pi * i / ELLIPSE_POINTS for i in range(ELLIPSE_POINTS + 1))]
+        eq = equivalent_trapezoid(outline)
+        cr, ct, span, sweep = eq["root_chord"], eq["tip_chord"], eq["span"], eq["sweep_length"]
+        free_cm = _f(s, "rootchord", 0.05) / 2  # the half ellipse's centroid, from the root's leading edge
     else:
         pts = [(float(p.get("x")), float(p.get("y"))) for p in s.iter("point")]
         xs, ys = [p[0] for p in pts], [p[1] for p in pts]
@@ -346,9 +355,10 @@ def _fins(s, rel, w, stage_name):
         cr = max(x for x, y in pts if abs(y) < 1e-9) - min(x for x, y in pts if abs(y) < 1e-9)
         area = abs(sum(x1 * y2 - x2 * y1 for (x1, y1), (x2, y2) in zip(pts, pts[1:] + pts[:1]))) / 2
         ct = max(2 * area / span - cr, 0.0) if span > 0 else 0.0
-        top = [x for x, y in pts if y >= span * (1 - 1e-3)]  # the tip, to a tenth of a per cent of the span
-        sweep = (min(top) if top else 0.0) - min(xs)
-        w.warn(f"{stage_name}: free-form fins are flown as trapezoids of the same span, root and area")
+        x0 = min(x for x, y in pts if abs(y) < 1e-9)
+        outline = [(round(x - x0, 9), round(y, 9)) for x, y in pts]  # from the root's leading edge
+        eq = equivalent_trapezoid(outline)
+        cr, ct, span, sweep = eq["root_chord"], eq["tip_chord"], eq["span"], eq["sweep_length"]
         # their mass stays where the real outline puts it: the polygon's centroid, from the root's leading edge
         cross = [x1 * y2 - x2 * y1 for (x1, y1), (x2, y2) in zip(pts, pts[1:] + pts[:1])]
         signed = sum(cross) / 2
@@ -362,6 +372,8 @@ def _fins(s, rel, w, stage_name):
             "thickness": thickness, "edges": EDGES.get((s.findtext("crosssection") or "square").strip(), "square"),
             "density": density, "position": max(rel, 0.0) if own else rel,
             "roughness": FINISH.get(s.findtext("finish") or "normal", 60e-6), "_tab": tab,
+            **({"_outline": outline, "_root": max(x for x, y in outline if abs(y) < 1e-9)}
+               if s.tag != "trapezoidfinset" else {}),
             **({"cant": f"{_f(s, 'cant', 0.0):g} deg"} if _f(s, "cant", 0.0) else {}),  # .ork: degrees
             **({"override": {"cm": round(free_cm, 6)}} if free_cm is not None else {})}
 
@@ -480,6 +492,17 @@ def _merged_fin_sets(sets, w, stage_name):
             planform = 0.5 * (f["root_chord"] + f["tip_chord"]) * f["span"]
             f["mass"] = round(f["count"] * (f["density"] * f["thickness"] * planform + tab), 9)
     return merged
+
+
+def _outlined(f: dict) -> dict:
+    """Free-form and elliptical fins written as their outline, not as the trapezoid the importer measured them by."""
+    outline = f.pop("_outline", None)
+    f.pop("_root", None)
+    if outline is not None:
+        for k in ("root_chord", "tip_chord", "span", "sweep_length"):
+            f.pop(k)
+        f["outline"] = [list(p) for p in outline]
+    return f
 
 
 def _lug(s, rel, body_radius):

@@ -3,10 +3,10 @@
 OpenRocket .ork (zip, gzip or plain XML; formats 1.4-1.11) -> a rocketsim config dict, with warnings.
 
 What maps directly: nose cones, body tubes, transitions at stage joints or the tail, trapezoidal fin sets,
+elliptical and free-form fin sets (as their outline),
 launch lugs and rail buttons, motor mounts (with clusters) and their motors, parachutes and streamers, and
 each stored simulation's launch conditions and results. What is approximated, always with a warning:
-several body tubes of one stage become one tube; elliptical and free-form fins become trapezoids of the same
-span and area; internal parts (inner tubes, rings, bulkheads, couplers, blocks, shock cords, mass components)
+several body tubes of one stage become one tube; internal parts (inner tubes, rings, bulkheads, couplers, blocks, shock cords, mass components)
 become point masses of their computed mass at their centre; tube fins lift as flat fins of their extent;
 a second motor mount flies as an air-started cluster and motors in pods as the stage's cluster; fin sets of
 one planform at one station are merged; pods' structure and parallel boosters are not represented. Positions follow OpenRocket's axial methods (after, top, middle, bottom, absolute).
