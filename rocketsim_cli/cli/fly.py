@@ -46,6 +46,8 @@ def print_summary(s: dict, events) -> None:
     ]
     if s.get("air_brake_max_deployment") is not None:
         rows.insert(2, ("air brake, largest deployment", _fmt(100 * s["air_brake_max_deployment"], "%", digits=0)))
+        if s.get("air_brake_target_apogee_m") is not None:
+            rows.insert(2, ("air brake's target apogee", _fmt(s["air_brake_target_apogee_m"], "m", digits=1)))
     for r in rows:
         t.add_row(*r)
     console().print(t)
@@ -58,14 +60,16 @@ def print_summary(s: dict, events) -> None:
     console().print(e)
     if s.get("bodies"):
         b = Table(header_style="bold", title="dropped parts, flown on to the ground")
-        for col in ("part", "separated s", "mass kg", "CdA m^2", "landing east / north m", "distance m",
-                    "landing speed m/s"):
+        for col in ("part", "separated s", "mass kg", "CdA falling m^2", "recovery", "landing east / north m",
+                    "distance m", "landing speed m/s"):
             b.add_column(col, justify="left" if col == "part" else "right")
         for body in s["bodies"]:
             where = (f"{_fmt(body['landing_east_m'], '', digits=1)} / {_fmt(body['landing_north_m'], '', digits=1)}"
                      if body["complete"] else f"not landed ({body['reason']})")
+            opened = [e["name"].removesuffix(" deployed") for e in body["events"] if e["name"].endswith(" deployed")]
             b.add_row(body["name"], f"{body['separation_time_s']:.2f}", f"{body['mass_kg']:.3g}",
-                      f"{body['drag_area_m2']:.3g}" + (" (tumbling)" if body["tumbling"] else ""), where,
+                      f"{body['drag_area_m2']:.3g}" + (" (tumbling)" if body["tumbling"] else ""),
+                      ", ".join(opened) or "none", where,
                       _fmt(body["landing_distance_m"], "", digits=1), _fmt(body["descent_speed_mps"], "", digits=1))
         console().print(b)
 

@@ -8,10 +8,24 @@ from pathlib import Path
 import typer
 
 
+BOUNDS = {"gt": "exclusiveMinimum", "ge": "minimum", "lt": "exclusiveMaximum", "le": "maximum"}
+
+
+def _json_bounds(node):
+    """pydantic writes a quantity's bounds (a number or a string with units) under its own names; JSON Schema's
+    keywords, which apply to the number and leave a string to the program, are these."""
+    if isinstance(node, dict):
+        return {BOUNDS.get(k, k) if k in BOUNDS and isinstance(v, (int, float)) else k: _json_bounds(v)
+                for k, v in node.items()}
+    if isinstance(node, list):
+        return [_json_bounds(v) for v in node]
+    return node
+
+
 def schema_json() -> str:
     from rocketsim_cli.config.models import Config
 
-    schema = Config.model_json_schema()
+    schema = _json_bounds(Config.model_json_schema())
     schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
     schema["title"] = "rocketsim configuration"
     return json.dumps(schema, indent=2, sort_keys=True) + "\n"

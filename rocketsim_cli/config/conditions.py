@@ -35,7 +35,16 @@ _NUMBER = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
 
 
 def quantity_names() -> str:
-    return ", ".join(QUANTITIES)
+    return ", ".join(QUANTITIES) + " (or " + ", ".join(f"{a} for {q}" for a, q in ALIASES.items()) + ")"
+
+
+def _did_you_mean(word: str) -> str:
+    import difflib
+
+    w = word.strip().lower()
+    close = [q for q in QUANTITIES if len(w) >= 2 and q.startswith(w)] or \
+        difflib.get_close_matches(w, list(QUANTITIES) + list(ALIASES), n=1, cutoff=0.6)
+    return f" (did you mean {ALIASES.get(close[0], close[0])!r}?)" if close else ""
 
 
 def _tokens(text: str) -> list[str]:
@@ -70,7 +79,7 @@ def _value(text: str, quantity: str) -> float:
     try:
         return to_si(text, dim)
     except UnitError as exc:
-        raise ValueError(f"{quantity}: expected {exc}, found {text!r}") from None
+        raise ValueError(f"expected {exc} for {quantity}, found {text!r}") from None
 
 
 class _Parser:
@@ -130,13 +139,17 @@ class _Parser:
         q = _name(right)
         if q is not None:  # "1000 m < altitude": the quantity above the value
             return ("cmp", q, ">" if op == "<" else "<", _value(left, q))
-        raise ValueError(f"expected a flight quantity ({quantity_names()}) in {left!r} {op} {right!r}")
+        raise ValueError(f"expected a flight quantity ({quantity_names()}) in {left!r} {op} {right!r}"
+                         + _did_you_mean(left))
 
 
 def parse_condition(text: str):
     """The condition's tree; ValueError with what was expected and found."""
     if not isinstance(text, str) or not text.strip():
         raise ValueError("expected a condition such as 'vertical_speed < 5 m/s and altitude > 1000 m'")
+    if "==" in text or "!=" in text or re.search(r"(?<![<>!=])=(?!=)", text):
+        raise ValueError(f"expected <, <=, > or >= (no equality: a flight state is never exactly equal to a value), "
+                         f"found {text!r}")
     if len(text) > MAX_TEXT:
         raise ValueError(f"expected a condition of at most {MAX_TEXT} characters, found {len(text)}")
     p = _Parser(_tokens(text))

@@ -13,7 +13,9 @@ from rocketsim_cli.design.recovery import parachute_cd, streamer_cd
 from rocketsim_cli.environment.earth import geocentric_radius, rotation_vector_enu
 from rocketsim_cli.errors import DesignError
 from rocketsim_cli.flight.build_environment import EnvironmentTables, build_environment
-from rocketsim_cli.flight.build_air_brake import air_brake_arrays, air_brake_controller, initial_deployment
+from rocketsim_cli.flight.build_air_brake import (
+    air_brake_arrays, air_brake_controller, air_brake_warnings, initial_deployment,
+)
 from rocketsim_cli.flight.build_conditions import condition_program, conditions_at_liftoff
 from rocketsim_cli.flight.build_rocket import build_assembly
 from rocketsim_cli.flight.dropped import dropped_parts
@@ -326,5 +328,6 @@ def flight_model_of(cfg, asm, env) -> FlightModel:
                        site={"latitude_deg": site.latitude, "longitude_deg": site.longitude,
                              "altitude_m": site.altitude, "earth": sim.earth},
                        output_rate_hz=sim.output_rate, max_time_s=sim.max_time,
-                       warnings=environment_warnings(cfg) + attitude_warnings(cfg), controller=air_brake_controller(cfg),
+                       warnings=environment_warnings(cfg) + attitude_warnings(cfg) + air_brake_warnings(cfg, brake),
+                       controller=air_brake_controller(cfg),
                        drops=dropped_parts(cfg, asm))

@@ -24,6 +24,9 @@ def _points(brakes) -> np.ndarray:
     if len(rows) != len(data) or len(rows) == 0:
         raise DesignError(f"{brakes.file}: expected three numeric columns deployment, mach, cd on every row"
                           ).at(f"{WHERE}.file")
+    if not np.any(rows[:, 0] == 0.0):
+        raise DesignError(f"{brakes.file}: expected rows at deployment 0 (the closed brake's CD: 0 for a brake that "
+                          f"adds none), found deployments from {rows[:, 0].min():g}").at(f"{WHERE}.file")
     bad = (rows[:, 0] < 0) | (rows[:, 1] < 0) | (rows[:, 2] < 0)
     if bad.any():
         r = rows[int(np.flatnonzero(bad)[0])]
@@ -100,3 +103,16 @@ def air_brake_controller(cfg):
     from rocketsim_cli.flight.controller import load_controller
 
     return load_controller(brakes.controller)
+
+
+def air_brake_warnings(cfg, model_brake_table: np.ndarray) -> list[str]:
+    """An override table whose CD with the brake closed is nearly 0: the rocket would fly without drag."""
+    brakes = cfg.rocket.air_brakes if cfg.rocket is not None else None
+    if brakes is None or not brakes.override_rocket_drag:
+        return []
+    closed = float(np.max(model_brake_table[0]))
+    if closed < 0.05:
+        return [f"rocket.air_brakes: with override_rocket_drag the table is the rocket's whole CD, and closed it is "
+                f"{closed:.3g} or less: the rocket flies nearly without drag until the brake opens (a table of the "
+                "brake's own CD, 0 when closed, wants override_rocket_drag: false)"]
+    return []

@@ -14,13 +14,14 @@ from __future__ import annotations
 import importlib
 import importlib.util
 import math
+import os
 import sys
 from pathlib import Path
 
 import numpy as np
 
 from rocketsim_cli.config.conditions import QUANTITIES
-from rocketsim_cli.errors import ControllerError
+from rocketsim_cli.errors import ControllerError, IntegrationError
 from rocketsim_cli.flight.kernel import layout as L
 from rocketsim_cli.flight.kernel import pause
 
@@ -83,19 +84,21 @@ def fly_with_controller(integrate, model, buffers: tuple, km=None):
         y = rs[pause.RS_Y:pause.RS_Y + L.NSTATE]
         state = _state(km, t, y, atm)
         state["apogee_reached"] = bool(rs[pause.RS_APOGEE] > 0.5)
+        name = getattr(fn, "__name__", fn)
         try:
-            command = fn(t, state)
+            answer = fn(t, state)
         except Exception as exc:
-            raise ControllerError(f"the air brake's controller {getattr(fn, '__name__', fn)} failed at t = "
-                                  f"{t:.3f} s: {type(exc).__name__}: {exc} (ROCKETSIM_TRACEBACK=1 shows where)"
-                                  ).at(WHERE) from exc
+            hint = "" if os.environ.get("ROCKETSIM_TRACEBACK") else " (ROCKETSIM_TRACEBACK=1 shows where)"
+            raise IntegrationError("controller_failed", f"the air brake's controller {name} failed at t = {t:.3f} s: "
+                                   f"{type(exc).__name__}: {exc}{hint}", t) from exc
         try:
-            command = float(command)
+            command = float(answer) if not isinstance(answer, (str, bytes)) else math.nan
         except (TypeError, ValueError):
             command = math.nan
         if not math.isfinite(command):
-            raise ControllerError(f"the air brake's controller {getattr(fn, '__name__', fn)} returned "
-                                  f"{command!r} at t = {t:.3f} s: expected a deployment from 0 to 1").at(WHERE)
+            raise IntegrationError("controller_failed", f"the air brake's controller {name} returned {answer!r} "
+                                   f"({type(answer).__name__}) at t = {t:.3f} s: expected a deployment from 0 to 1",
+                                   t)
         move_brake(km.params, y, command)  # y is a view into rs: the kernel resumes with it
         status, n, ne = integrate(km, model.y0, *buffers, rs)
     return status, n, ne

@@ -93,7 +93,7 @@ def dropped_parts(cfg, asm) -> list[DroppedPart]:
                 if fins is not None else 0.0
             one = b.dropped_drag_area if b.dropped_drag_area is not None else tumbling_area(b.length * b.diameter,
                                                                                             fin)
-            out.append(DroppedPart(f"boosters (x{b.count})", e.kind, e.time_s, mass, b.count * one,
+            out.append(DroppedPart(f"boosters ({b.count} together)", e.kind, e.time_s, mass, b.count * one,
                                    b.count * math.pi * b.diameter ** 2 / 4, b.dropped_drag_area is None,
                                    list(b.recovery), float(b.count), "rocket.boosters.recovery"))
     return out
@@ -142,7 +142,7 @@ def part_summary(part: DroppedPart, result) -> dict:
     s = result.summary
     return {"name": part.name, "separation_time_s": part.time_s, "mass_kg": part.mass_kg,
             "drag_area_m2": part.drag_area_m2, "tumbling": part.tumbling, "complete": result.complete,
-            "reason": result.reason,
+            "reason": result.reason, "not_deployed": s.get("not_deployed", []),
             **{k: s.get(k) for k in ("apogee_m", "landing_time_s", "landing_east_m", "landing_north_m",
                                      "landing_distance_m", "landing_latitude_deg", "landing_longitude_deg",
                                      "descent_speed_mps", "ground_hit_speed_mps")},

@@ -158,9 +158,29 @@ def solve(model, config_text: str = "") -> FlightResult:
                 "apogee, a time after landing?)" for d in summary["not_deployed"]]
     bodies = _fly_dropped(model, ev_t, ev_kind, ev_y)
     summary["bodies"] = [part_summary(part, r) for part, r in bodies]
+    dropped = [f"{r.name}: the {d} never deployed (its trigger was not reached on its own flight)"
+               for _, r in bodies for d in r.summary["not_deployed"]]
     return FlightResult(model.name, s, events, summary, status == L.ST_LANDED, STATUS_WORDS[status], reason,
                         config_text, list(model.warnings) + list(asm.warnings) + summary["table_range"] + unopened
-                        + _idle_gusts(model, s, ev_t, ev_kind, ev_info), bodies=[r for _, r in bodies])
+                        + _idle_gusts(model, s, ev_t, ev_kind, ev_info) + _brake_target(summary, s) + dropped,
+                        bodies=[r for _, r in bodies])
+
+
+def _brake_target(summary: dict, s: dict) -> list[str]:
+    """The controller's target out of reach: the apogee more than 1 % off it, with the brake open or closed."""
+    target, apogee = summary.get("air_brake_target_apogee_m"), summary.get("apogee_m")
+    if target is None or apogee is None or abs(apogee / target - 1) <= 0.01:
+        return []
+    if apogee > target:
+        t_open = float(np.sum(np.diff(s["time"])[s["air_brake_deployment"][:-1] >= 0.999])) if len(s["time"]) > 1 \
+            else 0.0
+        return [f"rocket.air_brakes: the apogee {apogee:.1f} m is {apogee - target:.1f} m above the target {target:.1f} "
+                f"m: the brake cannot take that much off (fully open for {t_open:.1f} s)"]
+    return [f"rocket.air_brakes: the apogee {apogee:.1f} m is {target - apogee:.1f} m below the target {target:.1f} m "
+            "even with the brake closed"]
+
+
+POINT_MASS_VOID = ("cm", "cp", "static_margin", "inertia", "angle_of_attack", "thrust", "longitudinal_acceleration")
 
 
 def _fly_dropped(model, ev_t, ev_kind, ev_y) -> list:
@@ -174,6 +194,8 @@ def _fly_dropped(model, ev_t, ev_kind, ev_y) -> list:
             r = solve(part_model(model, part, ev_y[at[0]]))
             if r.events and r.events[0].kind == "liftoff":  # its flight starts where it leaves the rocket
                 r.events[0].name, r.events[0].kind = "separation", "separation"
+            for name in POINT_MASS_VOID:  # a point mass has no CM, CP, attitude or thrust of its own
+                r.series.pop(name, None)
             out.append((part, r))
     return out
 

@@ -289,11 +289,15 @@ def figure_properties(result):
     return fig
 
 
-def _broken_at_wraps(deg):
-    """An angle in degrees with a gap where it wraps from +180 to -180 (no vertical line across the panel)."""
-    out = np.asarray(deg, float).copy()
+def _broken_at_wraps(t, deg):
+    """(time, angle in degrees) with a gap where the angle wraps from +180 to -180 (no vertical line across the
+    panel): a NaN inserted in both, so that they stay the same length."""
+    t = np.asarray(t, float)
+    out = np.asarray(deg, float)
     jumps = np.flatnonzero(np.abs(np.diff(out)) > 180.0)
-    return np.insert(out, jumps + 1, np.nan) if len(jumps) else out
+    if not len(jumps):
+        return t, out
+    return np.insert(t, jumps + 1, np.nan), np.insert(out, jumps + 1, np.nan)
 
 
 def figure_attitude(result):
@@ -312,7 +316,7 @@ def figure_attitude(result):
         if key == "roll" and wraps > 4:  # a spinning rocket: its roll is a saw that hides the other two
             ax.plot([], [], " ", label=f"roll: {wraps} turns, see its rate in (b)")
             continue
-        ax.plot(t[flown], _broken_at_wraps(s[key][flown]), lw=1.1, label=label)
+        ax.plot(*_broken_at_wraps(t[flown], s[key][flown]), lw=1.1, label=label)
     if np.nanmax(np.abs(s["pitch"][flown]), initial=0.0) > 88.0:
         ax.text(0.01, 0.01, "near vertical, yaw and roll turn into each other (their sum is what is defined)",
                 transform=ax.transAxes, fontsize=7, color="0.35")
@@ -431,12 +435,12 @@ def figure_air_brake(result):
     ax_d.set_ylim(-3, 103)
     cd_ax = ax_d.twinx()
     cd_ax.plot(t[w], s["cd"][w], lw=1.0, color="C1", label="rocket CD (right axis)")
-    q = s["dynamic_pressure"]
-    strong = w & (q >= CD_Q_SHARE * np.max(q[w], initial=0.0))  # near apogee the CD of a slow rocket means little
-    fit(cd_ax, None, s["cd"][strong if strong.any() else w])
+    climbing = w & (t <= t_apo)  # the whole CD the brake makes, to apogee (after it the canopies' and the fall's)
+    fit(cd_ax, None, s["cd"][climbing if climbing.any() else w])
     cd_ax.set_ylabel("drag coefficient")
     lines = ax_d.get_lines() + cd_ax.get_lines()
-    ax_d.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="upper left")
+    # on the twin axes (drawn last), so that no line crosses it
+    cd_ax.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="upper left", framealpha=0.95)
     unit, k = pick_unit(s["altitude"][w], "length")
     ax_z.plot(t[w], s["altitude"][w] / k, lw=1.4, label="altitude")
     target = summ.get("air_brake_target_apogee_m")

@@ -80,8 +80,8 @@ def test_an_altitude_schedule_opens_above_its_altitude():
     (["rocket.air_brakes={cd: [[0, 0, 0.5]]}"], "expected one of schedule, target_apogee or controller"),
     (["rocket.air_brakes={target_apogee: 3 km}"], "expected cd or file"),
     (["rocket.air_brakes={cd: [[-0.5, 0, 0.5]], target_apogee: 3 km}"], "a deployment, a Mach number and a CD >= 0"),
-    (["rocket.air_brakes={cd: [[1, 0, 0.5]], schedule: [[5, 1.5]]}"], "deployment in [0, 1]"),
-    (["rocket.air_brakes={cd: [[1, 0, 0.5]], schedule: [[5, 1], [4, 0]]}"], "increasing times"),
+    (["rocket.air_brakes={cd: [[0, 0, 0], [1, 0, 0.5]], schedule: [[5, 1.5]]}"], "deployment in [0, 1]"),
+    (["rocket.air_brakes={cd: [[0, 0, 0], [1, 0, 0.5]], schedule: [[5, 1], [4, 0]]}"], "increasing times"),
 ])
 def test_a_wrong_air_brake_is_one_clear_message(sets, words):
     with pytest.raises(ConfigError) as exc:
@@ -174,14 +174,14 @@ def test_a_python_controller_flies_as_the_same_schedule(tmp_path):
 
 @pytest.mark.parametrize("name, words", [
     ("broken", "failed at t = 3.900 s: KeyError"),
-    ("not_a_number", "returned nan at t = 3.900 s: expected a deployment"),
+    ("not_a_number", "returned 'half' (str) at t = 3.900 s: expected a deployment"),
     ("missing", "has no function 'missing'"),
 ])
 def test_a_failing_controller_is_named_with_the_time(tmp_path, name, words):
-    from rocketsim_cli.errors import ControllerError
+    from rocketsim_cli.errors import ControllerError, IntegrationError
 
     path = _controller_file(tmp_path)
-    with pytest.raises(ControllerError) as exc:
+    with pytest.raises(ControllerError if name == "missing" else IntegrationError) as exc:
         _fly("simulation.attitude=pitch", f"rocket.air_brakes={{cd: {BRAKE_CD}, controller: '{path}:{name}'}}")
     assert words in str(exc.value)
 
@@ -197,3 +197,19 @@ def test_a_dispersion_flies_a_python_controller(tmp_path):
     r = run_dispersion(doc, cfg, executor="serial")
     assert not r.failures
     assert np.all(r.column("apogee_m") < 3000)  # braked from 6 s on (3290 m without)
+
+
+def test_a_table_without_a_closed_row_is_refused_and_an_empty_override_warned(tmp_path):
+    with pytest.raises(ConfigError) as exc:
+        load_config(CALISTO, ["rocket.air_brakes={cd: [[0.5, 0, 0.3]], target_apogee: 3 km}"])
+    assert "expected rows at deployment 0" in str(exc.value)
+    r = _fly("simulation.attitude=pitch", f"rocket.air_brakes={{cd: {BRAKE_CD}, override_rocket_drag: true, "
+                                          "target_apogee: 3 km}")
+    assert any("flies nearly without drag" in w for w in r.warnings)
+
+
+def test_a_target_out_of_reach_is_warned():
+    r = _fly("simulation.attitude=pitch", f"rocket.air_brakes={{cd: {BRAKE_CD}, reference_area: 0.001 m^2, "
+                                          "target_apogee: 2500 m}")
+    assert r.summary["apogee_m"] > 2600
+    assert any("above the target 2500.0 m: the brake cannot take that much off" in w for w in r.warnings)

@@ -125,3 +125,28 @@ def test_a_dispersion_gives_each_dropped_part_its_ellipse_and_the_samples_their_
     write_dispersion_csv(r, tmp_path / "d.csv")
     header = (tmp_path / "d.csv").read_text().splitlines()[0]
     assert "nike_body.landing_east_m [m]" in header and "nike_connector.landing_north_m [m]" in header
+
+
+def test_a_dropped_parts_condition_that_holds_at_separation_opens_there():
+    # the Nike body separates at 4.65 s: "time > 2 s" already holds, so its chute opens at separation
+    _, _, r = _flight("rocket.stages[0].recovery=[{name: bc, cds: 20 m^2, deploy: {when: 'time > 2 s'}}]")
+    events = {e["name"]: e["time_s"] for e in r.summary["bodies"][0]["events"]}
+    assert events["bc deployed"] == pytest.approx(4.65, abs=1e-9)
+
+
+def test_a_dropped_parts_device_that_never_opens_is_warned():
+    _, _, r = _flight("rocket.stages[0].recovery=[{name: bc, cds: 20 m^2, deploy: {at: altitude, value: 5000 m}}]")
+    assert r.summary["bodies"][0]["not_deployed"] == ["bc"]
+    assert any("Nike body: the bc never deployed" in w for w in r.warnings)
+
+
+@pytest.mark.parametrize("sets", [
+    ["rocket.stages[1].recovery=[{name: x, cds: 1 m^2}]"],
+    ["rocket.stages[0].separates=false", "rocket.stages[0].dropped_drag_area=1 m^2"],
+])
+def test_devices_on_a_stage_that_never_separates_are_refused(sets):
+    from rocketsim_cli.errors import ConfigError
+
+    with pytest.raises(ConfigError) as exc:
+        load_config(NIKE_ORION, sets)
+    assert "expected only on a stage that separates" in str(exc.value)

@@ -775,3 +775,20 @@ def test_drag_figure_stacks_the_terms_under_the_total_in_each_panel():
         assert lo == 0.0 and total.max() <= hi < 1.2 * total.max()
         top = max(float(np.max(p.get_paths()[0].vertices[:, 1])) for p in layers)
         assert top == pytest.approx(total.max(), rel=1e-6)  # the stack reaches the total
+
+
+def test_the_attitude_figure_of_a_flight_heading_south_draws_its_wrapping_yaw():
+    # a yaw through +-180 deg: the gap inserted at the wrap must keep time and angle the same length
+    from rocketsim_cli.config.issues import load_config
+    from rocketsim_cli.flight.build import build_flight_model
+    from rocketsim_cli.flight.solve import solve
+    from rocketsim_cli.plots.flight import figure_attitude
+
+    cfg, _ = load_config(CONFIGS / "examples" / "calisto.yaml", ["site.rail.azimuth=180 deg"])
+    r = solve(build_flight_model(cfg))
+    yaw = r.series["yaw"]
+    assert np.any(np.abs(np.diff(yaw)) > 180.0)
+    fig = figure_attitude(r)
+    line = fig.axes[0].get_lines()[0]
+    assert len(line.get_xdata()) == len(line.get_ydata())
+    assert np.isnan(line.get_ydata()).sum() >= 1  # the gap at the wrap

@@ -633,7 +633,7 @@ class AirBrakes(Model):
                                                                 "the rocket's reference area")
     schedule: list[tuple[float, float]] | None = Field(
         None, min_length=1, max_length=MAX_TABLE_POINTS,
-        description="[[time after lift-off s or altitude above ground m, deployment], ...], linear between rows and "
+        description="[[time since ignition s or altitude above ground m, deployment], ...], linear between rows and "
                     "held beyond them (`by` says which)")
     by: Literal["time", "altitude"] = Field("time", description="what the schedule's first column is")
     target_apogee: Length | None = Field(None, gt=0, description="instead of a schedule: the apogee above the ground "
@@ -654,9 +654,12 @@ class AirBrakes(Model):
     @model_validator(mode="after")
     def _inputs(self):
         if (self.cd is None) == (self.file is None):
-            raise ValueError("expected cd or file for the air brake's CD (one of them)")
-        if sum(x is not None for x in (self.schedule, self.target_apogee, self.controller)) != 1:
-            raise ValueError("expected one of schedule, target_apogee or controller for the air brake")
+            raise ValueError("expected cd or file for the air brake's CD (one of them), found "
+                             + ("both" if self.cd is not None else "neither"))
+        drives = [k for k in ("schedule", "target_apogee", "controller") if getattr(self, k) is not None]
+        if len(drives) != 1:
+            raise ValueError("expected one of schedule, target_apogee or controller for the air brake, found "
+                             + (" and ".join(drives) if drives else "none"))
         if self.controller is not None:
             module, _, name = self.controller.rpartition(":")
             if not module or not name.isidentifier():
@@ -664,13 +667,16 @@ class AirBrakes(Model):
                                  f"{self.controller!r}")
         for i, (d, m, c) in enumerate(self.cd or []):
             if d < 0 or m < 0 or c < 0:
-                raise ValueError(f"cd[{i}]: expected a deployment, a Mach number and a CD >= 0, "
+                raise ValueError(f"expected a deployment, a Mach number and a CD >= 0 in cd[{i}], "
                                  f"found [{d:g}, {m:g}, {c:g}]")
+        if self.cd is not None and not any(d == 0.0 for d, _, _ in self.cd):
+            raise ValueError("expected rows at deployment 0 in cd (the closed brake's CD: 0 for a brake that adds "
+                             f"none), found deployments {sorted({d for d, _, _ in self.cd})}")
         for i, (x, d) in enumerate(self.schedule or []):
             if not (0.0 <= d <= 1.0):
-                raise ValueError(f"schedule[{i}]: expected a deployment in [0, 1], found {d:g}")
+                raise ValueError(f"expected a deployment in [0, 1] in schedule[{i}], found {d:g}")
             if i and x <= self.schedule[i - 1][0]:
-                raise ValueError(f"schedule[{i}]: expected increasing {self.by}s, found {x:g} after "
+                raise ValueError(f"expected increasing {self.by}s in schedule[{i}], found {x:g} after "
                                  f"{self.schedule[i - 1][0]:g}")
         return self
 
@@ -740,6 +746,17 @@ class Rocket(Model):
                 raise ValueError(f"expected no connector on the last stage (stages[{i}])")
             if i > 0 and st.cluster is not None:
                 raise ValueError("expected a cluster only on the first stage (thesis 2.4)")
+            kept = i == last or not st.separates
+            for field in ("recovery", "dropped_drag_area"):
+                if kept and getattr(st, field):
+                    why = "the last stage carries the rocket's own devices" if i == last else \
+                        "it does not separate (separates: false)"
+                    raise ValueError(f"stages[{i}].{field}: expected only on a stage that separates; {why}: "
+                                     "give the rocket's devices in rocket.recovery")
+        b = self.boosters
+        if b is not None and (b.recovery or b.dropped_drag_area) and (not b.separates or b.motor is None):
+            raise ValueError("boosters.recovery: expected only with boosters that separate (a motor and separates: "
+                             "true)")
         names = [d.name for d in self.recovery]
         for i, d in enumerate(self.recovery):
             r = d.replaces

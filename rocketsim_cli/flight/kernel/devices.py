@@ -29,6 +29,17 @@ def initial_armed(dev_trigger):
 
 
 @njit
+def at_start(dev_trigger, dev_delay, t, g, nse_fixed, dev_sched, dev_armed):
+    """A condition that holds where the flight starts (its event function at or below 0 already) fires there,
+    after its lag (strictly: "vz < 0" does not hold at rest): a dropped part's device on "time > 2 s" separated at 4.6 s. The rocket's own are refused on
+    the pad before the flight (flight/build_conditions.conditions_at_liftoff)."""
+    for d in range(dev_trigger.shape[0]):
+        if dev_trigger[d] == TR_CONDITION and dev_armed[d] and g[nse_fixed + d] < 0.0:  # holds strictly
+            dev_armed[d] = False
+            dev_sched[d] = t + dev_delay[d]
+
+
+@njit
 def at_apogee(dev_trigger, dev_delay, t, dev_sched, dev_armed, dev_done):
     """Apogee: the apogee devices are scheduled after their lag; altitude and dynamic-pressure ones are armed
     (they fire on the way down)."""

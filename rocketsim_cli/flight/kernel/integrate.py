@@ -13,7 +13,7 @@ import numpy as np
 
 from rocketsim_cli.flight.kernel import air_brake, pause
 from rocketsim_cli.flight.kernel.conditions import margin, quantities
-from rocketsim_cli.flight.kernel.devices import INF, at_apogee, initial_armed, initial_schedule, open_device
+from rocketsim_cli.flight.kernel.devices import INF, at_apogee, at_start, initial_armed, initial_schedule, open_device
 from rocketsim_cli.flight.kernel.dopri54 import dense, step, step_ros2
 from rocketsim_cli.flight.kernel.diagnostics import NDIAG
 from rocketsim_cli.flight.kernel.forces import derivatives, derivatives_once
@@ -220,6 +220,9 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
 
     derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
+    if not resume:  # a condition that holds from the start (a dropped part's) opens its device at once
+        _event_values(p, AT, DT, DV, CO, t, y, r0, g0, atm)
+        at_start(DT, DD, t, g0, NSE_FIXED, dev_sched, dev_armed)
     order = 5.0
     rejected = False
     g0_valid = False

@@ -14,7 +14,7 @@ import numpy as np
 
 from rocketsim_cli.flight.kernel import air_brake, pause
 from rocketsim_cli.flight.kernel.conditions import margin, quantities
-from rocketsim_cli.flight.kernel.devices import INF, at_apogee, initial_armed, initial_schedule, open_device
+from rocketsim_cli.flight.kernel.devices import INF, at_apogee, at_start, initial_armed, initial_schedule, open_device
 from rocketsim_cli.flight.kernel.dopri54 import (
     TABLEAU_C, carry, dense, error_and_dense, ros2_error_and_dense, ros2_first, ros2_second, stage_state,
 )
@@ -183,6 +183,8 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
     body_derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
     _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, CO, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop, atm)
+    if not resume:  # a condition that holds from the start opens its device at once
+        at_start(DT, DD, t, g0, NSE_FIXED, dev_sched, dev_armed)
     rejected = False
     status = ST_MAX_TIME
     n_steps = 0
