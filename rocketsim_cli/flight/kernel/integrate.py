@@ -254,7 +254,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
         elif hstep > 0.0:
             n_act = IA  # positions and velocities; the attitude states of the model in use while it acts
             if phase == PH_FREE:
-                n_act = IBX if FL[FL_ATTITUDE] == ATT_THESIS else NSTATE
+                n_act = IBX if FL[FL_ATTITUDE] == ATT_THESIS else IWZ + 1  # the brake (IBRK) is carried
             err = step(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont,
                        diag, prop, atm, rtol, atol, n_act)
             order = 5.0
