@@ -601,6 +601,8 @@ def _timeline(stages, names, body_tops, resolve_motor, warnings):
         except RocketsimError as exc:
             raise exc.at("rocket", "stages", k, "motor")
         pos = st.motor.position if st.motor.position is not None else st.body.length - tables.length_m
+        if getattr(st.motor, "nozzle_position", None) is not None:  # placed by its nozzle exit
+            pos = st.motor.nozzle_position - tables.length_m
         if pos < -1e-9:
             above = "the stage above" if k < n - 1 else "the nose"
             raise DesignError(f"{names[k]}: the motor {label} ({tables.length_m * 100:.1f} cm) is longer than its "

@@ -83,3 +83,14 @@ def test_a_tank_motor_flies():
     cfg, _ = _motor(N2O)
     r = solve(build_flight_model(cfg))
     assert r.complete and r.summary["apogee_m"] > 1000
+
+
+def test_a_motor_placed_by_its_nozzle_exit_sits_where_its_top_would():
+    from rocketsim_cli.flight.build_rocket import build_assembly
+
+    base = f"rocket.stages[0].motor={{file: {ENG}, dry_mass: 1.815 kg, propellant_mass: 2.956 kg"
+    by_top = build_assembly(load_config(CALISTO, [base + ", position: 1.1 m}"])[0])
+    length = by_top.configurations[0].motors[0].tables.length_m
+    by_nozzle = build_assembly(load_config(CALISTO, [base + f", nozzle_position: {1.1 + length} m}}"])[0])
+    assert by_nozzle.configurations[0].motors[0].x_top == pytest.approx(by_top.configurations[0].motors[0].x_top)
+    assert by_nozzle.segments[0].cm[0] == pytest.approx(by_top.segments[0].cm[0], rel=1e-12)

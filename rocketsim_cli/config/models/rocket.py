@@ -286,6 +286,9 @@ class MotorRef(Model):
                                                              "sets the propellant CM motion (eq. 4.22-4.29)")
     position: Length | None = Field(None, description="distance from the top of the body tube to the top of the "
                                                       "motor [m]; default: aft end flush with the body")
+    nozzle_position: Length | None = Field(None, description="instead of position: the distance from the top of the "
+                                                             "body tube to the motor's nozzle exit [m] (as RocketPy "
+                                                             "places motors)")
     thrust_scale: float = Field(1.0, gt=0, le=3, description="factor on the thrust (dispersion of motor performance)")
     misalignment: Angle = Field(0.0, ge=0, le=math.radians(5.0), description="6dof: angle of the thrust line to "
                                 "the rocket's axis [deg]")
@@ -319,6 +322,8 @@ class MotorRef(Model):
             raise ValueError("expected burn_time with a constant thrust")
         if self.dry_mass is not None and self.total_mass is not None:
             raise ValueError("expected dry_mass or total_mass, not both")
+        if self.position is not None and self.nozzle_position is not None:
+            raise ValueError("expected position or nozzle_position, not both")
         if self.tanks and self.dry_mass is None:
             raise ValueError("expected dry_mass with tanks (the motor without its fluids and grains)")
         if self.tanks and (self.mass_table is not None or self.cm_table is not None or self.propellant_mass is not None):
