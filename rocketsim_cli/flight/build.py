@@ -70,6 +70,11 @@ def _replacements(devices) -> np.ndarray:
     return np.array([names.index(d.replaces) if d.replaces else -1 for d in devices], np.int64)
 
 
+def opening_times(devices) -> np.ndarray:
+    """Each device's opening time [s] (0: full at once)."""
+    return np.array([d.opening_time for d in devices], float)
+
+
 def _device_arrays(cfg, asm):
     return device_arrays(cfg.rocket.recovery, asm.motor_ejection_s)
 
@@ -320,7 +325,7 @@ def flight_model_of(cfg, asm, env) -> FlightModel:
         seg_n=np.array(seg_n, np.int64), seg_cfg=np.array(seg_cfg, np.int64), seg_dt=np.array(seg_dt), prop_t=np.concatenate(rows_t),
         props=np.ascontiguousarray(np.concatenate(rows)), cd=np.ascontiguousarray(cd), lift=lift,
         atm=np.ascontiguousarray(atm), dev_trigger=trig, dev_value=value, dev_delay=delay, dev_cda=cda,
-        dev_replaces=_replacements(cfg.rocket.recovery),
+        dev_replaces=_replacements(cfg.rocket.recovery), dev_open=opening_times(cfg.rocket.recovery),
         gust_t=gt, gust_e=ge, gust_n=gn, aero=np.zeros((1, L.NAERO)), brake=brake, brake_sched=brake_sched,
         cond=program)
     return FlightModel(kernel=km, y0=y0, liftoff_s=t0, assembly=asm, environment=env, device_names=dev_names,

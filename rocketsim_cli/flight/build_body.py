@@ -194,7 +194,7 @@ def build_body_model(cfg):
         seg_dt=np.array(seg_dt), prop_t=prop_t, props=np.ascontiguousarray(np.concatenate(rows)),
         cd=np.zeros((1, 2, 2)), lift=np.zeros((1, 2, L.NLIFT)), atm=np.ascontiguousarray(atm),
         dev_trigger=np.zeros(0, np.int64), dev_value=np.zeros(0), dev_delay=np.zeros(0), dev_cda=np.zeros(0),
-        dev_replaces=np.zeros(0, np.int64), gust_t=gt, gust_e=ge, gust_n=gn,
+        dev_replaces=np.zeros(0, np.int64), dev_open=np.zeros(0), gust_t=gt, gust_e=ge, gust_n=gn,
         aero=np.ascontiguousarray(aero), brake=np.zeros((1, 1)), brake_sched=np.zeros((1, 2)),
         cond=np.zeros((1, 3)))
     timeline = BodyTimeline(events=events, last_burnout_s=last_burnout)

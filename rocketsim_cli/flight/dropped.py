@@ -101,7 +101,7 @@ def dropped_parts(cfg, asm) -> list[DroppedPart]:
 
 def part_model(main, part: DroppedPart, y_sep: np.ndarray):
     """The FlightModel of a dropped part from the main flight's state at its separation (east/north/up rows)."""
-    from rocketsim_cli.flight.build import FlightModel, device_arrays
+    from rocketsim_cli.flight.build import FlightModel, device_arrays, opening_times
     from rocketsim_cli.flight.build_body import BodyTimeline
 
     km = main.kernel
@@ -122,7 +122,8 @@ def part_model(main, part: DroppedPart, y_sep: np.ndarray):
         seg_n=np.ones(1, np.int64), seg_cfg=np.zeros(1, np.int64), seg_dt=np.ones(1), prop_t=np.array([part.time_s]),
         props=props, cd=np.full((1, nmach, nre), part.drag_area_m2 / part.reference_area_m2),
         lift=np.zeros((1, nmach, L.NLIFT)), atm=km.atm, dev_trigger=trig, dev_value=value, dev_delay=delay,
-        dev_cda=cda * part.device_scale, dev_replaces=_replaces(part.devices), gust_t=np.zeros(0),
+        dev_cda=cda * part.device_scale, dev_replaces=_replaces(part.devices),
+        dev_open=opening_times(part.devices), gust_t=np.zeros(0),
         gust_e=np.zeros(0), gust_n=np.zeros(0), aero=np.zeros((1, L.NAERO)), brake=np.zeros((1, 1)),
         brake_sched=np.zeros((1, 2)), cond=program)
     y0 = np.zeros(L.NSTATE)

@@ -197,3 +197,19 @@ def test_a_measured_mass_table_sets_the_loaded_and_dry_masses():
 
     with pytest.raises(ConfigError, match="mass to fall over its"):
         load(CALISTO, [f"rocket.stages[0].motor={{file: {ENG}, mass_table: [[0, 2], [3.9, 2]]}}"]).build()
+
+
+@pytest.mark.parametrize("attitude", ["pitch", "6dof"])
+def test_a_canopy_with_an_opening_time_grows_in_eight_steps(attitude):
+    # the main (CdA 10 m^2) over 2 s beside the drogue (1 m^2): 1 + 10 (k + 1) / 8 m^2 from t0 + k 0.25 s
+    cfg, _ = load_config(CALISTO, [f"simulation.attitude={attitude}", "simulation.output_rate=100 Hz",
+                                   "rocket.recovery[1].opening_time=2 s"])
+    r = solve(build_flight_model(cfg))
+    t0 = next(e.time_s for e in r.events if e.name == "main deployed")
+    t, cda = r.series["time"], r.series["cd"] * r.series["reference_area"]
+    for k, dt in ((0, 0.1), (3, 0.8), (4, 1.1), (7, 1.9), (7, 3.0)):
+        i = np.searchsorted(t, t0 + dt)
+        assert cda[i] == pytest.approx(1.0 + 10.0 * (k + 1) / 8, rel=1e-9), dt
+    plain = solve(build_flight_model(load_config(CALISTO, [f"simulation.attitude={attitude}"])[0]))
+    # opening slower, the rocket falls faster for a while: it lands sooner
+    assert r.summary["landing_time_s"] < plain.summary["landing_time_s"]

@@ -28,6 +28,8 @@ NoseShape = Literal["conical", "ogive", "parabolic", "elliptical", "haack", "von
 DROPPED_DOC = ("drag area CdA of the separated part falling without its canopies [m^2]; default: tumbling, "
                "1.42 x the fins' effective planform + 0.56 x the body's side planform (OpenRocket's drop-test "
                "fit)")
+OPENING_DOC = ("time from the opening (trigger + delay) to the full canopy [s]: its drag area grows in 8 equal steps "
+               "over it (0: full at once)")
 MAX_TABLE_POINTS = 20_000  # points of an inline curve (a measured 1 kHz curve of 20 s)
 _DEPLOY_VALUE_SCHEMA = {"anyOf": [{"type": "number", "minimum": 0}, {"type": "string"}, {"type": "null"}]}
 
@@ -530,6 +532,7 @@ class Parachute(Model):
     position: Length = Field(0.02, ge=0, description="centre of the packed device below the top of the last "
                                                      "stage's body [m] (where its mass sits)")
     deploy: Deployment = Field(default_factory=Deployment, description="when it opens (default: at apogee)")
+    opening_time: Time = Field(0.0, ge=0, le=60, description=OPENING_DOC)
     replaces: str | None = Field(None, description="the name of another device this one cuts away when it opens "
                                                    "(a drogue released by the main); one that has not opened yet "
                                                    "never does")
@@ -558,6 +561,7 @@ class Streamer(Model):
     position: Length = Field(0.02, ge=0, description="centre of the packed device below the top of the last "
                                                      "stage's body [m] (where its mass sits)")
     deploy: Deployment = Field(default_factory=Deployment, description="when it opens (default: at apogee)")
+    opening_time: Time = Field(0.0, ge=0, le=60, description=OPENING_DOC)
     replaces: str | None = Field(None, description="the name of another device this one cuts away when it opens")
 
 

@@ -50,16 +50,27 @@ def at_apogee(dev_trigger, dev_delay, t, dev_sched, dev_armed, dev_done):
             dev_armed[d] = True
 
 
+OPEN_STEPS = 8  # a canopy with an opening time grows in this many equal steps over it
+
+
 @njit
-def open_device(d, dev_cda, dev_replaces, dev_done, dev_cut, cda):
-    """Device d opens: its CdA adds to the open ones', less the one it replaces (cut away, or never opening).
-    Returns the new total CdA."""
-    dev_done[d] = True
-    cda += dev_cda[d]
-    r = dev_replaces[d]
-    if r >= 0 and not dev_cut[r]:
-        if dev_done[r]:
-            cda -= dev_cda[r]
-        dev_done[r] = True
-        dev_cut[r] = True
-    return cda
+def open_device(d, dev_cda, dev_replaces, dev_open, dev_frac, dev_sched, t, dev_done, dev_cut, cda):
+    """Device d opens at t, or takes its next step of opening: its CdA adds to the open ones' (in OPEN_STEPS equal
+    parts over its opening time, dev_open[d] > 0), less the one it replaces (cut away, or never opening) at its
+    first step. Returns (the new total CdA, whether this was the first step)."""
+    first = dev_frac[d] == 0.0
+    if first:
+        r = dev_replaces[d]
+        if r >= 0 and not dev_cut[r]:
+            cda -= dev_cda[r] * dev_frac[r]
+            dev_done[r] = True
+            dev_cut[r] = True
+    part = 1.0 / OPEN_STEPS if dev_open[d] > 0.0 else 1.0
+    cda += dev_cda[d] * part
+    dev_frac[d] += part
+    if dev_frac[d] >= 1.0 - 1e-9:
+        dev_frac[d] = 1.0
+        dev_done[d] = True
+    else:
+        dev_sched[d] = t + dev_open[d] / OPEN_STEPS
+    return cda, first

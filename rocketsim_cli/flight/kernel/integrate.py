@@ -156,7 +156,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     p, FL = m.params, m.flags
     SO, SN, SD, PT, PR, AT, CD, KI, BR = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.brake
     DT, DV = m.dev_trigger, m.dev_value
-    DD, DC, DR = m.dev_delay, m.dev_cda, m.dev_replaces
+    DD, DC, DR, DO = m.dev_delay, m.dev_cda, m.dev_replaces, m.dev_open
     ST0, ST1, SC = m.seg_t0, m.seg_t1, m.seg_cfg
     GT, GE, GN = m.gust_t, m.gust_e, m.gust_n
     BS, CO = m.brake_sched, m.cond
@@ -198,6 +198,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     dev_done = np.zeros(ndev, dtype=np.bool_)
     dev_cut = np.zeros(ndev, dtype=np.bool_)
     dev_armed = initial_armed(DT)
+    dev_frac = np.zeros(ndev)  # how far each device has opened
     gi = 0
     while gi < GT.shape[0] and GT[gi] <= t:
         gi += 1
@@ -208,7 +209,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
     err_old = 1e-4  # PI step control (Gustafsson; Hairer's DOPRI5 uses beta = 0.04)
     if resume:  # on from a pause: the state the controller changed is recorded again (the later sample wins)
         phase, cda, apogee_found, rail_exited, n_out, n_ev, kb, h, err_old = pause.load(
-            rs, y, r0, dev_sched, dev_done, dev_cut, dev_armed)
+            rs, y, r0, dev_sched, dev_done, dev_cut, dev_armed, dev_frac)
         brk_next = air_brake.sample_time(p, kb)
         if n_out < cap:
             n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
@@ -381,7 +382,7 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                     if n_out < cap:
                         n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
                     pause.save(rs, t, y, r0, phase, cda, apogee_found, rail_exited, n_out, n_ev, kb + 1, h, err_old,
-                               dev_sched, dev_done, dev_cut, dev_armed)
+                               dev_sched, dev_done, dev_cut, dev_armed, dev_frac)
                     return ST_PAUSED, n_out, n_ev
                 else:
                     segment_rows(SO, SN, SD, PT, PR, seg, t, prop)
@@ -392,14 +393,15 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
                     brk_next = air_brake.sample_time(p, kb)
         for d in range(ndev):
             if not dev_done[d] and dev_sched[d] <= t + 1e-12:
-                cda = open_device(d, DC, DR, dev_done, dev_cut, cda)
+                cda, first = open_device(d, DC, DR, DO, dev_frac, dev_sched, t, dev_done, dev_cut, cda)
                 if phase != PH_RAIL:
                     phase = PH_DESCENT
                     y[IA] = 0.0
                     y[IAD] = 0.0
                     y[IWX] = y[IWY] = y[IWZ] = 0.0
                 restart = True
-                n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_DEPLOY), d, y)
+                if first:
+                    n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_DEPLOY), d, y)
         # once the angle-of-attack oscillation has died out the axis follows the air speed (eq. 3.47 is
         # homogeneous): stop integrating it, so that its frequency no longer bounds the step; a gust restarts it
         if phase == PH_FREE and not stop and FL[FL_ATTITUDE] != ATT_NONE:

@@ -125,7 +125,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
     n_ev), as integrate.integrate."""
     p, FL = m.params, m.flags
     SO, SN, SD, PT, PR, AT, CD, KI, BR, AE = m.seg_off, m.seg_n, m.seg_dt, m.prop_t, m.props, m.atm, m.cd, m.lift, m.brake, m.aero
-    DT, DV, DD, DC, DR = m.dev_trigger, m.dev_value, m.dev_delay, m.dev_cda, m.dev_replaces
+    DT, DV, DD, DC, DR, DO = m.dev_trigger, m.dev_value, m.dev_delay, m.dev_cda, m.dev_replaces, m.dev_open
     ST1, SC = m.seg_t1, m.seg_cfg
     GT, GE, GN = m.gust_t, m.gust_e, m.gust_n
     BS, CO = m.brake_sched, m.cond
@@ -168,12 +168,13 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
     dev_done = np.zeros(ndev, dtype=np.bool_)
     dev_cut = np.zeros(ndev, dtype=np.bool_)
     dev_armed = initial_armed(DT)
+    dev_frac = np.zeros(ndev)  # how far each device has opened
     h = hfix if hfix > 0 else min(1e-3, hmax)
     err_old = 1e-4
     r0 = np.zeros(3)  # (the 3-DOF loop's rail start; the rail here is the start point's)
     if resume:
         phase, cda, apogee_found, _, n_out, n_ev, kb, h, err_old = pause.load(rs, y, r0, dev_sched, dev_done,
-                                                                              dev_cut, dev_armed)
+                                                                              dev_cut, dev_armed, dev_frac)
         brk_next = air_brake.sample_time(p, kb)
         if n_out < cap:
             n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
@@ -309,7 +310,7 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
                 if n_out < cap:
                     n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
                 pause.save(rs, t, y, r0, phase, cda, apogee_found, phase != PH_RAIL, n_out, n_ev, kb + 1, h, err_old,
-                           dev_sched, dev_done, dev_cut, dev_armed)
+                           dev_sched, dev_done, dev_cut, dev_armed, dev_frac)
                 return ST_PAUSED, n_out, n_ev
             else:
                 segment_rows(SO, SN, SD, PT, PR, seg, t, prop)
@@ -322,12 +323,13 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
         if not stop:
             for d in range(ndev):
                 if not dev_done[d] and dev_sched[d] <= t + 1e-12:
-                    cda = open_device(d, DC, DR, dev_done, dev_cut, cda)
+                    cda, first = open_device(d, DC, DR, DO, dev_frac, dev_sched, t, dev_done, dev_cut, cda)
                     if phase != PH_RAIL:
                         phase = PH_DESCENT
                         y[JP] = y[JQ] = y[JR] = 0.0  # the attitude is held under canopies: no rates
                     restart = True
-                    n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_DEPLOY), d, y)
+                    if first:
+                        n_ev = _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, np.int64(EV_DEPLOY), d, y)
         if (restart or stop) and n_out < cap:
             n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
         if stop:

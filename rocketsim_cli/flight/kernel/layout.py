@@ -127,6 +127,7 @@ class KernelModel(NamedTuple):
     dev_delay: np.ndarray
     dev_cda: np.ndarray
     dev_replaces: np.ndarray  # int64 (ndev,): the device each one cuts away when it opens, or -1
+    dev_open: np.ndarray  # (ndev,) opening time [s]: the CdA grows in devices.OPEN_STEPS steps over it (0: at once)
     gust_t: np.ndarray  # (ngust,)
     gust_e: np.ndarray
     gust_n: np.ndarray

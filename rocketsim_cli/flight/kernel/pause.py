@@ -5,7 +5,7 @@ the compiled code.
 Layout of the array (``size(ndev)`` long): RS_ACTIVE (1 when it holds a paused flight), the time, the phase, the
 open canopies' CdA, apogee found, rail left, the output and event counts, the brake's next sample index, the step
 size and the error of the last step, the rail's start point (3), the state (NSTATE), then per device its
-schedule, done, cut away and armed.
+schedule, done, cut away, armed and how far it has opened.
 """
 
 import numpy as np
@@ -19,12 +19,12 @@ RS_DEV = RS_Y + NSTATE
 
 
 def size(ndev: int) -> int:
-    return RS_DEV + 4 * ndev
+    return RS_DEV + 5 * ndev
 
 
 @njit
 def save(rs, t, y, r0, phase, cda, apogee_found, rail_exited, n_out, n_ev, kb, h, err_old, dev_sched, dev_done,
-         dev_cut, dev_armed):
+         dev_cut, dev_armed, dev_frac):
     rs[RS_ACTIVE] = 1.0
     rs[RS_T] = t
     rs[RS_PHASE] = phase
@@ -46,10 +46,11 @@ def save(rs, t, y, r0, phase, cda, apogee_found, rail_exited, n_out, n_ev, kb, h
         rs[RS_DEV + n + d] = 1.0 if dev_done[d] else 0.0
         rs[RS_DEV + 2 * n + d] = 1.0 if dev_cut[d] else 0.0
         rs[RS_DEV + 3 * n + d] = 1.0 if dev_armed[d] else 0.0
+        rs[RS_DEV + 4 * n + d] = dev_frac[d]
 
 
 @njit
-def load(rs, y, r0, dev_sched, dev_done, dev_cut, dev_armed):
+def load(rs, y, r0, dev_sched, dev_done, dev_cut, dev_armed, dev_frac):
     """Fills y, r0 and the device arrays; returns (phase, cda, apogee_found, rail_exited, n_out, n_ev, kb, h,
     err_old)."""
     for i in range(3):
@@ -62,6 +63,7 @@ def load(rs, y, r0, dev_sched, dev_done, dev_cut, dev_armed):
         dev_done[d] = rs[RS_DEV + n + d] > 0.5
         dev_cut[d] = rs[RS_DEV + 2 * n + d] > 0.5
         dev_armed[d] = rs[RS_DEV + 3 * n + d] > 0.5
+        dev_frac[d] = rs[RS_DEV + 4 * n + d]
     rs[RS_ACTIVE] = 0.0
     return (np.int64(rs[RS_PHASE]), rs[RS_CDA], rs[RS_APOGEE] > 0.5, rs[RS_RAIL] > 0.5, np.int64(rs[RS_NOUT]),
             np.int64(rs[RS_NEV]), np.int64(rs[RS_KB]), rs[RS_H], rs[RS_ERR])
