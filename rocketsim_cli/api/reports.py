@@ -113,25 +113,27 @@ def drag_breakdown(cfg, asm, machs=DRAG_MACHS) -> dict:
             powered = [s for s in asm.segments if s.configuration == i and s.drag_index not in (-1, i)]
             if powered:
                 table = asm.drag_tables[powered[0].drag_index]
-                rec["total_power_on"] = _table_at(table, mach, re_unit).tolist()
+                rec["total_power_on"] = _table_at(table, mach, re_unit, asm).tolist()
                 from rocketsim_cli.flight.build_rocket import nozzle_area_at_base
 
                 rec["nozzle_exit_area_m2"] = nozzle_area_at_base(conf, powered[0].t0)
         else:
-            rec["total"] = _table_at(conf.cd_table, mach, re_unit).tolist()
+            rec["total"] = _table_at(conf.cd_table, mach, re_unit, asm).tolist()
             powered = [s for s in asm.segments if s.configuration == i and s.drag_index not in (-1, i)]
             if powered:
-                rec["total_power_on"] = _table_at(asm.drag_tables[powered[0].drag_index], mach, re_unit).tolist()
+                rec["total_power_on"] = _table_at(asm.drag_tables[powered[0].drag_index], mach, re_unit, asm).tolist()
         out["configurations"].append(rec)
     return out
 
 
-def _table_at(table, mach, re_unit):
+def _table_at(table, mach, re_unit, asm=None):
     """A CD table (Mach x log10 Re grid) at points, bilinear as the kernel reads it."""
     from scipy.interpolate import RegularGridInterpolator
 
     from rocketsim_cli.design import drag as dragmod
 
+    if getattr(asm, "drag_alpha_max", None) is not None:
+        return np.interp(np.clip(mach, 0, dragmod.MACH_GRID[-1]), dragmod.MACH_GRID, table[:, 0])
     f = RegularGridInterpolator((dragmod.MACH_GRID, dragmod.LOG10_RE_GRID), table, bounds_error=False, fill_value=None)
     lre = np.clip(np.log10(np.maximum(re_unit, 1.0)), dragmod.LOG10_RE_GRID[0], dragmod.LOG10_RE_GRID[-1])
     return f(np.column_stack([np.clip(mach, 0, dragmod.MACH_GRID[-1]), lre]))

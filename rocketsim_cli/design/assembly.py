@@ -376,6 +376,11 @@ def apply_normal_force(table, configurations, segments) -> None:
     CNa ((x_cp - x_cm)^2 + sigma^2) with sigma^2 = S2/S0 - (S1/S0)^2 (eq. 3.40)."""
     mach, cna, cp = table
     conf = configurations[0]
+    if np.any(cp > conf.length) or len(np.unique(mach)) != len(mach):
+        bad = "the same Mach number twice" if len(np.unique(mach)) != len(mach) else \
+            f"a CP {float(cp.max()):.4g} m from the nose tip, past the rocket's {conf.length:.4g} m"
+        raise DesignError(f"expected CPs within the rocket and one row per Mach number in the normal-force table, "
+                          f"found {bad}").at("rocket.normal_force")
     s0, s1, s2 = conf.lift_table[:, 0], conf.lift_table[:, 1], conf.lift_table[:, 2]
     spread = np.where(s0 != 0, s2 / np.where(s0 != 0, s0, 1.0) - (s1 / np.where(s0 != 0, s0, 1.0)) ** 2, 0.0)
     spread = np.clip(spread, 0.0, None)

@@ -7,17 +7,37 @@ import math
 
 
 def _slice(pts, y):
-    """The chord and leading edge of a polygon's cut at height y: the extent of the crossings (a cut through
-    two lobes spans both)."""
+    """The chord and leading edge of a polygon's cut at height y (never a vertex's): the lengths inside it by the
+    even-odd rule (a cut through two lobes of a notched fin counts both, not the notch), and the first crossing."""
     xs = []
     n = len(pts)
     for i in range(n):
         (x1, y1), (x2, y2) = pts[i], pts[(i + 1) % n]
-        if (y1 - y) * (y2 - y) <= 0 and y1 != y2:
+        if (y1 - y) * (y2 - y) < 0:
             xs.append(x1 + (y - y1) * (x2 - x1) / (y2 - y1))
     if len(xs) < 2:
         return 0.0, 0.0
-    return max(xs) - min(xs), min(xs)
+    xs.sort()
+    return sum(b - a for a, b in zip(xs[::2], xs[1::2])), xs[0]
+
+
+def _crossing(pts) -> tuple | None:
+    """Two edges of the polygon that cross (not neighbours), or None."""
+    n = len(pts)
+    edges = [(pts[i], pts[(i + 1) % n]) for i in range(n)]
+
+    def orient(a, b, c):
+        v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        return 0 if abs(v) < 1e-18 else (1 if v > 0 else -1)
+
+    for i in range(n):
+        for j in range(i + 2, n):
+            if i == 0 and j == n - 1:
+                continue
+            (a, b), (c, d) = edges[i], edges[j]
+            if orient(a, b, c) * orient(a, b, d) < 0 and orient(c, d, a) * orient(c, d, b) < 0:
+                return i, j
+    return None
 
 
 def outline_moments(pts) -> dict:
@@ -43,13 +63,20 @@ def equivalent_trapezoid(pts) -> dict:
     """The trapezoid (root, tip, span, leading-edge sweep) with a free-form outline's area, span, mean
     aerodynamic chord and that chord's position: Barrowman's CNa (eq. 4.48, through the area and span) and CP
     (eq. 4.50: the MAC's quarter chord) of the outline. ValueError for an outline that is not a fin."""
-    if any(y < -1e-12 for _, y in pts):
-        raise ValueError("outline: expected y >= 0 (the root on y = 0, the fin outward)")
+    low = [p for p in pts if p[1] < -1e-12]
+    if low:
+        raise ValueError(f"expected the outline's y >= 0 (the root on y = 0, the fin outward), found {list(low[0])}")
     root = [x for x, y in pts if abs(y) < 1e-12]
     if len(root) < 2 or max(root) - min(root) <= 0:
-        raise ValueError("outline: expected the root on y = 0 (two points or more there)")
+        raise ValueError("expected the outline's root on y = 0 (two points or more there)")
     if abs(min(root)) > 1e-9:
-        raise ValueError(f"outline: expected the root's leading edge at x = 0, found {min(root):g} m")
+        raise ValueError(f"expected the outline's root leading edge at x = 0, found {min(root):g} m")
+    if len(pts) <= 400:
+        cross = _crossing(pts)
+        if cross is not None:
+            i, j = cross
+            raise ValueError(f"expected an outline that does not cross itself, found edge {i + 1} "
+                             f"({list(pts[i])} to {list(pts[(i + 1) % len(pts)])}) crossing edge {j + 1}")
     m = outline_moments(pts)
     if m["area"] <= 0 or m["span"] <= 0:
         raise ValueError("outline: expected a fin of positive area and span (the points in order around it)")

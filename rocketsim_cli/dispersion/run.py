@@ -83,7 +83,8 @@ def lean_flight(model, buffers: _Buffers | None = None):
     v = b.out_y[:n, L.IVX:L.IVZ + 1]  # the velocity relative to the Earth (6dof: its ECEF components)
     vals[FIELDS.index("max_speed_mps")] = float(np.sqrt((v * v).sum(axis=1)).max()) if n else np.nan
     if model.drops:
-        vals = np.concatenate([vals, _dropped_landings(model, b.ev_t[:ne], kinds, ev_y[:ne], b)])
+        # copies: the parts' flights write into the same buffers
+        vals = np.concatenate([vals, _dropped_landings(model, b.ev_t[:ne].copy(), kinds.copy(), ev_y[:ne].copy(), b)])
     return vals, (STATUS_OK if status == L.ST_LANDED else L.STATUS_TEXT[int(status)])
 
 

@@ -72,10 +72,16 @@ def normal_force_table(nf):
     if nf.points is not None:
         rows = sorted(nf.points)
     else:
-        _, data = _drag_rows(nf, where)
+        header, data = _drag_rows(nf, where)
         if not data or any(len(r) < 3 for r in data):
             raise DesignError(f"{nf.file}: expected three numeric columns mach, cna, cp").at(f"{where}.file")
-        rows = sorted((r[0], r[1], r[2]) for r in data)
+        order = (0, 1, 2)
+        if header is not None:  # columns by name
+            if sorted(header[:3]) != ["cna", "cp", "mach"]:
+                raise DesignError(f"{nf.file}: expected the columns mach, cna, cp, found {', '.join(header)}").at(
+                    f"{where}.file")
+            order = tuple(header.index(k) for k in ("mach", "cna", "cp"))
+        rows = sorted((r[order[0]], r[order[1]], r[order[2]]) for r in data)
         bad = [r for r in rows if r[0] < 0 or r[1] <= 0 or r[2] <= 0]
         if bad:
             raise DesignError(f"{nf.file}: expected a Mach number >= 0, a CNa > 0 and a CP > 0 m, found "
@@ -93,7 +99,10 @@ def _alpha_table(drag, header, data, shape, where, alpha_max):
                           ).at(f"{where}.file")
     an = next(h for h in header if h in ALPHA_COLUMNS)
     cols = {h: np.array([r[i] for r in data]) for i, h in enumerate(header)}
-    mach, alpha, cd = cols["mach"], np.radians(np.abs(cols[an])), cols["cd"]
+    if np.any(cols[an] < 0):
+        raise DesignError(f"{drag.file}: expected angles of attack from 0 deg (the table is taken as symmetric), "
+                          f"found {float(cols[an].min()):g} deg").at(f"{where}.file")
+    mach, alpha, cd = cols["mach"], np.radians(cols[an]), cols["cd"]
     mu, au = np.unique(mach), np.unique(alpha)
     if len(mu) * len(au) != len(mach) or np.any(cd <= 0) or len(au) < 2:
         raise DesignError(f"{drag.file}: expected positive CD for every Mach number with every angle of attack (at "
@@ -118,6 +127,11 @@ def drag_table(drag, shape, length_m: float, where: str = "rocket.drag", alpha_m
         header, data = _drag_rows(drag, where)
         if header is not None and len(header) >= 3 and any(h in ALPHA_COLUMNS for h in header):
             return _alpha_table(drag, header, data, shape, where, alpha_max)
+        known = {"mach", "cd"} | set(ALPHA_COLUMNS) | set(REYNOLDS_COLUMNS)
+        if header is not None and len(header) >= 3 and (len(header) > 3 or not set(header) <= known
+                                                        or "mach" not in header or "cd" not in header):
+            raise DesignError(f"{drag.file}: expected the columns mach, cd (or mach, alpha, cd with alpha in degrees, "
+                              f"or mach, reynolds, cd), found {', '.join(header)}").at(f"{where}.file")
         if header is not None and len(header) >= 3 and any(h in REYNOLDS_COLUMNS for h in header):
             if alpha_max is not None:
                 raise DesignError(f"{drag.file}: a CD against the Reynolds number beside a CD against the angle of "

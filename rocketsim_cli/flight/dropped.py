@@ -56,6 +56,24 @@ def _mass_step(asm, t: float) -> float:
     return float(before[-1].mass[-1] - after[0].mass[0])
 
 
+def _part_mass(asm, e) -> float:
+    """A dropped part's own mass: its pieces (a stage's structure, or its connector, or the boosters) and, for a
+    stage's body or the boosters, their motors as they are at the drop (spent casings). Parts dropped at the same
+    instant (a connector with its body) each keep their own; the sum is the rocket's mass step."""
+    conf = next((asm.configurations[s.configuration] for s in asm.segments if abs(s.t1 - e.time_s) < 1e-9), None)
+    if conf is None:
+        return _mass_step(asm, e.time_s)
+    if e.kind == "drop_body":
+        pieces = [p for p in conf.pieces if p.stage == e.stage and p.group in ("structure", "nose")]
+        motors = [m for m in conf.motors if m.stage == e.stage]
+    elif e.kind == "drop_connector":
+        pieces, motors = [p for p in conf.pieces if p.stage == e.stage and p.group == "connector"], []
+    else:
+        pieces, motors = [p for p in conf.pieces if p.group == "booster"], [m for m in conf.motors if m.stage == -1]
+    t = np.array([e.time_s])
+    return float(sum(p.mass for p in pieces) + sum(float(m.state(t)[0][0]) for m in motors))
+
+
 def dropped_parts(cfg, asm) -> list[DroppedPart]:
     """The parts the rocket drops, in time order."""
     if cfg.rocket is None or not hasattr(asm, "configurations"):
@@ -65,7 +83,7 @@ def dropped_parts(cfg, asm) -> list[DroppedPart]:
     for e in sorted(asm.events, key=lambda e: e.time_s):
         if e.kind not in ("drop_body", "drop_connector", "drop_boosters"):
             continue
-        mass = _mass_step(asm, e.time_s)
+        mass = _part_mass(asm, e)
         if mass <= 0.0:
             continue
         name = e.name.replace(" dropped", "")

@@ -384,6 +384,8 @@ def summarize(model, s, events, ev_t, ev_kind, ev_y, status) -> dict:
         out["air_brake_max_deployment"] = float(np.max(s["air_brake_deployment"])) if len(t) else 0.0
         p = model.kernel.params
         out["air_brake_target_apogee_m"] = float(p[L.PR_BRK_TARGET]) if p[L.PR_BRK_MODE] == L.BRK_APOGEE else None
+        out["air_brake_drive"] = {L.BRK_TIME: "schedule", L.BRK_ALTITUDE: "schedule", L.BRK_APOGEE: "target_apogee",
+                                  L.BRK_PYTHON: "controller"}[int(p[L.PR_BRK_MODE])]
     if y_land is not None:
         lat, lon, _ = enu_to_geodetic(y_land[L.IX], y_land[L.IY], 0.0, site["latitude_deg"], site["longitude_deg"],
                                       site["altitude_m"])

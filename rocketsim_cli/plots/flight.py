@@ -439,8 +439,9 @@ def figure_air_brake(result):
     fit(cd_ax, None, s["cd"][climbing if climbing.any() else w])
     cd_ax.set_ylabel("drag coefficient")
     lines = ax_d.get_lines() + cd_ax.get_lines()
-    # on the twin axes (drawn last), so that no line crosses it
-    cd_ax.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="upper left", framealpha=0.95)
+    # below the panel: inside it the box hid the deployment and the CD where the brake acts
+    ax_d.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14),
+                ncol=2)
     unit, k = pick_unit(s["altitude"][w], "length")
     ax_z.plot(t[w], s["altitude"][w] / k, lw=1.4, label="altitude")
     target = summ.get("air_brake_target_apogee_m")
@@ -456,8 +457,9 @@ def figure_air_brake(result):
         ax.set_xlabel("time [s]")
         ax.set_title(f"({'ab'[n]})", loc="left", fontsize=10)
         ax.grid(alpha=0.3)
-    ax_d.set_title("the controller, burnout to apogee" if target is not None else "the schedule", loc="right",
-                   fontsize=8, color="0.35")
+    how = {"schedule": "the schedule", "target_apogee": "the controller, burnout to apogee",
+           "controller": "your controller, from burnout"}.get(summ.get("air_brake_drive"), "")
+    ax_d.set_title(how, loc="right", fontsize=8, color="0.35")
     fig.suptitle(titled("air brake", result.name))
     return fig
 

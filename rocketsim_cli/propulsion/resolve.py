@@ -50,7 +50,7 @@ def read_thrust_csv(path: Path) -> list[tuple[float, float]]:
     return pts
 
 
-def _tanks(ref, length_m: float) -> list:
+def _tanks(ref, length_m: float, diameter_m: float = math.inf) -> list:
     """The motor's tanks (propulsion/motor.Tank) from their config: curves read, positions checked."""
     from rocketsim_cli.propulsion.motor import Tank, tank_curve
 
@@ -60,14 +60,29 @@ def _tanks(ref, length_m: float) -> list:
         if tk.file is not None:
             try:
                 rows = read_thrust_csv(Path(tk.file))
+                first = Path(tk.file).read_text(errors="replace").lstrip().splitlines()[0].lower()
             except MotorFileError as exc:
                 raise DesignError(f"{where}: {exc}".replace("thrust", "value")) from None
+            if "flow" in first and tk.curve == "mass":
+                raise DesignError(f"{where} {tk.name}: its file's header says a mass flow ({first.strip()!r}): expected "
+                                  "`curve: mass_flow` with `initial_mass`")
         else:
             rows = sorted(tk.mass if tk.mass is not None else tk.mass_flow)
         t, v = (np.array(c, float) for c in zip(*rows))
         if np.any(np.diff(t) <= 0):
             raise DesignError(f"{where} {tk.name}: expected increasing times in its curve")
         flow = tk.mass_flow is not None or (tk.file is not None and tk.curve == "mass_flow")
+        if flow:
+            total = float(np.sum(0.5 * (v[1:] + v[:-1]) * np.diff(t)))
+            if total > tk.initial_mass * 1.001:
+                raise DesignError(f"{where} {tk.name}: expected its flow to empty at most its initial_mass "
+                                  f"{tk.initial_mass:.4g} kg, found {total:.4g} kg over its curve")
+        elif np.any(np.diff(v) > 1e-9):
+            raise DesignError(f"{where} {tk.name}: expected its mass never to rise over the burn, found "
+                              f"{float(v.max()):.4g} kg after {float(v[0]):.4g} kg")
+        if tk.radius is not None and 2 * tk.radius > diameter_m + 1e-9:
+            raise DesignError(f"{where} {tk.name}: expected a tank no wider than the motor "
+                              f"({diameter_m * 1000:.1f} mm), found {2 * tk.radius * 1000:.1f} mm")
         t, m = tank_curve(t, v, tk.initial_mass if flow else None)
         if m[0] <= 0:
             raise DesignError(f"{where} {tk.name}: expected a full tank at ignition, found {m[0]:g} kg")
@@ -183,7 +198,7 @@ def resolve_motor(ref, library: MotorLibrary):
                               "kg by more than 2 %: give one of them")
         data = dataclasses.replace(data, propellant_mass_kg=mp, total_mass_kg=dry + mp, propellant_mass_curve_kg=None,
                                    cg_curve_m=None)
-    tanks = _tanks(ref, L)
+    tanks = _tanks(ref, L, data.diameter_m)
     if tanks:
         m_tanks = sum(float(tk.mass(0.0)) for tk in tanks)
         m_grains = grains.mass_kg if grains is not None else 0.0

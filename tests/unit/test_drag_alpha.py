@@ -48,3 +48,25 @@ def test_a_table_with_a_missing_row_is_refused(tmp_path):
     with pytest.raises(DesignError) as exc:
         build_flight_model(cfg)
     assert "every Mach number with every angle of attack" in str(exc.value)
+
+
+@pytest.mark.parametrize("header, rows, words", [
+    ("mach,aoa,cd", "0,0,0.4\n0,10,0.7\n", "expected the columns mach, cd (or mach, alpha, cd"),
+    ("mach,alpha,cd", "0,-10,0.7\n0,0,0.4\n0,10,0.7\n", "expected angles of attack from 0 deg"),
+])
+def test_a_table_with_unknown_columns_or_negative_angles_is_named(tmp_path, header, rows, words):
+    path = tmp_path / "t.csv"
+    path.write_text(header + "\n" + rows)
+    cfg, _ = load_config(CALISTO, [f"rocket.drag={{model: table, file: {path}}}"])
+    with pytest.raises(DesignError) as exc:
+        build_flight_model(cfg)
+    assert words in str(exc.value)
+
+
+def test_inspect_reads_an_alpha_table_at_zero_angle(tmp_path):
+    from rocketsim_cli.api.reports import drag_breakdown
+    from rocketsim_cli.flight.build_rocket import build_assembly
+
+    cfg, _ = load_config(CALISTO, [f"rocket.drag={{model: table, file: {_table(tmp_path)}}}"])
+    info = drag_breakdown(cfg, build_assembly(cfg), machs=(0.3, 1.0))
+    assert info["configurations"][0]["total"] == pytest.approx([0.40, 0.40])

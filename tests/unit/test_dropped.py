@@ -116,6 +116,8 @@ def test_a_dispersion_gives_each_dropped_part_its_ellipse_and_the_samples_their_
     body = full.summary["bodies"][0]
     assert r.column("nike_body.landing_east_m")[i] == pytest.approx(body["landing_east_m"], rel=1e-9, abs=1e-6)
     assert r.column("nike_body.landing_north_m")[i] == pytest.approx(body["landing_north_m"], rel=1e-9, abs=1e-6)
+    conn = full.summary["bodies"][1]  # the second part flies from its own state (the buffers the first reused)
+    assert r.column("nike_connector.landing_east_m")[i] == pytest.approx(conn["landing_east_m"], rel=1e-9, abs=1e-6)
     from rocketsim_cli.io.dispersion_files import read_dispersion_hdf5, write_dispersion_csv, write_dispersion_hdf5
 
     write_dispersion_hdf5(r, tmp_path / "d.h5")
@@ -150,3 +152,14 @@ def test_devices_on_a_stage_that_never_separates_are_refused(sets):
     with pytest.raises(ConfigError) as exc:
         load_config(NIKE_ORION, sets)
     assert "expected only on a stage that separates" in str(exc.value)
+
+
+def test_parts_dropped_at_the_same_instant_keep_their_own_masses():
+    _, _, apart = _flight()
+    _, _, together = _flight("rocket.stages[0].delays.connector=0 s")
+    a, b = apart.summary["bodies"], together.summary["bodies"]
+    assert b[0]["separation_time_s"] == b[1]["separation_time_s"]
+    assert b[0]["mass_kg"] == pytest.approx(a[0]["mass_kg"], rel=1e-9)
+    assert b[1]["mass_kg"] == pytest.approx(a[1]["mass_kg"], rel=1e-9)
+    assert a[0]["mass_kg"] + a[1]["mass_kg"] == pytest.approx(268.5, rel=1e-3)  # 256 + 12.5 kg
+    assert b[1]["complete"]

@@ -45,3 +45,16 @@ def test_a_wrong_table_is_one_clear_message():
     with pytest.raises(ConfigError) as exc:
         load_config(CALISTO, ["rocket.normal_force={points: [[0, -8.0, 1.8]]}"])
     assert "a CNa > 0" in str(exc.value)
+
+
+def test_a_cp_past_the_rocket_or_a_repeated_mach_is_refused(tmp_path):
+    for table in ("{points: [[0, 9, 180]]}", "{points: [[0, 9, 1.8], [0, 8, 1.9]]}"):
+        cfg, _ = load_config(CALISTO, [f"rocket.normal_force={table}"])
+        with pytest.raises(DesignError) as exc:
+            build_flight_model(cfg)
+        assert "expected CPs within the rocket and one row per Mach number" in str(exc.value)
+    path = tmp_path / "nf.csv"
+    path.write_text("mach,cp,cna\n0,1.8,9\n1,2.0,10\n")
+    cfg, _ = load_config(CALISTO, [f"rocket.normal_force={{file: {path}}}"])
+    lift = build_flight_model(cfg).kernel.lift[0]
+    assert lift[0, L.LF_CNA] == pytest.approx(9.0)  # the header's order, not the columns' positions

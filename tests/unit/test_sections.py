@@ -79,8 +79,9 @@ def test_an_elliptical_outline_has_its_cp_at_the_quarter_of_its_mean_chord():
 
 
 @pytest.mark.parametrize("outline, words", [
-    ("[[0, 0], [0.1, 0], [0.05, -0.1]]", "expected y >= 0"),
-    ("[[0.02, 0], [0.1, 0], [0.05, 0.1]]", "expected the root's leading edge at x = 0"),
+    ("[[0, 0], [0.1, 0], [0.05, -0.1]]", "expected the outline's y >= 0"),
+    ("[[0.02, 0], [0.1, 0], [0.05, 0.1]]", "expected the outline's root leading edge at x = 0"),
+    ("[[0, 0], [0.10, 0.11], [0.04, 0.11], [0.12, 0]]", "does not cross itself"),
 ])
 def test_a_wrong_outline_is_one_clear_message(outline, words):
     from rocketsim_cli.errors import ConfigError
@@ -93,3 +94,11 @@ def test_a_wrong_outline_is_one_clear_message(outline, words):
 def _assembly_of(setting):
     cfg, _ = load_config(CALISTO, [setting])
     return build_assembly(cfg)
+
+
+def test_a_notched_outline_has_the_notchs_area_taken_out():
+    from rocketsim_cli.design.fin_outline import outline_moments
+
+    pts = [(0, 0), (0.04, 0.11), (0.06, 0.02), (0.10, 0.11), (0.12, 0)]
+    area = abs(sum(x1 * y2 - x2 * y1 for (x1, y1), (x2, y2) in zip(pts, pts[1:] + pts[:1]))) / 2  # shoelace
+    assert outline_moments(pts)["area"] == pytest.approx(area, rel=1e-12)  # 0.0072 m^2, not the 0.0099 envelope

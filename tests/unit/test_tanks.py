@@ -20,9 +20,26 @@ N2O = ("{name: N2O, center_from_nozzle: 0.45 m, radius: 50 mm, height: 0.5 m, de
        "mass_flow: [[0, 0.7], [3.9, 0.7]], initial_mass: 2.73 kg}")
 
 
+def _curve_csv():
+    """The M1670's points as a hybrid team's CSV of a 120 mm x 1.2 m motor (tanks inside its length and width)."""
+    import tempfile
+    from pathlib import Path
+
+    rows = [ln.split() for ln in ENG.read_text().splitlines()[2:] if ln.strip() and not ln.startswith(";")]
+    path = Path(tempfile.mkdtemp()) / "hybrid.csv"
+    path.write_text("time,thrust\n" + "".join(f"{t},{f}\n" for t, f in rows))
+    return path
+
+
+CURVE = _curve_csv()
+
+
 def _motor(tanks: str, extra: str = ""):
-    cfg, _ = load_config(CALISTO, [f"rocket.stages[0].motor={{file: {ENG}, dry_mass: 1.815 kg, dry_cm_from_nozzle: "
-                                   f"0.317 m, dry_inertia: 0.125 kg m^2, tanks: [{tanks}]{extra}}}"])
+    cfg, _ = load_config(CALISTO, [
+        f"rocket.stages[0].motor={{file: {CURVE}, diameter: 120 mm, length: 1.2 m, dry_mass: 1.815 kg, "
+        f"dry_cm_from_nozzle: 0.317 m, dry_inertia: 0.125 kg m^2, tanks: [{tanks}]{extra}}}",
+        "rocket.stages[0].body={length: 2.5 m, outer_diameter: 127 mm, inner_diameter: 123 mm}",
+        "rocket.stages[0].fins.position=2.3 m"])
     return cfg, resolve_motor(cfg.rocket.stages[0].motor, motor_library(cfg))[2]
 
 
@@ -94,3 +111,16 @@ def test_a_motor_placed_by_its_nozzle_exit_sits_where_its_top_would():
     by_nozzle = build_assembly(load_config(CALISTO, [base + f", nozzle_position: {1.1 + length} m}}"])[0])
     assert by_nozzle.configurations[0].motors[0].x_top == pytest.approx(by_top.configurations[0].motors[0].x_top)
     assert by_nozzle.segments[0].cm[0] == pytest.approx(by_top.segments[0].cm[0], rel=1e-12)
+
+
+@pytest.mark.parametrize("tank, words", [
+    ("{name: N2O, center_from_nozzle: 0.45 m, mass_flow: [[0, 1], [4, 1]], initial_mass: 3 kg}",
+     "expected its flow to empty at most its initial_mass 3 kg, found 4 kg"),
+    ("{name: N2O, center_from_nozzle: 0.45 m, mass: [[0, 1], [4, 4]]}", "expected its mass never to rise"),
+    ("{name: N2O, center_from_nozzle: 0.3 m, radius: 65 mm, height: 0.2 m, density: 790 kg/m^3, "
+     "mass: [[0, 1], [3, 0]]}", "expected a tank no wider than the motor"),
+])
+def test_a_tank_that_cannot_be_is_refused(tank, words):
+    with pytest.raises(DesignError) as exc:
+        _motor(tank)
+    assert words in str(exc.value)

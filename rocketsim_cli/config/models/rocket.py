@@ -760,7 +760,7 @@ class Rocket(Model):
                 if kept and getattr(st, field):
                     why = "the last stage carries the rocket's own devices" if i == last else \
                         "it does not separate (separates: false)"
-                    raise ValueError(f"stages[{i}].{field}: expected only on a stage that separates; {why}: "
+                    raise ValueError(f"expected only on a stage that separates, found stages[{i}].{field} ({why}): "
                                      "give the rocket's devices in rocket.recovery")
         b = self.boosters
         if b is not None and (b.recovery or b.dropped_drag_area) and (not b.separates or b.motor is None):

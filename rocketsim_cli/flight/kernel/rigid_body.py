@@ -151,7 +151,7 @@ def body_derivatives(p, fl, seg_off, seg_n, seg_dt, prop_t, props, atm_t, cd_t, 
         ty = tz = 0.0  # the thrust across the axis (a misaligned motor)
         if fl[FL_AERO] == AERO_ROCKET:
             cd = (with_brake(drag_table(cd_t, p[PR_MACH0], p[PR_DMACH], p[PR_RE0], p[PR_DRE], cfg, mach, re_unit,
-                                        alpha_t, fl[FL_CD_AOA]),
+                                        alpha_t if phase != PH_RAIL else 0.0, fl[FL_CD_AOA]),
                              brake_t, p[PR_MACH0], p[PR_DMACH], y[JBRK], mach, p[PR_BRK_OVERRIDE])  # the air brake's
                   + lift_t[cfg, 0, LF_KIND] * alpha_t * alpha_t)  # eq. 4.55 as k alpha^2
             drag = qbar * sref * cd
