@@ -270,7 +270,11 @@ def parse_set_path(text: str) -> PathKey:
 # `from_direction`)
 ALTERNATIVES = ({"roughness", "surface"}, {"from_direction", "to_direction"}, {"sweep_angle", "sweep_length"},
                 {"radius", "polygon", "polygon_latlon"}, {"finish", "roughness"}, {"intensity", "wind_at_6m"},
-                {"length", "rail_length"})
+                {"length", "rail_length"}, {"points", "file"}, {"cd", "file"}, {"mass", "mass_flow", "file"},
+                {"schedule", "target_apogee", "controller"}, {"position", "nozzle_position"})
+# a field that stands for several: a fin set's outline for its trapezoid's fields
+REPLACES = {"outline": {"root_chord", "tip_chord", "span", "sweep_length", "sweep_angle"},
+            **{k: {"outline"} for k in ("root_chord", "tip_chord", "span", "sweep_length", "sweep_angle")}}
 
 
 class PathError(KeyError):
@@ -306,6 +310,8 @@ def set_path(data: dict, key: PathKey, value) -> None:
             if last in group:
                 for other in group - {last}:
                     node.pop(other, None)
+        for other in REPLACES.get(last, ()):
+            node.pop(other, None)
     node[last] = value
 
 

@@ -102,3 +102,14 @@ def test_a_notched_outline_has_the_notchs_area_taken_out():
     pts = [(0, 0), (0.04, 0.11), (0.06, 0.02), (0.10, 0.11), (0.12, 0)]
     area = abs(sum(x1 * y2 - x2 * y1 for (x1, y1), (x2, y2) in zip(pts, pts[1:] + pts[:1]))) / 2  # shoelace
     assert outline_moments(pts)["area"] == pytest.approx(area, rel=1e-12)  # 0.0072 m^2, not the 0.0099 envelope
+
+
+def test_a_set_outline_replaces_the_files_trapezoid():
+    cfg, _ = load_config(CALISTO, ["rocket.stages[0].fins.outline=[[0, 0], [0.12, 0], [0.15, 0.11], [0.09, 0.11]]"])
+    fins = cfg.rocket.stages[0].fins
+    assert fins.outline is not None and fins.tip_chord == pytest.approx(0.06)
+    # and a trapezoid's field given after the outline replaces it (the other fields then needed again)
+    back = ["rocket.stages[0].fins.outline=[[0, 0], [0.12, 0], [0.15, 0.11], [0.09, 0.11]]",
+            "rocket.stages[0].fins.root_chord=0.1", "rocket.stages[0].fins.tip_chord=0.05", "rocket.stages[0].fins.span=0.2"]
+    fins2 = load_config(CALISTO, back)[0].rocket.stages[0].fins
+    assert fins2.outline is None and fins2.span == 0.2
