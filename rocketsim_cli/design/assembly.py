@@ -533,7 +533,12 @@ def _attached_parts(rocket, names, body_tops, ref_diameter_nose) -> list[Piece]:
             pieces.append(lug_piece(lug, st.body, x_top, k, f"{names[k]} lug {j + 1}"))
         if st.rail_buttons is not None:
             pieces.append(button_piece(st.rail_buttons, st.body, x_top, k, f"{names[k]} rail buttons"))
-        for pm in st.point_masses:
+        above = sum(s.length for s in st.upper_sections)  # a point mass may sit up in them, not above the stage
+        for j, pm in enumerate(st.point_masses):
+            if pm.position < -above - 1e-9 or pm.position > st.body.length + 1e-9:
+                raise DesignError(f"{names[k]} {pm.name}: expected a position from -{above:g} m (the top of the "
+                                  f"stage's upper sections) to {st.body.length:g} m (the body's aft end), found "
+                                  f"{pm.position:g} m").at(f"rocket.stages[{k}].point_masses[{j}].position")
             pieces.append(Piece(f"{names[k]} {pm.name}", k, "structure", pm.mass, x_top + pm.position, pm.inertia,
                                 x_top=x_top + pm.position, x_bottom=x_top + pm.position))
         if st.motor is None and k == 0 and (st.separates or all(s.motor is None for s in stages[1:])):

@@ -113,3 +113,13 @@ def test_a_set_outline_replaces_the_files_trapezoid():
             "rocket.stages[0].fins.root_chord=0.1", "rocket.stages[0].fins.tip_chord=0.05", "rocket.stages[0].fins.span=0.2"]
     fins2 = load_config(CALISTO, back)[0].rocket.stages[0].fins
     assert fins2.outline is None and fins2.span == 0.2
+
+
+def test_a_payload_sits_in_the_upper_tube():
+    stage = STAGE.replace("motor: {file:", "point_masses: [{name: payload, mass: 4 kg, position: -0.6 m}], motor: {file:")
+    cfg, asm = _assembly(stage)
+    pm = next(p for p in asm.configurations[0].pieces if p.name == "rocket payload")
+    assert pm.cm == pytest.approx(1.6 - 0.6)  # 0.6 m above the motor tube's top (1.6 m from the tip)
+    with pytest.raises(DesignError) as exc:
+        _assembly(STAGE.replace("motor: {file:", "point_masses: [{mass: 1 kg, position: -1.0 m}], motor: {file:"))
+    assert "expected a position from -0.9 m" in str(exc.value)

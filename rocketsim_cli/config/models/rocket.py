@@ -195,7 +195,8 @@ class RailButtons(Model):
 class PointMass(Model):
     name: str = Field("mass", description="what it is (payload, avionics, shock cord)")
     mass: Mass = Field(gt=0, description="mass [kg]")
-    position: Length = Field(ge=0, description="its CM from the top of the body tube [m]")
+    position: Length = Field(description="its CM from the top of the body tube [m]; negative: above it, in the "
+                                         "stage's upper sections (a payload in the tube above a reducer)")
     inertia: Inertia = Field(0.0, ge=0, description="transverse inertia about its own CM [kg m^2]")
 
 
