@@ -63,8 +63,9 @@ def inspect_command(file: Path = opt.config_file(),
     from rocketsim_cli.api.reports import lift_at
 
     m = f"M{at_mach:g}"
-    t = Table(title=f"configurations (CP, CNa and margin at Mach 0 / {at_mach:g}: rocket.fin_lift "
-                    f"{case.config.rocket.fin_lift})", header_style="bold")
+    source = "rocket.normal_force (the components' are Barrowman's)" if case.config.rocket.normal_force is not None \
+        else f"rocket.fin_lift {case.config.rocket.fin_lift}"
+    t = Table(title=f"configurations (CP, CNa and margin at Mach 0 / {at_mach:g}: {source})", header_style="bold")
     for col in ("from", "t s", f"mass {mu}", "CM cm", f"CP cm M0/{m}", f"CNa M0/{m}", f"margin cal M0/{m}", f"I {iu}",
                 "A ref cm^2", "length cm", "CD M0.3"):
         t.add_column(col, justify="right" if col != "from" else "left")

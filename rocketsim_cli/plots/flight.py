@@ -109,8 +109,9 @@ def figure_trajectory_3d(result):
     fig = plt.figure(figsize=(10, 7))
     ax = fig.add_axes((0.0, 0.07, 0.58, 0.85), projection="3d")
     ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], lw=1.5, color="C0", label="trajectory")
-    for b, r in zip(bodies, rows[1:]):  # the parts it dropped, on to the ground
-        ax.plot(r[:, 0] / k, r[:, 1] / k, r[:, 2] / k, lw=1.0, ls="--", color="0.45", label=f"{b.name} (dropped)")
+    for n, (b, r) in enumerate(zip(bodies, rows[1:])):  # the parts it dropped, on to the ground
+        ax.plot(r[:, 0] / k, r[:, 1] / k, r[:, 2] / k, lw=1.0, ls="--", color=f"C{(n + 1) % 10}",
+                label=f"{b.name} (dropped)")
     ax.scatter([0], [0], [0], color="k", marker="^", s=40, label="launch site")
     _cube(ax, np.vstack([np.concatenate(rows) / k, np.zeros(3)]))
     box = np.ptp(np.vstack([pts, np.zeros(3)]), axis=0).max() * k

@@ -586,7 +586,8 @@ class Drag(Model):
         "buildup", description="buildup (the default build-up for real rockets, `rocketsim inspect --drag` shows its "
                                "terms), thesis (section 4.5 as printed), a constant CD, or a CD-vs-Mach table")
     value: float | None = Field(None, gt=0, description="the constant CD")
-    file: str | None = Field(None, description="CSV of mach,cd (relative to the config file)")
+    file: str | None = Field(None, description="CSV of mach,cd, or with a header mach,alpha,cd (degrees) or "
+                                               "mach,reynolds,cd (relative to the config file)")
     points: list[tuple[float, float]] | None = Field(None, description="inline [[mach, cd], ...]")
     scale: float = Field(1.0, gt=0, description="factor on the CD (dispersion of the drag model)")
     power_on: PowerOnDrag | None = Field(None, description="with a constant or a table: the CD while any motor "
