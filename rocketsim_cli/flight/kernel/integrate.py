@@ -150,6 +150,24 @@ def _log(ev_t, ev_kind, ev_info, ev_y, n_ev, t, kind, info, y):
 
 
 @njit
+def start_or_resume(rs, p, t, y, r0, phase, seg, rail_exited, kb, brk_next, h, err_old, dev_sched, dev_done, dev_cut,
+                    dev_armed, dev_frac, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y):
+    """The start of both phase loops: the first sample and the lift-off event, or, on from a pause (rs), the
+    saved loop state, its state recorded again (the controller changed it: the later sample wins). Returns
+    (phase, cda, apogee_found, rail_exited, n_out, n_ev, kb, brk_next, h, err_old)."""
+    if rs[pause.RS_ACTIVE] > 0.0:
+        phase, cda, apogee_found, rail_exited, n_out, n_ev, kb, h, err_old = pause.load(
+            rs, y, r0, dev_sched, dev_done, dev_cut, dev_armed, dev_frac)
+        if n_out < out_t.shape[0]:
+            n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
+        return phase, cda, apogee_found, rail_exited, n_out, n_ev, kb, air_brake.sample_time(p, kb), h, err_old
+    # (constants pass through np.int64: a literal argument would make numba compile one more specialization)
+    n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, np.int64(0), t, y, phase, seg, 0.0)
+    n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
+    return phase, 0.0, False, rail_exited, n_out, n_ev, kb, brk_next, h, err_old
+
+
+@njit
 def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y, rs):
     """Fly from the lift-off state y0 at params[PR_T0], or on from the paused flight in rs (kernel/pause.py). Returns
     (status, n_out, n_ev); ST_PAUSED with the flight saved in rs at a sampling instant of a Python controller."""
@@ -207,17 +225,9 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
 
     h = hfix if hfix > 0 else min(1e-3, hmax)
     err_old = 1e-4  # PI step control (Gustafsson; Hairer's DOPRI5 uses beta = 0.04)
-    if resume:  # on from a pause: the state the controller changed is recorded again (the later sample wins)
-        phase, cda, apogee_found, rail_exited, n_out, n_ev, kb, h, err_old = pause.load(
-            rs, y, r0, dev_sched, dev_done, dev_cut, dev_armed, dev_frac)
-        brk_next = air_brake.sample_time(p, kb)
-        if n_out < cap:
-            n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
-    else:
-        # first sample and the lift-off event
-        # (constants pass through np.int64: a literal argument would make numba compile one more specialization)
-        n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, np.int64(0), t, y, phase, seg, 0.0)
-        n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
+    phase, cda, apogee_found, rail_exited, n_out, n_ev, kb, brk_next, h, err_old = start_or_resume(
+        rs, p, t, y, r0, phase, seg, rail_exited, kb, brk_next, h, err_old, dev_sched, dev_done, dev_cut, dev_armed,
+        dev_frac, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
 
     derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)

@@ -18,7 +18,7 @@ from rocketsim_cli.flight.kernel.devices import INF, at_apogee, at_start, initia
 from rocketsim_cli.flight.kernel.dopri54 import (
     TABLEAU_C, carry, dense, error_and_dense, ros2_error_and_dense, ros2_first, ros2_second, stage_state,
 )
-from rocketsim_cli.flight.kernel.integrate import DESCENT_TOL_FACTOR, STIFF_DESCENT, _log, _record
+from rocketsim_cli.flight.kernel.integrate import DESCENT_TOL_FACTOR, STIFF_DESCENT, _log, _record, start_or_resume
 from rocketsim_cli.flight.kernel.interp import segment_rows
 from rocketsim_cli.flight.kernel.jit import njit
 from rocketsim_cli.flight.kernel.site_frame import site_states
@@ -27,7 +27,7 @@ from rocketsim_cli.flight.kernel.stepping import (
     output_theta, rejected_step,
 )
 from rocketsim_cli.flight.kernel.layout import (
-    AERO_ROCKET, BRK_PYTHON, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, FL_AERO,
+    AERO_ROCKET, BRK_PYTHON, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, FL_AERO,
     JP, JQ, JQ0, JQ1, JQ2, JQ3, JR, MAX_STEPS, NATM, NPROP, NSTATE, PH_DESCENT, PH_FREE, PH_RAIL, PR_ATOL, PR_GROUND_H,
     PR_BRK_MODE, PR_HFIX, PR_HMAX, PR_OUTDT, PR_RAIL_LEN, PR_RTOL, PR_T0, PR_TMAX, P_AREF, P_MASS, ST_BUFFER_FULL, ST_PAUSED, ST_LANDED, ST_MAX_TIME,
     ST_NOT_FINITE, ST_RAIL_STALL, ST_STEP_TOO_SMALL, ST_TOO_MANY_STEPS, TR_ALTITUDE, TR_CONDITION, TR_DYNQ,
@@ -172,15 +172,9 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
     h = hfix if hfix > 0 else min(1e-3, hmax)
     err_old = 1e-4
     r0 = np.zeros(3)  # (the 3-DOF loop's rail start; the rail here is the start point's)
-    if resume:
-        phase, cda, apogee_found, _, n_out, n_ev, kb, h, err_old = pause.load(rs, y, r0, dev_sched, dev_done,
-                                                                              dev_cut, dev_armed, dev_frac)
-        brk_next = air_brake.sample_time(p, kb)
-        if n_out < cap:
-            n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, n_out, t, y, phase, seg, cda)
-    else:
-        n_out = _record(out_t, out_y, out_phase, out_seg, out_cda, np.int64(0), t, y, phase, seg, 0.0)
-        n_ev = _log(ev_t, ev_kind, ev_info, ev_y, np.int64(0), t, np.int64(EV_LIFTOFF), seg, y)
+    phase, cda, apogee_found, _, n_out, n_ev, kb, brk_next, h, err_old = start_or_resume(
+        rs, p, t, y, r0, phase, seg, phase != PH_RAIL, kb, brk_next, h, err_old, dev_sched, dev_done, dev_cut,
+        dev_armed, dev_frac, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, ev_info, ev_y)
     next_out = (math.floor(t / dt_out + 1e-9) + 1.0) * dt_out
     body_derivatives_once(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, phase, seg, cfg, cda, k[0], diag, prop, atm)
     _events(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, DT, DV, CO, t, y, phase, seg, cfg, cda, g0, dwork, diag_ev, prop, atm)
