@@ -123,6 +123,20 @@ def test_outputs_do_not_depend_on_internal_steps():
     assert np.max(np.abs(za - zb)) < 0.05  # metres over a 440 m flight
 
 
+@pytest.mark.parametrize("attitude", ["thesis", "pitch", "6dof"])
+def test_landing_in_the_wind_shear_is_the_converged_landing(attitude):
+    """Under the canopy ROS2 runs at 10000 times rtol, except in the last five relaxation times (tau = V / 2g)
+    above the ground, at 1000 times (stepping.landing_cap): the landing speed depends on them, in the wind's shear
+    near the ground. Against the same flight at rtol 1e-12: the landing speed within 2e-4 (found 1e-5 to 3e-5; at
+    10000 times all the way down 4e-4 to 7e-4, 1.6e-3 for the thesis HPR in 6dof), the landing point within 0.3 m
+    of a 363 m drift (found 0.10-0.12 m)."""
+    over = [f"simulation.attitude={attitude}"]
+    a = _fly(CONFIGS / "examples" / "model-rocket.yaml", over).summary
+    b = _fly(CONFIGS / "examples" / "model-rocket.yaml", over + ["simulation.rtol=1e-12", "simulation.atol=1e-12"]).summary
+    assert a["descent_speed_mps"] == pytest.approx(b["descent_speed_mps"], rel=2e-4)
+    assert math.hypot(a["landing_east_m"] - b["landing_east_m"], a["landing_north_m"] - b["landing_north_m"]) < 0.3
+
+
 def test_descent_under_the_canopy_settles_at_the_terminal_velocity_of_eq_5_4():
     # the descent is integrated by the Rosenbrock method ROS2 (dopri54.step_ros2): in still air the rocket
     # must land at sqrt(2 m g / (rho CdA)) with the local density

@@ -24,7 +24,8 @@ def fly(path, overrides=()):
 def test_six_dof_and_the_pitch_model_agree_without_wind(path):
     """The issue's check: apogees within 1 % (found: 0.1 % and 0.01 %); rail exit and Mach within 0.2 %. The
     descent speeds at landing differ by 0.23 % at the default tolerances, 0.13 % converged (rtol 1e-10: 4.9971 and
-    4.9906 m/s for the model rocket): the descent's ROS2 steps run at 1000 times rtol in both models."""
+    4.9906 m/s for the model rocket): the descent's ROS2 steps run at 10000 times rtol in both models (1000 times
+    in the last relaxation times above the ground)."""
     _, pitch = fly(path, CALM + ["simulation.attitude=pitch"])
     _, six = fly(path, CALM + ["simulation.attitude=6dof"])
     a, b = pitch.summary, six.summary

@@ -89,8 +89,8 @@ def step(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t, y, h, phase, seg, cfg, cd
     for s in range(1, 7):
         dst = ytmp if s < 6 else ynew
         stage_state(y, k, s, h, n, dst)
-        derivatives(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s], diag,
-                    prop, atm)
+        derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s], diag,
+                         prop, atm)
     return error_and_dense(y, ynew, k, h, n, cont, rtol, atol, IA)
 
 

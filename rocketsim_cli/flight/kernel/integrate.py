@@ -20,8 +20,8 @@ from rocketsim_cli.flight.kernel.forces import derivatives, derivatives_once
 from rocketsim_cli.flight.kernel.interp import atmosphere_rows, segment_rows
 from rocketsim_cli.flight.kernel.jit import njit
 from rocketsim_cli.flight.kernel.stepping import (
-    all_finite, clip_step, first_same_as_last, illinois_theta, illinois_update, next_step, next_time_event,
-    output_theta, rejected_step,
+    all_finite, clip_step, first_same_as_last, illinois_theta, illinois_update, landing_cap, next_step,
+    next_time_event, output_theta, rejected_step,
 )
 from rocketsim_cli.flight.kernel.layout import (
     ATT_NONE, ATT_THESIS, A_RHO, BRK_PYTHON, A_WE, A_WN, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_LIFTOFF, EV_MAXTIME,
@@ -37,7 +37,8 @@ SE_RAIL_EXIT, SE_RAIL_STALL, SE_APOGEE, SE_LANDING = 0, 1, 2, 3
 NSE_FIXED = 4
 ALPHA_SETTLED_RAD = 1e-3  # cos(alpha) then differs from 1 by 5e-7, the induced drag by 2e-6
 STIFF_DESCENT = True  # ROS2 under canopies (dopri54.step_ros2) instead of the explicit method
-DESCENT_TOL_FACTOR = 1000.0  # its tolerances relative to rtol/atol (order 2 needs them looser; see the tests)
+DESCENT_TOL_FACTOR = 10000.0  # its tolerances relative to rtol/atol (order 2 needs them looser; see the tests)
+LANDING_TOL_FACTOR = 1000.0  # the same in the last relaxation times before the ground (stepping.landing_cap)
 
 
 @njit
@@ -253,13 +254,16 @@ def integrate(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_kind, e
             t_evt = GT[gi]
         if brk_next < t_evt:
             t_evt = brk_next
-        hstep, hit_time_event = clip_step(t, h, hfix, hmax, t_evt)
-        if hstep > 0.0 and phase == PH_DESCENT and hfix <= 0.0 and STIFF_DESCENT:
+        descent = phase == PH_DESCENT and hfix <= 0.0 and STIFF_DESCENT
+        hcap, near = landing_cap(y[IZ], y[IVZ], hmax) if descent else (hmax, False)
+        hstep, hit_time_event = clip_step(t, h, hfix, hcap, t_evt)
+        if hstep > 0.0 and descent:
+            tol = LANDING_TOL_FACTOR if near else DESCENT_TOL_FACTOR
             atmosphere_rows(AT, p[PR_H0], p[PR_DU], y[IZ], atm)
             segment_rows(SO, SN, SD, PT, PR, seg, t, prop)
             kdrag = 0.5 * atm[A_RHO] * cda / prop[P_MASS]
             err = step_ros2(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, t, y, hstep, phase, seg, cfg, cda, k, ytmp, ynew, cont,
-                            diag, prop, atm, rtol * DESCENT_TOL_FACTOR, atol * DESCENT_TOL_FACTOR, kdrag,
+                            diag, prop, atm, rtol * tol, atol * tol, kdrag,
                             y[IVX] - atm[A_WE], y[IVY] - atm[A_WN], y[IVZ])
             order = 2.0
         elif hstep > 0.0:

@@ -18,13 +18,13 @@ from rocketsim_cli.flight.kernel.devices import INF, at_apogee, at_start, initia
 from rocketsim_cli.flight.kernel.dopri54 import (
     TABLEAU_C, carry, dense, error_and_dense, ros2_error_and_dense, ros2_first, ros2_second, stage_state,
 )
-from rocketsim_cli.flight.kernel.integrate import DESCENT_TOL_FACTOR, STIFF_DESCENT, _log, _record, start_or_resume
+from rocketsim_cli.flight.kernel.integrate import DESCENT_TOL_FACTOR, LANDING_TOL_FACTOR, STIFF_DESCENT, _log, _record, start_or_resume
 from rocketsim_cli.flight.kernel.interp import segment_rows
 from rocketsim_cli.flight.kernel.jit import njit
 from rocketsim_cli.flight.kernel.site_frame import site_states
 from rocketsim_cli.flight.kernel.stepping import (
-    all_finite, clip_step, first_same_as_last, illinois_theta, illinois_update, next_step, next_time_event,
-    output_theta, rejected_step,
+    all_finite, clip_step, first_same_as_last, illinois_theta, illinois_update, landing_cap, next_step,
+    next_time_event, output_theta, rejected_step,
 )
 from rocketsim_cli.flight.kernel.layout import (
     AERO_ROCKET, BRK_PYTHON, EV_APOGEE, EV_DEPLOY, EV_GUST, EV_LANDING, EV_MAXTIME, EV_RAIL_EXIT, EV_SEGMENT, FL_AERO,
@@ -50,22 +50,24 @@ def step_body(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, h, phase, seg
     for s in range(1, 7):
         dst = ytmp if s < 6 else ynew
         stage_state(y, k, s, h, NMOVE, dst)
-        body_derivatives(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda, k[s],
-                         diag, prop, atm)
+        body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t + TABLEAU_C[s] * h, dst, phase, seg, cfg, cda,
+                              k[s], diag, prop, atm)
     # a rocket's attitude (quaternion, rates) with the 3-DOF attitude models' looser atol (dopri54.ALPHA_ATOL_FACTOR:
     # it acts through the angle of attack); a body's attitude, the result of NASA's check-cases, with atol itself
     return error_and_dense(y, ynew, k, h, NMOVE, cont, rtol, atol, JQ0 if FL[FL_AERO] == AERO_ROCKET else NSTATE)
 
 
 @njit
-def step_body_ros2(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, h, seg, cfg, cda, k, ytmp, ynew, cont, diag, prop,
-                   atm, rtol, atol, kdrag, ux, uy, uz):
-    """The descent's ROS2 step (as dopri54.step_ros2; the drag's Jacobian in the ECI air speed u)."""
+def step_body_ros2(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, h, phase, seg, cfg, cda, k, ytmp, ynew, cont, diag,
+                   prop, atm, rtol, atol, kdrag, ux, uy, uz):
+    """The descent's ROS2 step (as dopri54.step_ros2; the drag's Jacobian in the ECI air speed u). ``phase`` is
+    PH_DESCENT, passed as a variable: the constant itself would be typed as a literal and compile the right-hand
+    side a second time (7 s of the first compile)."""
     gh, c, d = ros2_first(k, y, h, ytmp, kdrag, ux, uy, uz)
-    body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t + h, ytmp, PH_DESCENT, seg, cfg, cda, k[2], diag,
+    body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t + h, ytmp, phase, seg, cfg, cda, k[2], diag,
                           prop, atm)
     ros2_second(k, y, h, ynew, gh, c, d, ux, uy, uz)
-    body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t + h, ynew, PH_DESCENT, seg, cfg, cda, k[6], diag,
+    body_derivatives_once(P, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t + h, ynew, phase, seg, cfg, cda, k[6], diag,
                           prop, atm)
     return ros2_error_and_dense(k, y, ynew, h, cont, rtol, atol)
 
@@ -197,13 +199,19 @@ def integrate_body(m, y0, out_t, out_y, out_phase, out_seg, out_cda, ev_t, ev_ki
             t_evt = GT[gi]
         if brk_next < t_evt:
             t_evt = brk_next
-        hstep, hit_time_event = clip_step(t, h, hfix, hmax, t_evt)
+        descent = phase == PH_DESCENT and hfix <= 0.0 and STIFF_DESCENT
+        hcap, near = hmax, False
+        if descent:
+            hg, climb = height_and_climb(p, FL, t, y)
+            hcap, near = landing_cap(hg - p[PR_GROUND_H], climb, hmax)
+        hstep, hit_time_event = clip_step(t, h, hfix, hcap, t_evt)
         order = 5.0
-        if hstep > 0.0 and phase == PH_DESCENT and hfix <= 0.0 and STIFF_DESCENT:
+        if hstep > 0.0 and descent:
+            tol = LANDING_TOL_FACTOR if near else DESCENT_TOL_FACTOR
             # diag holds the last evaluation at y (k[0]'s): the air speed and drag factor to linearise in
             kdrag = 0.5 * diag[D_RHO] * cda / diag[D_MASS]
-            err = step_body_ros2(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, hstep, seg, cfg, cda, k, ytmp, ynew,
-                                 cont, diag, prop, atm, rtol * DESCENT_TOL_FACTOR, atol * DESCENT_TOL_FACTOR, kdrag,
+            err = step_body_ros2(p, FL, SO, SN, SD, PT, PR, AT, CD, KI, BR, AE, t, y, hstep, phase, seg, cfg, cda, k, ytmp,
+                                 ynew, cont, diag, prop, atm, rtol * tol, atol * tol, kdrag,
                                  diag[D_UX], diag[D_UY], diag[D_UZ])
             order = 2.0
         elif hstep > 0.0:

@@ -84,6 +84,29 @@ def clip_step(t, h, hfix, hmax, t_evt):
     return hstep, False
 
 
+LAND_WINDOW = 5.0  # relaxation times above the ground flown at the tighter tolerance under canopies (landing_cap)
+G_TAU = 9.80665  # standard gravity, the scale of the relaxation time
+
+
+@njit_inline
+def landing_cap(height, climb, hmax):
+    """Under canopies at ``height`` above the ground, sinking at ``-climb``: (the largest step, whether the step
+    is in the landing window).
+
+    Far above the ground the descent's ROS2 steps run at a loose tolerance; the landing speed, taken where the
+    ground is crossed, depends on the last relaxation times (tau = V / 2g, the vertical drag mode's) before it, in
+    the wind's shear near the ground. So the last LAND_WINDOW of them are flown at the tighter tolerance, and a
+    step above the window ends at most a hundredth of tau inside it."""
+    if climb >= 0.0:
+        return hmax, False
+    v = -climb
+    tau = v / (2.0 * G_TAU)
+    to_window = (height - LAND_WINDOW * tau * v) / v
+    if to_window <= 0.0:
+        return hmax, True
+    return min(hmax, to_window + 0.01 * tau), False
+
+
 @njit_inline
 def first_same_as_last(k, g0, g1):
     """After a step that changed nothing discontinuously: its end's derivative and event values start the next."""
