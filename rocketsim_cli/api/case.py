@@ -171,7 +171,8 @@ class Case:
         self.check_sections()
         if until is not None:
             result = run_until(self.document, self.config, until, confidence, max_runs, runs, seed, executor,
-                               workers, scheduler, progress, self.motors)
+                               workers, scheduler, progress, self.motors,
+                               Path(checkpoint) if checkpoint is not None else None, resume)
         else:
             result = run_dispersion(self.document, self.config, runs, seed, executor, workers, scheduler,
                                     Path(checkpoint) if checkpoint is not None else None, resume, progress,

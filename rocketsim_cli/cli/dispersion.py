@@ -67,14 +67,14 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
     with progress:
         task = progress.add_task("fly", total=runs or (cfg.dispersion.runs if cfg.dispersion else 0), rate="")
 
-        def report(done, total):
+        said = [""]  # --until: the precision of the last round and the runs the requested one needs
+
+        def report(done, total, note=None):
+            if note:
+                said[0] = f"  {note}"
             rate = done / max(time.perf_counter() - t0, 1e-9)
-            progress.update(task, completed=done, total=total, rate=f"{rate:,.0f} flights/s")
+            progress.update(task, completed=done, total=total, rate=f"{rate:,.0f} flights/s{said[0]}")
 
-        if until is not None and resume:
-            from rocketsim_cli.cli.boundary import fail
-
-            fail("--resume works with a fixed --runs, not with --until")
         disp = case.dispersion(runs, seed, executor, workers, scheduler, checkpoint, resume, report, until,
                                confidence, max_runs)
     result = disp.result

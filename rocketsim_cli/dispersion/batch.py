@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import multiprocessing
 import os
 import time
@@ -19,7 +20,7 @@ from rocketsim_cli.errors import ConfigError, ConfigIssue, OutputError
 
 CHUNK = 40
 MAX_UNTIL_RUNS = 1_000_000
-CHECKPOINT_EVERY_S = 5.0
+CHECKPOINT_EVERY_S = 5.0  # at least; 0: after every chunk
 
 
 @dataclass
@@ -142,6 +143,7 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
     else:
         stream = _run_processes(tasks, workers)
     last_ck = time.perf_counter()
+    every = CHECKPOINT_EVERY_S
     warnings: list[str] = []
 
     def save_checkpoint():
@@ -154,9 +156,12 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
 
     for res in stream:
         _store(res, values, drawn, status, done)
-        if checkpoint is not None and time.perf_counter() - last_ck > CHECKPOINT_EVERY_S:
+        if checkpoint is not None and time.perf_counter() - last_ck > every:
+            t_ck = time.perf_counter()
             save_checkpoint()
             last_ck = time.perf_counter()
+            # at most 5 % of the run's time goes to checkpoints (a million runs' take about 0.3 s each)
+            every = max(CHECKPOINT_EVERY_S, 20.0 * (last_ck - t_ck)) if CHECKPOINT_EVERY_S > 0 else 0.0
         if progress is not None:
             progress(int(done.sum()), runs)
     elapsed = time.perf_counter() - t0 + (previous.elapsed_s if previous is not None else 0.0)
@@ -171,11 +176,13 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
 
 def run_until(doc, cfg, precision: float, confidence: float = 0.95, max_runs: int | None = None,
               first_runs: int | None = None, seed=None, executor="processes", workers=None, scheduler=None,
-              progress=None, motors=()) -> DispersionResult:
+              progress=None, motors=(), checkpoint: Path | None = None, resume=False) -> DispersionResult:
     """Fly rounds of samples until the 95 % ellipse's semi-axes (and P(outside the recovery area), if there is
     one) are known to ``precision`` (relative half-width of their ``confidence`` interval), or ``max_runs``.
     Each round keeps the samples flown (sample i is the same in any round), so the result is the fixed-count run
-    of its final size, bit for bit; statistics["convergence"] holds the intervals."""
+    of its final size, bit for bit; statistics["convergence"] holds the intervals. ``checkpoint``: each round
+    saves there as a fixed-count run does; ``resume`` continues the round it holds. ``progress(done, total)`` may
+    take a keyword ``note``: after each round, the precision reached and the runs the requested one needs."""
     from rocketsim_cli.dispersion.convergence import intervals, runs_needed
 
     spec = cfg.dispersion
@@ -187,10 +194,13 @@ def run_until(doc, cfg, precision: float, confidence: float = 0.95, max_runs: in
     area = recovery_area_en(spec, site)
     max_runs = max_runs or MAX_UNTIL_RUNS
     n = min(first_runs or min(spec.runs, 1000), max_runs)
+    if resume and checkpoint is not None and checkpoint.exists():
+        n = max(n, min(_checkpoint_runs(checkpoint), max_runs))  # the round the checkpoint was flying
+    tell = _with_note(progress)
     result = None
     while True:
-        result = run_dispersion(doc, cfg, n, seed, executor, workers, scheduler, progress=progress, motors=motors,
-                                previous=result)
+        result = run_dispersion(doc, cfg, n, seed, executor, workers, scheduler, checkpoint, resume and result is None,
+                                progress=progress, motors=motors, previous=result)
         ci = intervals(result.column("landing_east_m"), result.column("landing_north_m"), area, master, confidence)
         worst = max((c["relative_half_width"] for c in ci.values()), default=float("inf"))
         converged = worst <= precision
@@ -199,7 +209,37 @@ def run_until(doc, cfg, precision: float, confidence: float = 0.95, max_runs: in
                                             "converged": converged, "runs_needed": needed, "intervals": ci}
         if converged or n >= max_runs:
             return result
-        n = min(max_runs, max(int(n * 1.5), min(needed, 4 * n)))  # grow by half at least, by four at most
+        nxt = min(max_runs, max(int(n * 1.5), min(needed, 4 * n)))  # grow by half at least, by four at most
+        if tell is not None:
+            now = f"±{worst * 100:.2g} %" if math.isfinite(worst) else "not yet known"
+            tell(n, nxt, note=f"{now} after {n:,}; ±{precision * 100:.2g} % needs about {needed:,} runs")
+        n = nxt
+
+
+def _with_note(progress):
+    """``progress`` if it takes the keyword ``note`` (else None: a plain (done, total) callback)."""
+    import inspect
+
+    if progress is None:
+        return None
+    try:
+        params = inspect.signature(progress).parameters
+    except (TypeError, ValueError):
+        return None
+    if "note" in params or any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params.values()):
+        return progress
+    return None
+
+
+def _checkpoint_runs(path: Path) -> int:
+    """The number of runs of the dispersion a checkpoint belongs to (0 if it cannot be read)."""
+    import h5py
+
+    try:
+        with h5py.File(path, "r") as f:
+            return int(f["done"].shape[0])
+    except (OSError, KeyError, ValueError):
+        return 0
 
 
 def _store(res: ChunkResult, values, drawn, status, done):
@@ -257,13 +297,16 @@ def _fingerprint(doc, runs: int, seed: int) -> str:
 def _write_checkpoint(path: Path, values, drawn, status, done, fingerprint: str):
     import h5py
 
+    from rocketsim_cli.io.dispersion_files import STATUS_BLOCK
     from rocketsim_cli.io.hdf5 import new_hdf5
 
     with new_hdf5(path) as f:
         f.attrs["fingerprint"] = fingerprint
         f["values"] = values
         f["drawn"] = drawn
-        f["status"] = np.array(status, dtype=h5py.string_dtype())
+        ds = f.create_dataset("status", (len(status),), dtype=h5py.string_dtype())
+        for a in range(0, len(status), STATUS_BLOCK):
+            ds[a:a + STATUS_BLOCK] = np.array(status[a:a + STATUS_BLOCK], dtype=h5py.string_dtype())
         f["done"] = done
 
 

@@ -7,6 +7,7 @@ import math
 import numpy as np
 
 LEVELS = (0.90, 0.95, 0.99)
+KDE_MAX_POINTS = 20_000
 
 
 def ellipse(mean, cov, level: float) -> dict:
@@ -39,8 +40,8 @@ def landing_density(east, north, n: int = 80):
     """Gaussian kernel density of the landing points on a grid: (grid_e, grid_n, density [1/m^2])."""
     from scipy.stats import gaussian_kde
 
-    pts = np.vstack([east, north])
-    kde = gaussian_kde(pts)
+    step = -(-len(east) // KDE_MAX_POINTS)  # every k-th point past KDE_MAX_POINTS: the grid costs n points each
+    kde = gaussian_kde(np.vstack([east[::step], north[::step]]))
     pad = 0.15 * max(np.ptp(east), np.ptp(north), 1.0)  # one pad: landings along a line still get a box
     (e0, e1), (n0, n1) = ((min(v.min() - pad, -pad), max(v.max() + pad, pad)) for v in (east, north))
     # no side shorter than a third of the other (a constant wind lays the landings on a line)

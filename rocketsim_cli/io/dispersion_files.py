@@ -11,6 +11,9 @@ from rocketsim_cli.io.atomic import atomic_path
 from rocketsim_cli.io.hdf5 import new_hdf5
 
 
+STATUS_BLOCK = 50_000
+
+
 def field_unit(name: str) -> str:
     """The unit of a per-sample result from its key's suffix (apogee_m, landing_time_s, max_speed_mps)."""
     for suffix, unit in (("_mps", "m/s"), ("_m", "m"), ("_s", "s")):
@@ -58,7 +61,9 @@ def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None
                                                                   result.column(f"{body_key(name)}.landing_north_m")]))
                 ds.attrs["units"] = "m"
                 ds.attrs["name"] = name
-        g.create_dataset("status", data=np.array(result.status, dtype=h5py.string_dtype()))
+        status = g.create_dataset("status", (result.runs,), dtype=h5py.string_dtype())
+        for a in range(0, result.runs, STATUS_BLOCK):  # in blocks: a million strings converted at once cost 100 MB
+            status[a:a + STATUS_BLOCK] = np.array(result.status[a:a + STATUS_BLOCK], dtype=h5py.string_dtype())
         if trajectories:
             from rocketsim_cli.flight.result import SERIES_UNITS
 
@@ -77,13 +82,18 @@ def write_dispersion_csv(result, path) -> None:
     and the sample's status (``ok`` or the reason it failed)."""
     from rocketsim_cli.io.csv_writer import write_rows
 
+    from rocketsim_cli.io.csv_writer import ROWS_PER_WRITE
+
     names, units = column_units(result)
     header = ["sample"] + [f"{n} [{u}]" for n, u in zip(names, units)] + ["status"]
-    data = np.column_stack([np.arange(result.runs), result.drawn, result.values])
     with atomic_path(path) as tmp:
         with open(tmp, "w", newline="") as fh:
             fh.write(",".join(header) + "\n")
-            write_rows(fh, data, [json.dumps(s) for s in result.status])
+            # in blocks, so that a million runs need no second copy of their table
+            for a in range(0, result.runs, ROWS_PER_WRITE):
+                b = min(a + ROWS_PER_WRITE, result.runs)
+                data = np.column_stack([np.arange(a, b), result.drawn[a:b], result.values[a:b]])
+                write_rows(fh, data, [json.dumps(s) for s in result.status[a:b]])
 
 
 def read_dispersion_hdf5(path) -> dict:

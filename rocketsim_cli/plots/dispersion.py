@@ -15,6 +15,8 @@ OBJECTIVE_QUANTITY = {"maximize_apogee": ("apogee_m", "apogee"), "target_apogee"
                       "minimize_landing_distance": ("landing_distance_m", "landing distance")}
 
 
+MAX_POINTS_DRAWN = 50_000
+
 def recovery_outline(recovery_area) -> np.ndarray | None:
     """The closed outline (east, north) [m] of a recovery area given as {"radius_m": r} (a circle about the pad)
     or {"polygon_en": [[east_m, north_m], ...]}; None without one."""
@@ -64,8 +66,13 @@ def figure_landing(east, north, statistics, name="", recovery_area=None):
     unit, k = pick_unit(np.r_[all_e, all_n], "length")
     fig, ax = new_figure(figsize=(7.5, 7.5))
     # the points over the ellipses: where the landings lie on a line, the ellipses collapse onto them
-    ax.plot(east[ok] / k, north[ok] / k, ".", ms=2, alpha=0.6, color="C1", label=f"landing points ({ok.sum()})",
-            zorder=4)
+    pe, pn = east[ok], north[ok]
+    label = f"landing points ({len(pe):,})"
+    if len(pe) > MAX_POINTS_DRAWN:  # every k-th: a million points make a 50 MB SVG and say no more
+        step = -(-len(pe) // MAX_POINTS_DRAWN)
+        pe, pn = pe[::step], pn[::step]
+        label = f"landing points ({len(pe):,} of {ok.sum():,} drawn)"
+    ax.plot(pe / k, pn / k, ".", ms=2, alpha=0.6, color="C1", label=label, zorder=4)
     conv = statistics.get("convergence", {}).get("intervals", {}).get("ellipse95_semi_major_m")
     for e, poly, color in zip(statistics["landing"].get("ellipses", []), polys, ("C0", "C2", "C3")):
         known = f" (±{conv['relative_half_width'] * 100:.1f} % at {conv['confidence'] * 100:g} %)" \

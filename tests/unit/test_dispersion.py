@@ -221,6 +221,55 @@ def test_until_a_precision_flies_rounds_until_the_intervals_are_that_narrow(smal
     assert np.array_equal(fixed.values, tight.values, equal_nan=True)
 
 
+def test_until_resumes_an_interrupted_round_and_says_what_the_precision_needs(small, tmp_path, monkeypatch):
+    """A --until run killed in its second round resumes that round from the checkpoint (the finished chunks
+    are not flown again) and ends as the uninterrupted run, bit for bit; after each round the progress callback
+    hears the precision reached and the runs the requested one needs."""
+    cfg, doc = small
+    monkeypatch.setattr(batch, "CHECKPOINT_EVERY_S", 0.0)
+    ck = tmp_path / "ck.h5"
+    notes = []
+
+    def tell(done, total, note=None):
+        if note:
+            notes.append((done, total, note))
+        if notes and done >= 50:  # in the second round
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        batch.run_until(doc, cfg, precision=0.06, first_runs=40, executor="serial", max_runs=400, progress=tell,
+                        checkpoint=ck)
+    assert notes and notes[0][0] == 40 and "needs about" in notes[0][2] and notes[0][1] > 40
+    second = notes[0][1]
+    seen = []
+    r = batch.run_until(doc, cfg, precision=0.06, first_runs=40, executor="serial", max_runs=400, checkpoint=ck,
+                        resume=True, progress=lambda d, t: seen.append((d, t)))
+    assert seen[0][1] == second and seen[0][0] >= 50  # the second round, where it stopped
+    whole = batch.run_until(doc, cfg, precision=0.06, first_runs=40, executor="serial", max_runs=400)
+    assert r.runs == whole.runs
+    assert np.array_equal(r.values, whole.values, equal_nan=True)
+    assert r.statistics["convergence"] == whole.statistics["convergence"]
+
+
+def test_the_per_sample_csv_is_written_in_blocks(small, serial_result, tmp_path, monkeypatch):
+    """Blocks of 7 rows (a million rows are written in blocks, not as one table): the same file as one block."""
+    from rocketsim_cli.io import csv_writer, dispersion_files
+
+    one, blocks = tmp_path / "one.csv", tmp_path / "blocks.csv"
+    dispersion_files.write_dispersion_csv(serial_result, one)
+    monkeypatch.setattr(csv_writer, "ROWS_PER_WRITE", 7)
+    monkeypatch.setattr(dispersion_files, "STATUS_BLOCK", 7)
+    dispersion_files.write_dispersion_csv(serial_result, blocks)
+    assert blocks.read_text() == one.read_text()
+    lines = one.read_text().splitlines()
+    assert len(lines) == serial_result.runs + 1 and lines[-1].startswith(f"{serial_result.runs - 1},")
+    dispersion_files.write_dispersion_hdf5(serial_result, tmp_path / "d.h5")
+    import h5py
+
+    with h5py.File(tmp_path / "d.h5") as f:
+        assert [x.decode() for x in f["dispersion/status"][()]] == serial_result.status
+
+
 def test_variance_shares_sum_to_r_squared_and_never_pass_100_percent():
     """y = 2 x1 + x2 + noise over 40 draws (a finite sample's x1 and x2 are a little correlated): the shares of
     every result sum to the regression's R^2 and each lies in [0, 1]; the exact shares are 4/5 and 1/5 of R^2."""
