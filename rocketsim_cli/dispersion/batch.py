@@ -6,7 +6,7 @@ import math
 import multiprocessing
 import os
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,6 +19,7 @@ from rocketsim_cli.dispersion.sampling import factorial_values, parameters_of
 from rocketsim_cli.errors import ConfigError, ConfigIssue, OutputError
 
 CHUNK = 40
+WINDOW_PER_WORKER = 4  # chunks submitted per worker process at a time
 MAX_UNTIL_RUNS = 1_000_000
 CHECKPOINT_EVERY_S = 5.0  # at least; 0: after every chunk
 
@@ -47,10 +48,14 @@ class DispersionResult:
         return self.values[:, self.fields.index(name)]
 
 
-def _tasks(doc, spec, params, runs, table, chunk, motors):
+def _tasks(doc, spec, params, runs, table, chunk, motors, done=None):
+    """The chunks still to fly, made as they are taken (a million runs are 25,000 chunks)."""
     base = {"doc": doc.data, "path": str(doc.path) if doc.path else None, "params": params, "seed": spec.seed,
             "table": table, "motors": list(motors)}
-    return [dict(base, indices=list(range(a, min(a + chunk, runs)))) for a in range(0, runs, chunk)]
+    for a in range(0, runs, chunk):
+        b = min(a + chunk, runs)
+        if done is None or not done[a:b].all():
+            yield dict(base, indices=list(range(a, b)))
 
 
 def _die_with_parent(parent_pid: int) -> None:
@@ -74,25 +79,39 @@ def _local_pool(workers):
 
 
 def _run_processes(tasks, workers):
-    if tasks and "fork" in multiprocessing.get_all_start_methods():
+    """Chunks over local processes, at most WINDOW_PER_WORKER of them per worker submitted at a time (a future
+    per chunk of a million runs held 60 MB); a chunk whose worker died goes to a new pool, twice at most."""
+    tasks = iter(tasks)
+    first = next(tasks, None)
+    if first is None:
+        return
+    if "fork" in multiprocessing.get_all_start_methods():
         # warm the parent before forking: the imports, numba's cached kernel and the model factory are then
         # inherited by every worker instead of being loaded by each (about 0.6 s of CPU per worker)
-        run_chunk(dict(tasks[0], indices=tasks[0]["indices"][:1]))
-    pending = {i: t for i, t in enumerate(tasks)}
+        run_chunk(dict(first, indices=first["indices"][:1]))
+    retry = [first]  # chunks to submit before the next new one: the first, then those of a broken pool
+    pending = {}
     for attempt in range(3):
         try:
             with _local_pool(workers) as pool:
-                futs = {pool.submit(run_chunk, t): i for i, t in pending.items()}
-                for fut in as_completed(futs):
-                    i = futs[fut]
-                    res = fut.result()
-                    del pending[i]
-                    yield res
-            return
+                while True:
+                    while len(pending) < WINDOW_PER_WORKER * workers:
+                        t = retry.pop(0) if retry else next(tasks, None)
+                        if t is None:
+                            break
+                        pending[pool.submit(run_chunk, t)] = t
+                    if not pending:
+                        return
+                    finished, _ = wait(pending, return_when=FIRST_COMPLETED)
+                    for fut in finished:
+                        res = fut.result()  # BrokenProcessPool if its worker died
+                        del pending[fut]
+                        yield res
         except BrokenProcessPool:
             if attempt == 2:
                 raise
-            continue  # a worker died: its chunks (still pending) go to a new pool
+            retry = list(pending.values()) + retry  # a worker died: its chunks go to a new pool
+            pending = {}
 
 
 def _run_dask(tasks, scheduler, local, workers):
@@ -133,8 +152,7 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
         k = min(previous.runs, runs)
         values[:k], drawn[:k], done[:k] = previous.values[:k], previous.drawn[:k], True
         status[:k] = previous.status[:k]
-    tasks = [t for t in _tasks(doc, spec, params, runs, table, chunk, motors)
-             if not done[t["indices"]].all()]
+    tasks = _tasks(doc, spec, params, runs, table, chunk, motors, done)
     t0 = time.perf_counter()
     if executor == "serial":
         stream = (run_chunk(t) for t in tasks)
@@ -246,7 +264,7 @@ def _store(res: ChunkResult, values, drawn, status, done):
     values[res.indices] = res.values
     drawn[res.indices] = res.drawn
     for i, s in zip(res.indices, res.status):
-        status[int(i)] = s
+        status[int(i)] = "ok" if s == "ok" else s  # one "ok" for all, not one unpickled per sample (50 MB a million)
     done[res.indices] = True
 
 

@@ -1,7 +1,9 @@
 """Dask executor, imported only for --scheduler / --dask-local: chunks as tasks, results as they complete,
-two retries for a chunk whose worker died."""
+two retries for a chunk whose worker died, a window of chunks in flight."""
 
 from __future__ import annotations
+
+import itertools
 
 
 def dask_map(tasks, scheduler: str | None = None, local: bool = True, workers: int = 2):
@@ -23,9 +25,19 @@ def dask_map(tasks, scheduler: str | None = None, local: bool = True, workers: i
     else:
         client = Client(scheduler)
     try:
-        futures = client.map(run_chunk, tasks, retries=2, pure=False)
-        for fut in as_completed(futures):
-            yield fut.result()
+        # a window of chunks in flight, refilled as they complete: a million runs never sit in the client at once
+        window = max(64, 4 * len(client.scheduler_info().get("workers", {})))
+        tasks = iter(tasks)
+        queue = as_completed()
+        for t in itertools.islice(tasks, window):
+            queue.add(client.submit(run_chunk, t, retries=2, pure=False))
+        for fut in queue:
+            res = fut.result()
+            fut.release()
+            nxt = next(tasks, None)
+            if nxt is not None:
+                queue.add(client.submit(run_chunk, nxt, retries=2, pure=False))
+            yield res
     finally:
         client.close()
         if cluster is not None:

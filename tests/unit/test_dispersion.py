@@ -43,6 +43,38 @@ def test_results_are_bitwise_equal_across_executors_and_worker_counts(small, ser
         assert np.array_equal(r.drawn, serial_result.drawn)
 
 
+_DIE_ONCE = []  # the marker file of _dying_chunk (set by the test, inherited by the forked workers)
+
+
+def _dying_chunk(task):
+    """run_chunk, except that the worker flying chunk 10-14 the first time dies as a killed process does."""
+    import os
+
+    from rocketsim_cli.dispersion.run import run_chunk
+
+    if task["indices"][0] == 10 and not os.path.exists(_DIE_ONCE[0]):
+        open(_DIE_ONCE[0], "w").close()
+        os._exit(1)
+    return run_chunk(task)
+
+
+def test_a_chunk_whose_worker_died_is_flown_again_by_a_new_pool(small, serial_result, tmp_path, monkeypatch):
+    """Chunks are submitted a few per worker at a time (batch.WINDOW_PER_WORKER): a worker's death breaks the
+    pool, the chunks in flight go to a new one and the results are those of one process, bit for bit."""
+    import multiprocessing
+
+    if "fork" not in multiprocessing.get_all_start_methods():
+        pytest.skip("the dying worker is set up by fork")
+    cfg, doc = small
+    _DIE_ONCE[:] = [str(tmp_path / "died")]
+    monkeypatch.setattr(batch, "run_chunk", _dying_chunk)
+    monkeypatch.setattr(batch, "WINDOW_PER_WORKER", 1)
+    r = batch.run_dispersion(doc, cfg, executor="processes", workers=2, chunk=5)
+    assert (tmp_path / "died").exists()
+    assert np.array_equal(r.values, serial_result.values, equal_nan=True)
+    assert r.status == serial_result.status
+
+
 def test_dask_local_cluster_gives_the_same_results(small, serial_result):
     pytest.importorskip("distributed")
     cfg, doc = small
