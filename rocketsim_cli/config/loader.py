@@ -9,6 +9,7 @@ validation.
 from __future__ import annotations
 
 import copy
+import functools
 import re
 import tomllib
 from dataclasses import dataclass, field
@@ -254,6 +255,7 @@ SECTION_KEYS = {"rocket": ("stages", "recovery", "boosters", "drag", "allow_unst
                 "simulation": ("max_time", "output_rate", "attitude", "rtol", "atol", "step", "max_step")}
 
 
+@functools.lru_cache(maxsize=4096)  # a dispersion parses the same few paths for every sample
 def parse_set_path(text: str) -> PathKey:
     key: list = []
     for part in text.split("."):

@@ -13,6 +13,7 @@
 from __future__ import annotations
 
 import dataclasses
+import functools
 import re
 
 import numpy as np
@@ -29,6 +30,7 @@ THRUST_SCALE_MAX = 3.0  # config.models.rocket.MotorRef.thrust_scale's bound
 MASS_PROPERTY = re.compile(r"rocket\.(stages\[\d+\]\.)?[\w\[\]\.]*?\b(mass|override\.cm|override\.inertia)$")
 
 
+@functools.lru_cache(maxsize=1024)
 def _kind(path: str) -> str:
     if THRUST_SCALE.match(path):
         return "thrust"

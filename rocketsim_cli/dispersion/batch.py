@@ -315,16 +315,17 @@ def _fingerprint(doc, runs: int, seed: int) -> str:
 def _write_checkpoint(path: Path, values, drawn, status, done, fingerprint: str):
     import h5py
 
-    from rocketsim_cli.io.dispersion_files import STATUS_BLOCK
     from rocketsim_cli.io.hdf5 import new_hdf5
 
-    with new_hdf5(path) as f:
+    # the samples that did not fly "ok" by index and reason: every other done sample is "ok" (a million status
+    # strings were 40 MB of every checkpoint)
+    failed = [i for i, st in enumerate(status) if st and st != "ok"]
+    with new_hdf5(path, values.nbytes + drawn.nbytes + done.nbytes) as f:
         f.attrs["fingerprint"] = fingerprint
         f["values"] = values
         f["drawn"] = drawn
-        ds = f.create_dataset("status", (len(status),), dtype=h5py.string_dtype())
-        for a in range(0, len(status), STATUS_BLOCK):
-            ds[a:a + STATUS_BLOCK] = np.array(status[a:a + STATUS_BLOCK], dtype=h5py.string_dtype())
+        f["failed_index"] = np.array(failed, np.int64)
+        f["failed_reason"] = np.array([status[i] for i in failed], dtype=h5py.string_dtype())
         f["done"] = done
 
 
@@ -340,7 +341,9 @@ def _read_checkpoint(path: Path, runs, nparams, fingerprint: str, nfields: int =
             if str(f.attrs.get("fingerprint", "")) != fingerprint:
                 raise refuse("the checkpoint of a different dispersion (the config, runs or seed changed)")
             values, drawn, done = f["values"][()], f["drawn"][()], f["done"][()].astype(bool)
-            status = [s.decode() if isinstance(s, bytes) else s for s in f["status"][()]]
+            status = ["ok" if d else "" for d in done]
+            for i, why in zip(f["failed_index"][()], f["failed_reason"][()]):
+                status[int(i)] = why.decode() if isinstance(why, bytes) else why
     except (OSError, KeyError, ValueError) as exc:
         raise refuse(f"a checkpoint that cannot be read ({type(exc).__name__}: {str(exc)[:80]})") from None
     if values.shape != (runs, nfields) or drawn.shape != (runs, nparams) or len(status) != runs:

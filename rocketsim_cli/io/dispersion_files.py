@@ -36,7 +36,9 @@ def write_dispersion_hdf5(result, path, config_text: str = "", site: dict | None
 
     from rocketsim_cli.dispersion.run import FIELDS, body_key
 
-    with new_hdf5(path) as f:
+    # the drawn numbers, the results twice (per_sample, landing and apogee) and 16 bytes of status a sample
+    size = result.drawn.nbytes + 2 * result.values.nbytes + 16 * result.runs
+    with new_hdf5(path, size) as f:
         f.attrs.update({"program": "rocketsim", "version": __version__, "name": result.name,
                         "runs": result.runs, "seed": result.seed, "executor": result.executor,
                         "elapsed_s": result.elapsed_s, "config": config_text,

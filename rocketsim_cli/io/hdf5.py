@@ -12,18 +12,41 @@ from rocketsim_cli.flight.result import SERIES_UNITS
 from rocketsim_cli.io.atomic import atomic_write_bytes
 
 
+IN_MEMORY_MAX_BYTES = 32 * 2**20  # larger files (a million runs' dispersion) are written on disk
+
+
 @contextlib.contextmanager
-def new_hdf5(target):
-    """An HDF5 file built in memory and written atomically when the block ends: a full disk or a read-only
-    folder is an OutputError, never a crash inside the HDF5 library (which a full disk caused)."""
+def new_hdf5(target, size_hint: int = 0):
+    """An HDF5 file written atomically when the block ends: a full disk or a read-only folder is an OutputError,
+    never a crash inside the HDF5 library (which a full disk caused). A file is built in memory, unless
+    ``size_hint`` (its expected bytes) passes IN_MEMORY_MAX_BYTES: then it is written to a temporary file next to
+    the target once the disk is seen to hold twice that (a million runs' file in memory cost 150 MB)."""
     import io
 
     import h5py
 
-    buf = io.BytesIO()
-    with h5py.File(buf, "w") as f:
-        yield f
-    atomic_write_bytes(target, buf.getvalue())
+    if size_hint <= IN_MEMORY_MAX_BYTES:
+        buf = io.BytesIO()
+        with h5py.File(buf, "w") as f:
+            yield f
+        with buf.getbuffer() as view:
+            atomic_write_bytes(target, view)
+        return
+    import shutil
+    from pathlib import Path
+
+    from rocketsim_cli.errors import OutputError
+    from rocketsim_cli.io.atomic import atomic_path, ensure_folder
+
+    target = Path(target)
+    ensure_folder(target.parent)
+    free = shutil.disk_usage(target.parent).free
+    if free < 2 * size_hint:
+        raise OutputError(f"cannot write {target}: about {size_hint / 1e6:.0f} MB are needed and "
+                          f"{free / 1e6:.0f} MB are free")
+    with atomic_path(target) as tmp:
+        with h5py.File(tmp, "w") as f:
+            yield f
 
 
 def _attr(value):

@@ -322,3 +322,30 @@ def test_csv_rows_are_written_in_blocks_with_the_same_text(monkeypatch):
     csv_writer.write_rows(out, data, [f'"s{i}"' for i in range(50)])
     lines = out.getvalue().splitlines()
     assert len(lines) == 50 and lines[49] == whole.splitlines()[49] + ',"s49"'
+
+
+def test_a_large_hdf5_file_is_written_on_disk_and_refused_when_the_disk_lacks_room(tmp_path, monkeypatch):
+    """Past IN_MEMORY_MAX_BYTES (a million runs' dispersion) the file is written to a temporary file next to the
+    target, not built in memory: the same datasets; a disk without twice the room is an OutputError before the
+    HDF5 library writes anything, and nothing is left behind."""
+    import shutil
+    from collections import namedtuple
+
+    import h5py
+    import numpy as np
+
+    from rocketsim_cli.errors import OutputError
+    from rocketsim_cli.io import hdf5
+
+    data = np.arange(1000.0)
+    for name, hint in (("memory.h5", 0), ("disk.h5", hdf5.IN_MEMORY_MAX_BYTES + 1)):
+        with hdf5.new_hdf5(tmp_path / name, hint) as f:
+            f["x"] = data
+        with h5py.File(tmp_path / name) as f:
+            assert (f["x"][()] == data).all()
+    Usage = namedtuple("Usage", "total used free")
+    monkeypatch.setattr(shutil, "disk_usage", lambda p: Usage(10**9, 10**9 - 10**6, 10**6))
+    with pytest.raises(OutputError, match="MB are needed"):
+        with hdf5.new_hdf5(tmp_path / "big.h5", hdf5.IN_MEMORY_MAX_BYTES + 1) as f:
+            f["x"] = data
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["disk.h5", "memory.h5"]
