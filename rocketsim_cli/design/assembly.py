@@ -454,10 +454,10 @@ def _upper_sections(st, x: float, k: int, name: str) -> tuple[list, float]:
     for j, sec in enumerate(st.upper_sections):
         if hasattr(sec, "fore_diameter"):
             top, bottom = sec.fore_diameter, sec.aft_diameter
-            piece = transition_piece(sec, x, k, f"{name} transition {j + 1}", "structure")
+            piece = transition_piece(sec, x, k, sec.name or f"{name} transition {j + 1}", "structure")
         else:
             top = bottom = sec.outer_diameter
-            piece = body_piece(sec, x, k, f"{name} tube {j + 1}")
+            piece = body_piece(sec, x, k, sec.name or f"{name} tube {j + 1}")
         if abs(top - d_above) > DIAMETER_TOLERANCE * d_above:
             raise DesignError(f"{name}: upper section {j + 1} ({top * 1000:.1f} mm at its top) does not meet the part "
                               f"above it ({d_above * 1000:.1f} mm): detached components").at(
@@ -492,17 +492,17 @@ def _geometry(stages, names, ref_diameter_nose):
                 if abs(got - want) > DIAMETER_TOLERANCE * want:
                     raise DesignError(f"{names[k]}: the connector's {label} diameter {got * 1000:.1f} mm does not meet "
                                       f"the body it joins ({want * 1000:.1f} mm): detached components")
-            piece = transition_piece(c, x, k, f"{names[k]} connector", "connector")
+            piece = transition_piece(c, x, k, c.name or f"{names[k]} connector", "connector")
             pieces.append(piece)
             x = piece.x_bottom
         upper, x = _upper_sections(st, x, k, names[k])
         pieces += upper
         body_tops[k] = x
-        pieces.append(body_piece(st.body, x, k, f"{names[k]} body"))
+        pieces.append(body_piece(st.body, x, k, st.body.name or f"{names[k]} body"))
         body_bottoms[k] = x + st.body.length
         x = body_bottoms[k]
         if st.boattail is not None:
-            bt = transition_piece(st.boattail, x, k, f"{names[k]} boat tail", "structure")
+            bt = transition_piece(st.boattail, x, k, st.boattail.name or f"{names[k]} boat tail", "structure")
             pieces.append(bt)
             # a boat tail of a lower stage sits between bodies only if it is the bottom stage
             if k != 0:

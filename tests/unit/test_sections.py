@@ -45,6 +45,18 @@ def test_a_reducer_between_two_tubes_is_barrowmans_transition():
     assert solve(build_flight_model(cfg)).complete
 
 
+def test_sections_and_the_body_take_their_names():
+    named = STAGE.replace("{length: 0.8 m, outer_diameter:", "{name: payload tube, length: 0.8 m, outer_diameter:")
+    named = named.replace("{length: 0.1 m, fore_diameter:", "{name: reducer, length: 0.1 m, fore_diameter:")
+    named = named.replace("body: {length: 1.2 m", "body: {name: motor tube, length: 1.2 m")
+    _, asm = _assembly(named)
+    names = [p.name for p in asm.configurations[0].pieces if p.group != "motor"]
+    assert names[1:4] == ["payload tube", "reducer", "motor tube"]
+    _, plain = _assembly()
+    assert [p.name for p in plain.configurations[0].pieces][1:4] == ["rocket tube 1", "rocket transition 2",
+                                                                      "rocket body"]
+
+
 @pytest.mark.parametrize("change, words", [
     (("fore_diameter: 157 mm", "fore_diameter: 140 mm"), "upper section 2 (140.0 mm at its top) does not meet"),
     (("aft_diameter: 127 mm", "aft_diameter: 120 mm"), "does not meet the body (127.0 mm): add a transition"),

@@ -58,6 +58,9 @@ class NoseCone(Model):
 
 
 class BodyTube(Model):
+    name: str | None = Field(None, min_length=1, max_length=60, description="a name for the tables and figures "
+                                                                           "(e.g. 'payload tube'); default: the "
+                                                                           "stage's name and the part's role")
     length: Length = Field(gt=0, description="tube length [m]")
     outer_diameter: Length = Field(gt=0, description="outer diameter [m]")
     inner_diameter: Length | None = Field(None, gt=0, description="inner diameter [m]; default: outer minus 2 x 0.5 mm")
@@ -76,6 +79,9 @@ class BodyTube(Model):
 class Transition(Model):
     """A connector between stages, a shoulder, reducer or boat tail (hollow conical frustum, App. B)."""
 
+    name: str | None = Field(None, min_length=1, max_length=60, description="a name for the tables and figures "
+                                                                           "(e.g. 'payload tube'); default: the "
+                                                                           "stage's name and the part's role")
     length: Length = Field(gt=0, description="length along the axis [m]")
     fore_diameter: Length = Field(gt=0, description="diameter at the fore (top) end [m]")
     aft_diameter: Length = Field(gt=0, description="diameter at the aft (bottom) end [m]")
