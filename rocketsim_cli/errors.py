@@ -101,3 +101,7 @@ class ControllerError(RocketsimError):
 
 class OutputError(RocketsimError):
     """A result file could not be written or read."""
+
+
+class Interrupted(KeyboardInterrupt):
+    """A run stopped by Ctrl-C, with what it kept (a dispersion's checkpoint): ``str()`` says it."""

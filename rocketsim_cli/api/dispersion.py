@@ -44,7 +44,8 @@ class Dispersion:
                "apogee_mean_m": apo.get("mean"), "apogee_std_m": apo.get("std"),
                "apogee_p05_m": apo.get("p05"), "apogee_p95_m": apo.get("p95"),
                "outside_recovery_area": st.get("outside_recovery_area"),
-               "elapsed_s": r.elapsed_s, "flights_per_s": r.runs / max(r.elapsed_s, 1e-9),
+               "elapsed_s": r.elapsed_s, "flights_per_s": (r.runs if r.flown is None else r.flown) / max(r.elapsed_s, 1e-9),
+               "flown": r.runs if r.flown is None else r.flown,
                "executor": r.executor, "seed": r.seed}
         for e in out["ellipses"]:
             out[f"ellipse{int(round(e['level'] * 100))}_semi_major_m"] = e["semi_major_m"]

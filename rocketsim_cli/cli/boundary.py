@@ -37,7 +37,7 @@ def report(exc: BaseException, label: str | None = None) -> ExitStatus:
         err_console().print(f"[red]flight failed:[/red] {escape(str(exc))}")
         return ExitStatus.SIMULATION_FAILED
     if isinstance(exc, KeyboardInterrupt):
-        err_console().print("interrupted")
+        err_console().print(f"interrupted: {escape(str(exc))}" if str(exc) else "interrupted")
         return ExitStatus.INTERRUPTED
     raise exc
 

@@ -63,16 +63,23 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
     checkpoint = out / f"{stem}.dispersion.checkpoint.h5"
     progress = Progress(TextColumn("flights"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[rate]}"),
                         TimeRemainingColumn(), console=console, disable=as_json, transient=True)
-    t0 = time.perf_counter()
     with progress:
-        task = progress.add_task("fly", total=runs or (cfg.dispersion.runs if cfg.dispersion else 0), rate="")
+        total = runs or (cfg.dispersion.runs if cfg.dispersion else 0)
+        if until is not None and cfg.dispersion is not None:
+            from rocketsim_cli.dispersion.batch import first_round
+
+            total = first_round(cfg.dispersion, runs, max_runs)
+        task = progress.add_task("fly", total=total, rate="")
+        start = []  # (time, runs done) at the first report: a resumed run's rate is of the runs it flies
 
         said = [""]  # --until: the precision of the last round and the runs the requested one needs
 
         def report(done, total, note=None):
             if note:
                 said[0] = f"  {note}"
-            rate = done / max(time.perf_counter() - t0, 1e-9)
+            if not start:
+                start.append((time.perf_counter(), done))
+            rate = (done - start[0][1]) / max(time.perf_counter() - start[0][0], 1e-9)
             progress.update(task, completed=done, total=total, rate=f"{rate:,.0f} flights/s{said[0]}")
 
         disp = case.dispersion(runs, seed, executor, workers, scheduler, checkpoint, resume, report, until,
@@ -122,8 +129,10 @@ def summary_reason(result) -> str:
 def print_table(console, result, summary, land, executor) -> None:
     from rich.table import Table
 
-    t = Table(title=f"{result.name}: {result.runs} flights in {result.elapsed_s:.1f} s "
-                    f"({summary['flights_per_s']:,.0f}/s, {executor})", header_style="bold", show_header=False)
+    flown = summary["flown"]
+    kept = f", {result.runs - flown} from the checkpoint" if flown < result.runs else ""
+    t = Table(title=f"{result.name}: {flown} flights in {result.elapsed_s:.1f} s "
+                    f"({summary['flights_per_s']:,.0f}/s, {executor}){kept}", header_style="bold", show_header=False)
     t.add_column("quantity")
     t.add_column("value", justify="right")
     t.add_row("landing mean east / north", f"{land.get('mean_east_m', float('nan')):.1f} m / "

@@ -16,7 +16,7 @@ import numpy as np
 from rocketsim_cli.dispersion import stats
 from rocketsim_cli.dispersion.run import FIELDS, ChunkResult, _factory, body_key, fields_of, run_chunk
 from rocketsim_cli.dispersion.sampling import factorial_values, parameters_of
-from rocketsim_cli.errors import ConfigError, ConfigIssue, OutputError
+from rocketsim_cli.errors import ConfigError, ConfigIssue, Interrupted, OutputError
 
 CHUNK = 40
 WINDOW_PER_WORKER = 4  # chunks submitted per worker process at a time
@@ -39,6 +39,7 @@ class DispersionResult:
     warnings: list[str] = field(default_factory=list)
     fields: tuple = FIELDS  # the columns of values: FIELDS, then each dropped part's landing (run.fields_of)
     bodies: tuple = ()  # the dropped parts' names, in the order of their columns
+    flown: int | None = None  # the samples flown in elapsed_s (not those taken from a checkpoint); None: all
 
     @property
     def failures(self) -> list[tuple[int, str]]:
@@ -146,13 +147,20 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
     status = [""] * runs
     done = np.zeros(runs, bool)
     fingerprint = _fingerprint(doc, runs, spec.seed)
+    warnings: list[str] = []
     if resume and checkpoint is not None and checkpoint.exists():
-        values, drawn, status, done = _read_checkpoint(checkpoint, runs, len(params), fingerprint, len(fields))
+        values, drawn, status, done = _read_checkpoint(checkpoint, runs, len(params), fingerprint, len(fields),
+                                                        spec.seed)
+    elif resume and checkpoint is not None and previous is None:
+        warnings.append(f"--resume: there is no checkpoint {checkpoint}; the run starts from its first sample")
     if previous is not None and table is None:
         k = min(previous.runs, runs)
         values[:k], drawn[:k], done[:k] = previous.values[:k], previous.drawn[:k], True
         status[:k] = previous.status[:k]
     tasks = _tasks(doc, spec, params, runs, table, chunk, motors, done)
+    kept = int(done.sum())  # from the checkpoint or the previous round
+    if progress is not None:
+        progress(kept, runs)
     t0 = time.perf_counter()
     if executor == "serial":
         stream = (run_chunk(t) for t in tasks)
@@ -162,31 +170,42 @@ def run_dispersion(doc, cfg, runs=None, seed=None, executor="processes", workers
         stream = _run_processes(tasks, workers)
     last_ck = time.perf_counter()
     every = CHECKPOINT_EVERY_S
-    warnings: list[str] = []
 
     def save_checkpoint():
         # a checkpoint that cannot be written (a full disk) costs the resume, never the runs already flown
         try:
-            _write_checkpoint(checkpoint, values, drawn, status, done, fingerprint)
+            _write_checkpoint(checkpoint, values, drawn, status, done, fingerprint, spec.seed)
         except OutputError as exc:
-            if not warnings:
+            if not any(w.startswith("the checkpoint could not") for w in warnings):
                 warnings.append(f"the checkpoint could not be written ({exc}); the run goes on without it")
 
-    for res in stream:
-        _store(res, values, drawn, status, done)
-        if checkpoint is not None and time.perf_counter() - last_ck > every:
-            t_ck = time.perf_counter()
-            save_checkpoint()
-            last_ck = time.perf_counter()
-            # at most 5 % of the run's time goes to checkpoints (a million runs' take about 0.3 s each)
-            every = max(CHECKPOINT_EVERY_S, 20.0 * (last_ck - t_ck)) if CHECKPOINT_EVERY_S > 0 else 0.0
-        if progress is not None:
-            progress(int(done.sum()), runs)
+    try:
+        for res in stream:
+            _store(res, values, drawn, status, done)
+            if checkpoint is not None and time.perf_counter() - last_ck > every:
+                t_ck = time.perf_counter()
+                save_checkpoint()
+                last_ck = time.perf_counter()
+                # at most 5 % of the run's time goes to checkpoints (a million runs' take about 0.3 s each)
+                every = max(CHECKPOINT_EVERY_S, 20.0 * (last_ck - t_ck)) if CHECKPOINT_EVERY_S > 0 else 0.0
+            if progress is not None:
+                progress(int(done.sum()), runs)
+    except KeyboardInterrupt:
+        if checkpoint is None:
+            raise
+        save_checkpoint()  # what was flown is kept, whenever Ctrl-C comes
+        lost = [w for w in warnings if w.startswith("the checkpoint could not")]
+        if lost:
+            raise Interrupted(f"{int(done.sum())} of {runs} runs flown; {lost[0]}") from None
+        raise Interrupted(f"{int(done.sum())} of {runs} runs flown and kept in {checkpoint}; the same command "
+                          "with --resume (and the same --runs and --seed) goes on from there") from None
     elapsed = time.perf_counter() - t0 + (previous.elapsed_s if previous is not None else 0.0)
     if checkpoint is not None:
         save_checkpoint()
+    flown = int(done.sum()) - kept + (previous.flown if previous is not None and previous.flown is not None
+                                      else previous.runs if previous is not None else 0)
     result = DispersionResult(cfg.name or cfg.rocket.name, runs, spec.seed, params, values, drawn, status, elapsed,
-                              executor, warnings=warnings, fields=fields, bodies=bodies)
+                              executor, warnings=warnings, fields=fields, bodies=bodies, flown=flown)
     site = {"latitude_deg": cfg.site.latitude, "longitude_deg": cfg.site.longitude, "altitude_m": cfg.site.altitude}
     result.statistics = statistics_of(result, spec, site)
     return result
@@ -211,7 +230,7 @@ def run_until(doc, cfg, precision: float, confidence: float = 0.95, max_runs: in
     site = {"latitude_deg": cfg.site.latitude, "longitude_deg": cfg.site.longitude, "altitude_m": cfg.site.altitude}
     area = recovery_area_en(spec, site)
     max_runs = max_runs or MAX_UNTIL_RUNS
-    n = min(first_runs or min(spec.runs, 1000), max_runs)
+    n = first_round(spec, first_runs, max_runs)
     if resume and checkpoint is not None and checkpoint.exists():
         n = max(n, min(_checkpoint_runs(checkpoint), max_runs))  # the round the checkpoint was flying
     tell = _with_note(progress)
@@ -230,8 +249,13 @@ def run_until(doc, cfg, precision: float, confidence: float = 0.95, max_runs: in
         nxt = min(max_runs, max(int(n * 1.5), min(needed, 4 * n)))  # grow by half at least, by four at most
         if tell is not None:
             now = f"±{worst * 100:.2g} %" if math.isfinite(worst) else "not yet known"
-            tell(n, nxt, note=f"{now} after {n:,}; ±{precision * 100:.2g} % needs about {needed:,} runs")
+            tell(n, nxt, note=f"{now}; ±{precision * 100:.2g} % needs ~{needed:,}")
         n = nxt
+
+
+def first_round(spec, first_runs: int | None, max_runs: int | None) -> int:
+    """The first round of a run --until a precision: --runs, else the section's runs but at most 1,000."""
+    return min(first_runs or min(spec.runs, 1000), max_runs or MAX_UNTIL_RUNS)
 
 
 def _with_note(progress):
@@ -312,7 +336,7 @@ def _fingerprint(doc, runs: int, seed: int) -> str:
     return hashlib.sha256(f"{text}|{runs}|{seed}".encode()).hexdigest()
 
 
-def _write_checkpoint(path: Path, values, drawn, status, done, fingerprint: str):
+def _write_checkpoint(path: Path, values, drawn, status, done, fingerprint: str, seed: int | None = None):
     import h5py
 
     from rocketsim_cli.io.hdf5 import new_hdf5
@@ -322,6 +346,9 @@ def _write_checkpoint(path: Path, values, drawn, status, done, fingerprint: str)
     failed = [i for i, st in enumerate(status) if st and st != "ok"]
     with new_hdf5(path, values.nbytes + drawn.nbytes + done.nbytes) as f:
         f.attrs["fingerprint"] = fingerprint
+        f.attrs["runs"] = len(done)
+        if seed is not None:
+            f.attrs["seed"] = seed
         f["values"] = values
         f["drawn"] = drawn
         f["failed_index"] = np.array(failed, np.int64)
@@ -329,7 +356,8 @@ def _write_checkpoint(path: Path, values, drawn, status, done, fingerprint: str)
         f["done"] = done
 
 
-def _read_checkpoint(path: Path, runs, nparams, fingerprint: str, nfields: int = len(FIELDS)):
+def _read_checkpoint(path: Path, runs, nparams, fingerprint: str, nfields: int = len(FIELDS),
+                     seed: int | None = None):
     import h5py
 
     def refuse(found):
@@ -339,7 +367,10 @@ def _read_checkpoint(path: Path, runs, nparams, fingerprint: str, nfields: int =
     try:
         with h5py.File(path, "r") as f:
             if str(f.attrs.get("fingerprint", "")) != fingerprint:
-                raise refuse("the checkpoint of a different dispersion (the config, runs or seed changed)")
+                held = (f" (it holds {int(f.attrs['runs'])} runs with seed {int(f.attrs['seed'])}; this run asks "
+                        f"{runs} with seed {seed})" if "runs" in f.attrs and "seed" in f.attrs and seed is not None
+                        else "")
+                raise refuse(f"the checkpoint of a different dispersion{held}: the config, runs or seed changed")
             values, drawn, done = f["values"][()], f["drawn"][()], f["done"][()].astype(bool)
             status = ["ok" if d else "" for d in done]
             for i, why in zip(f["failed_index"][()], f["failed_reason"][()]):

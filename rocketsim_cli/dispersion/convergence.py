@@ -1,5 +1,6 @@
 """How well a dispersion knows its answer: bootstrap confidence intervals of the 95 % landing ellipse's
-semi-axes and of the probability of landing outside the recovery area, and the runs a stated precision needs.
+semi-axes, Wilson's score interval of the probability of landing outside the recovery area, and the runs a stated
+precision needs.
 
 The bootstrap draws its resamples from a generator seeded with the dispersion's master seed, so the intervals
 are the same bit for bit for the same samples. Precision is the interval's half-width relative to the estimate
@@ -45,10 +46,24 @@ def intervals(east, north, area: dict | None, seed: int, confidence: float = 0.9
     out = {}
     for k, v in est.items():
         lo, hi = (float(x) for x in np.quantile(boot[k], [a, 1.0 - a]))
+        if k == "outside_recovery_area":
+            lo, hi = wilson(v, len(e), confidence)
         scale = max(v, P_FLOOR) if k == "outside_recovery_area" else abs(v)
         out[k] = {"estimate": float(v), "low": lo, "high": hi, "confidence": confidence,
                   "relative_half_width": (hi - lo) / 2.0 / scale if scale > 0 else math.inf}
     return out
+
+
+def wilson(p: float, n: int, confidence: float) -> tuple[float, float]:
+    """Wilson's score interval of a binomial proportion p of n: a bootstrap of p = 0 (no landing outside) is
+    [0, 0] whatever n, as if certain; Wilson's upper end is about z^2 / n then (0.26 % after 1,500 runs at 95 %)."""
+    from statistics import NormalDist
+
+    z = NormalDist().inv_cdf(0.5 + confidence / 2.0)
+    z2n = z * z / n
+    centre = (p + z2n / 2.0) / (1.0 + z2n)
+    half = z / (1.0 + z2n) * math.sqrt(p * (1.0 - p) / n + z2n / (4.0 * n))
+    return (0.0 if p == 0.0 else max(0.0, centre - half)), (1.0 if p == 1.0 else min(1.0, centre + half))
 
 
 def runs_needed(runs: int, ci: dict, precision: float) -> int:

@@ -69,6 +69,15 @@ def dispersion_kml(name, statistics, site) -> str:
     from rocketsim_cli.environment.earth import enu_to_geodetic
 
     kml, doc = _doc(name)
+    # the ellipses as outlines (KML's default polygon is filled white, which hides the map and the inner ones):
+    # 90 % blue, 95 % green, 99 % red, the dropped parts' 95 % orange (aabbggrr)
+    styles = {0.90: "ffb4771f", 0.95: "ff2ca02c", 0.99: "ff2827d6", "part": "ff0e7fff"}
+    for key, color in styles.items():
+        st = ET.SubElement(doc, f"{{{NS}}}Style", id=f"ellipse{key}".replace(".", "_"))
+        ls = ET.SubElement(st, f"{{{NS}}}LineStyle")
+        ET.SubElement(ls, f"{{{NS}}}color").text = color
+        ET.SubElement(ls, f"{{{NS}}}width").text = "2"
+        ET.SubElement(ET.SubElement(st, f"{{{NS}}}PolyStyle"), f"{{{NS}}}fill").text = "0"
     ellipses = [("", e) for e in statistics["landing"].get("ellipses", [])]
     for body in statistics.get("bodies", []):  # the parts the rocket drops: their 95 % ellipses
         ellipses += [(f"{body['name']}: ", e) for e in body["landing"].get("ellipses", [])
@@ -79,6 +88,8 @@ def dispersion_kml(name, statistics, site) -> str:
                                       site["longitude_deg"], site["altitude_m"])
         pm = ET.SubElement(doc, f"{{{NS}}}Placemark")
         ET.SubElement(pm, f"{{{NS}}}name").text = f"{label}{e['level'] * 100:.0f} % landing ellipse"
+        key = "part" if label else min((k for k in styles if k != "part"), key=lambda k: abs(k - e["level"]))
+        ET.SubElement(pm, f"{{{NS}}}styleUrl").text = "#" + f"ellipse{key}".replace(".", "_")
         pg = ET.SubElement(pm, f"{{{NS}}}Polygon")
         ET.SubElement(pg, f"{{{NS}}}altitudeMode").text = "clampToGround"
         ring = ET.SubElement(ET.SubElement(pg, f"{{{NS}}}outerBoundaryIs"), f"{{{NS}}}LinearRing")

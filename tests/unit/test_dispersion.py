@@ -129,7 +129,9 @@ def test_resume_after_an_interruption_gives_the_same_results(small, serial_resul
     seen = []
     r = batch.run_dispersion(doc, cfg, executor="serial", chunk=5, checkpoint=ck, resume=True,
                              progress=lambda d, t: seen.append(d))
-    assert seen[0] >= 15  # the finished chunks were not flown again
+    # Ctrl-C saved what was flown; the finished chunks were not flown again
+    assert seen[0] >= 10 and seen[1] == seen[0] + 5
+    assert r.flown == r.runs - seen[0]
     assert np.array_equal(r.values, serial_result.values, equal_nan=True)
 
 
@@ -271,7 +273,7 @@ def test_until_resumes_an_interrupted_round_and_says_what_the_precision_needs(sm
     with pytest.raises(KeyboardInterrupt):
         batch.run_until(doc, cfg, precision=0.06, first_runs=40, executor="serial", max_runs=400, progress=tell,
                         checkpoint=ck)
-    assert notes and notes[0][0] == 40 and "needs about" in notes[0][2] and notes[0][1] > 40
+    assert notes and notes[0][0] == 40 and "needs ~" in notes[0][2] and notes[0][1] > 40
     second = notes[0][1]
     seen = []
     r = batch.run_until(doc, cfg, precision=0.06, first_runs=40, executor="serial", max_runs=400, checkpoint=ck,
@@ -300,6 +302,20 @@ def test_the_per_sample_csv_is_written_in_blocks(small, serial_result, tmp_path,
 
     with h5py.File(tmp_path / "d.h5") as f:
         assert [x.decode() for x in f["dispersion/status"][()]] == serial_result.status
+
+
+def test_the_probability_outside_has_wilsons_interval_not_a_bootstrap_of_zero():
+    """No landing of 1,500 outside: the bootstrap said [0, 0]; Wilson's upper end is z^2 / (n + z^2) = 0.255 %;
+    p = 0.5 of 100 gives the textbook (0.4038, 0.5962)."""
+    from rocketsim_cli.dispersion.convergence import intervals, wilson
+
+    lo, hi = wilson(0.0, 1500, 0.95)
+    assert lo == 0.0 and hi == pytest.approx(1.959964**2 / (1500 + 1.959964**2), rel=1e-6)
+    assert wilson(0.5, 100, 0.95) == pytest.approx((0.4038, 0.5962), abs=1e-4)
+    rng = np.random.default_rng(1)
+    e, n = rng.normal(0, 100, 1500), rng.normal(0, 100, 1500)
+    ci = intervals(e, n, {"radius_m": 1e5}, 7, 0.95)["outside_recovery_area"]
+    assert ci["estimate"] == 0.0 and ci["high"] == pytest.approx(hi) and ci["relative_half_width"] > 0.1
 
 
 def test_variance_shares_sum_to_r_squared_and_never_pass_100_percent():

@@ -751,6 +751,12 @@ def test_dispersion_kml_ellipses_are_closed_polygons():
     for r in rings:
         pts = r.text.split()
         assert pts[0] == pts[-1]
+    # outlines, not KML's default white fill that hides the map and the inner ellipses; one style each
+    styles = {st.get("id"): st for st in root.iter(f"{{{NS}}}Style")}
+    used = [u.text[1:] for u in root.iter(f"{{{NS}}}styleUrl")]
+    assert sorted(used) == ["ellipse0_9", "ellipse0_95", "ellipse0_99"]
+    for u in used:
+        assert styles[u].find(f"{{{NS}}}PolyStyle/{{{NS}}}fill").text == "0"
 
 
 def test_drag_figure_stacks_the_terms_under_the_total_in_each_panel():
