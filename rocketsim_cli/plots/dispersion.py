@@ -83,10 +83,16 @@ def figure_landing(east, north, statistics, name="", recovery_area=None):
         color = f"C{(n + 4) % 10}"
         ax.plot(poly[:, 0] / k, poly[:, 1] / k, color=color, lw=1.1, ls="--", zorder=3,
                 label=f"{bname}: 95 % ellipse, {_plain(2 * land['ellipses'][1]['semi_major_m'] / k)} {unit} major axis")
-        ax.plot([land["mean_east_m"] / k], [land["mean_north_m"] / k], "+", color=color, ms=9, mew=1.5, zorder=4,
+        ax.plot([land["mean_east_m"] / k], [land["mean_north_m"] / k], "+", color=color, ms=9, mew=1.5, zorder=5,
                 label="_mean")
+        # a part that lands near the pad has an ellipse a few pixels wide on the sustainer's scale: a ring and its
+        # name mark where it is
+        ax.plot([land["mean_east_m"] / k], [land["mean_north_m"] / k], "o", mfc="none", color=color, ms=14, mew=1.4,
+                zorder=5, label="_ring")
+        ax.annotate(bname, (land["mean_east_m"] / k, land["mean_north_m"] / k), xytext=(9, -14 - 11 * n),
+                    textcoords="offset points", fontsize=8, color=color, zorder=6)
     _draw_recovery_area(ax, recovery_area, statistics, unit, k)
-    ax.plot([0], [0], "k^", ms=8, label="launch site")
+    ax.plot([0], [0], "k^", ms=8, label="launch site", zorder=4)
     fit_equal(ax, all_e / k, all_n / k, margin=0.06)
     ax.set_xlabel(f"east [{unit}]")
     ax.set_ylabel(f"north [{unit}]")
