@@ -48,7 +48,7 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
     from rocketsim_cli.api import load
-    from rocketsim_cli.cli.render import console as _console, print_warnings
+    from rocketsim_cli.cli.render import CompileNotice, console as _console, print_warnings
     from rocketsim_cli.io.json_summary import summary_json
 
     opt.check_format(fmt)
@@ -79,11 +79,14 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
                 said[0] = f"  {note}"
             if not start:
                 start.append((time.perf_counter(), done))
+            elif done > start[0][1]:
+                notice.done()  # a chunk has flown: the kernel is compiled
             rate = (done - start[0][1]) / max(time.perf_counter() - start[0][0], 1e-9)
             progress.update(task, completed=done, total=total, rate=f"{rate:,.0f} flights/s{said[0]}")
 
-        disp = case.dispersion(runs, seed, executor, workers, scheduler, checkpoint, resume, report, until,
-                               confidence, max_runs)
+        with CompileNotice() as notice:
+            disp = case.dispersion(runs, seed, executor, workers, scheduler, checkpoint, resume, report, until,
+                                   confidence, max_runs)
     result = disp.result
     n_failed = len(result.failures)
     if 0 < n_failed < result.runs:

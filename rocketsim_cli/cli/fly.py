@@ -90,12 +90,13 @@ def fly_command(file: Path = opt.config_file(),
     """Fly the rocket of FILE: a summary table, STEM.h5 and STEM.csv in --out (STEM: the config file's
     name); exit 3 if the flight cannot complete."""
     from rocketsim_cli.api import load
-    from rocketsim_cli.cli.render import console, err_console, print_warnings
+    from rocketsim_cli.cli.render import CompileNotice, console, err_console, print_warnings
     from rocketsim_cli.io.json_summary import summary_json
 
     opt.check_format(fmt)
     case = load(file, set_, motors, origin="--set")
-    flight = case.fly()
+    with CompileNotice():
+        flight = case.fly()
     outputs = case.config.simulation.outputs
     written = flight.save(out, hdf5=outputs.hdf5 if hdf5 is None else hdf5,
                           csv=outputs.csv if csv is None else csv, overwrite=overwrite)

@@ -25,3 +25,36 @@ def print_warnings(warnings) -> None:
         from rich.markup import escape
 
         err_console().print(f"[yellow]warning:[/yellow] {escape(w)}", markup=True, highlight=False)
+
+
+COMPILE_NOTICE_AFTER_S = 3.0
+
+
+class CompileNotice:
+    """The first run after an install or an update compiles the numba kernel, silently, for about 25 s of CPU: if
+    the work has not ended after COMPILE_NOTICE_AFTER_S, say so on stderr (a flight takes milliseconds once it is
+    compiled). ``done()`` (or leaving the block) cancels it."""
+
+    def __init__(self, after_s: float = COMPILE_NOTICE_AFTER_S):
+        import threading
+
+        self._timer = threading.Timer(after_s, self._say)
+        self._timer.daemon = True
+
+    @staticmethod
+    def _say():
+        err_console().print("[dim]compiling the flight kernel: the first run after an install or an update takes "
+                            "about half a minute, later ones load it from the cache[/dim]")
+
+    def __enter__(self):
+        self._timer.start()
+        return self
+
+    def done(self):
+        self._timer.cancel()
+        if self._timer.is_alive():
+            self._timer.join(1.0)  # gone before the process ends (main() leaves at once only without threads)
+
+    def __exit__(self, *exc):
+        self.done()
+        return False

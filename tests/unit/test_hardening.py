@@ -349,3 +349,21 @@ def test_a_large_hdf5_file_is_written_on_disk_and_refused_when_the_disk_lacks_ro
         with hdf5.new_hdf5(tmp_path / "big.h5", hdf5.IN_MEMORY_MAX_BYTES + 1) as f:
             f["x"] = data
     assert sorted(p.name for p in tmp_path.iterdir()) == ["disk.h5", "memory.h5"]
+
+
+def test_the_compile_notice_speaks_only_when_the_work_outlasts_it(monkeypatch):
+    """A first run compiles the kernel silently for about 25 s: the notice says so after its delay, and not at
+    all for work that ends before (a flight from the cache)."""
+    import time
+
+    from rocketsim_cli.cli import render
+
+    said = []
+    monkeypatch.setattr(render.CompileNotice, "_say", staticmethod(lambda: said.append(1)))
+    with render.CompileNotice(after_s=0.05):
+        time.sleep(0.3)
+    assert said == [1]
+    with render.CompileNotice(after_s=0.2) as notice:
+        notice.done()
+        time.sleep(0.3)
+    assert said == [1]
