@@ -121,6 +121,12 @@ def dispersion_command(file: Path = opt.config_file("config file with a dispersi
              ExitStatus.SIMULATION_FAILED)
 
 
+# the --until intervals' rows: a label, the factor to its unit, the unit
+INTERVAL_ROWS = {"ellipse95_semi_major_m": ("95 % ellipse, semi-major axis", 1.0, " m"),
+                 "ellipse95_semi_minor_m": ("95 % ellipse, semi-minor axis", 1.0, " m"),
+                 "outside_recovery_area": ("P(outside recovery area)", 100.0, " %")}
+
+
 def summary_reason(result) -> str:
     reasons = sorted({s for _, s in result.failures})
     kinds = sorted({r.split(":", 1)[0] for r in reasons})
@@ -161,11 +167,15 @@ def print_table(console, result, summary, land, executor) -> None:
     t.add_row("failed samples", str(summary["failures"]))
     conv = summary.get("convergence")
     if conv:
+        worst = 0.0
         for name, c in conv["intervals"].items():
-            t.add_row(f"{name} ({c['confidence'] * 100:g} % interval)",
-                      f"{c['estimate']:.4g} [{c['low']:.4g}, {c['high']:.4g}], ±{c['relative_half_width'] * 100:.1f} %")
+            label, scale, unit = INTERVAL_ROWS.get(name, (name, 1.0, ""))
+            worst = max(worst, c["relative_half_width"])
+            t.add_row(f"{label} ({c['confidence'] * 100:g} % interval)",
+                      f"{c['estimate'] * scale:.4g} [{c['low'] * scale:.4g}, {c['high'] * scale:.4g}]{unit}, "
+                      f"±{c['relative_half_width'] * 100:.1f} %")
         t.add_row("precision " + ("reached" if conv["converged"] else "NOT reached"),
-                  f"±{conv['precision'] * 100:g} % asked; {conv['runs']} runs flown"
+                  f"±{worst * 100:.2g} % reached, ±{conv['precision'] * 100:g} % asked; {conv['runs']} runs flown"
                   + ("" if conv["converged"] else f", about {conv['runs_needed']} needed"))
     console.print(t)
     for r in summary["failure_reasons"][:5]:
