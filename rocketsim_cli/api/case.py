@@ -99,7 +99,12 @@ class Case:
         problem) and return the warnings."""
         self.check_sections()
         model = self.build()
-        return list(dict.fromkeys(list(model.warnings) + list(model.assembly.warnings)))
+        reach = []
+        if self.config.dispersion is not None:
+            from rocketsim_cli.dispersion.sampling import normal_reach, parameters_of
+
+            reach = normal_reach(self.document, parameters_of(self.config.dispersion))
+        return list(dict.fromkeys(list(model.warnings) + list(model.assembly.warnings) + reach))
 
     def check_sections(self) -> None:
         """The `dispersion:` and `optimize:` sections against the config: every varied path exists and takes the

@@ -180,6 +180,48 @@ def check_parameters(doc, candidates: dict, section: str) -> None:
         raise ConfigError(issues)
 
 
+NORMAL_REACH_STD = 4.0  # a normal's draws are looked at this far from its mean (3e-5 of them lie beyond)
+
+
+def normal_reach(doc, params: list[Parameter], section: str = "dispersion") -> list[str]:
+    """Warnings for the normal distributions whose draws cross what the config accepts (a wind speed below 0):
+    such samples fail, and the statistics are of the others. The bound is found by bisection between the mean
+    (valid: check_parameters saw to it) and NORMAL_REACH_STD standard deviations out; the share beyond it is the
+    normal's tail there."""
+    from statistics import NormalDist
+
+    from rocketsim_cli.config.issues import validate
+    from rocketsim_cli.config.loader import apply_overrides
+
+    def valid(p, x):
+        try:
+            validate(apply_overrides(doc, {p.path: f"{x!r} {p.unit}" if p.unit else x}, origin=section))
+        except ConfigError:
+            return False
+        return True
+
+    out = []
+    for p in params:
+        if p.kind != "normal" or not p.args[1] > 0:
+            continue
+        mean, std = float(p.args[0]), float(p.args[1])
+        unit = f" {p.unit}" if p.unit else ""
+        for sign in (-1.0, 1.0):
+            lo, hi = mean, mean + sign * NORMAL_REACH_STD * std
+            if valid(p, hi) or not valid(p, lo):
+                continue
+            for _ in range(24):
+                mid = 0.5 * (lo + hi)
+                lo, hi = (mid, hi) if valid(p, mid) else (lo, mid)
+            share = 1.0 - NormalDist().cdf(abs(hi - mean) / std)
+            edge = lo if abs(lo) > 1e-5 * std else 0.0  # the last value accepted, to the bisection's resolution
+            out.append(f"{section}.parameters.{p.path}: a normal of mean {mean:g}{unit} and std {std:g}{unit} draws "
+                       f"{'below' if sign < 0 else 'above'} {edge:.4g}{unit}, which the config refuses, in about "
+                       f"{share * 100:.2g} % of the samples; those fail and the statistics are of the others (a "
+                       f"truncnormal with {'low' if sign < 0 else 'high'}: keeps every draw inside)")
+    return out
+
+
 def _masked_masses(doc, candidates: dict, section: str) -> list:
     """A part's mass varied under its stage's measured mass varies nothing (the override replaces it)."""
     import re

@@ -318,6 +318,22 @@ def test_the_probability_outside_has_wilsons_interval_not_a_bootstrap_of_zero():
     assert ci["estimate"] == 0.0 and ci["high"] == pytest.approx(hi) and ci["relative_half_width"] > 0.1
 
 
+def test_a_normal_that_draws_past_a_fields_bound_is_warned_with_its_share(tmp_path):
+    """A normal wind speed of mean 1 m/s and std 3 m/s draws below 0 (refused) in Phi(-1/3) = 36.9 % of the
+    samples: `validate` says so before anything flies; a truncnormal is not warned."""
+    from rocketsim_cli.api import load
+
+    f = tmp_path / "normal.yaml"
+    f.write_text(f"extends: {SMALL}\ndispersion:\n  runs: 10\n  seed: 1\n  parameters:\n"
+                 "    environment.wind.speed: {distribution: normal, mean: 1 m/s, std: 3 m/s}\n")
+    said = [w for w in load(f).warnings() if "environment.wind.speed" in w]
+    assert len(said) == 1 and "below 0 m/s" in said[0] and "about 37 %" in said[0]
+    f.write_text(f"extends: {SMALL}\ndispersion:\n  runs: 10\n  seed: 1\n  parameters:\n"
+                 "    environment.wind.speed: {distribution: truncnormal, mean: 1 m/s, std: 3 m/s, low: 0 m/s, "
+                 "high: 20 m/s}\n")
+    assert not [w for w in load(f).warnings() if "environment.wind.speed" in w]
+
+
 def test_variance_shares_sum_to_r_squared_and_never_pass_100_percent():
     """y = 2 x1 + x2 + noise over 40 draws (a finite sample's x1 and x2 are a little correlated): the shares of
     every result sum to the regression's R^2 and each lies in [0, 1]; the exact shares are 4/5 and 1/5 of R^2."""
